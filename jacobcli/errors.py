@@ -1,0 +1,149 @@
+"""Exception tree and exit codes.
+
+Library code raises these; only ``jacobcli.cli.main`` turns them into a one-line message
+and an exit code. Every error can name the file (and line) it is about.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from enum import IntEnum
+
+
+class ExitCode(IntEnum):
+    """Process exit codes, documented in the README."""
+
+    OK = 0
+    FINDINGS = 1
+    INPUT_ERROR = 2
+    INTERNAL_ERROR = 3
+
+
+class JacobError(Exception):
+    """Base class: a known failure with a one-line message."""
+
+    exit_code: ExitCode = ExitCode.INPUT_ERROR
+
+    def __init__(self, message: str, *, file: str | None = None, line: int | None = None) -> None:
+        super().__init__(message)
+        self.message = message
+        self.file = file
+        self.line = line
+
+    def location(self) -> str:
+        """Return ``file[:line]`` or an empty string."""
+        if not self.file:
+            return ""
+        return f"{self.file}:{self.line}" if self.line else self.file
+
+    def one_line(self) -> str:
+        """Return ``<file>[:<line>]: <message>`` on a single line."""
+        text = " ".join(self.message.split())
+        where = self.location()
+        return f"{where}: {text}" if where else text
+
+
+class UsageError(JacobError):
+    """Bad command-line usage or option value."""
+
+
+class InputError(JacobError):
+    """The input file cannot be read, parsed or turned into a model."""
+
+
+class XmlSyntaxError(InputError):
+    """The file is not well-formed XML (or uses forbidden XML features)."""
+
+
+class UrdfStructureError(InputError):
+    """The XML is well formed but is not a valid robot description."""
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        line: int | None = None,
+        rule_id: str | None = None,
+    ) -> None:
+        super().__init__(message, file=file, line=line)
+        self.rule_id = rule_id
+
+
+class XacroError(InputError):
+    """xacro expansion failed or was refused."""
+
+
+class PackageNotFoundError(InputError):
+    """A ``package://`` URI or ``$(find pkg)`` could not be resolved."""
+
+    def __init__(
+        self, package: str, searched: Sequence[str], *, file: str | None = None
+    ) -> None:
+        where = ", ".join(searched) if searched else "nowhere (no search roots configured)"
+        super().__init__(
+            f"package '{package}' not found; looked in: {where}. "
+            f"Pass --package {package}=DIR or --package-path DIR",
+            file=file,
+        )
+        self.package = package
+        self.searched = list(searched)
+
+
+class ResourceLimitError(InputError):
+    """A named resource limit (size, depth, count, time, memory) was hit."""
+
+    def __init__(self, limit: str, message: str, *, file: str | None = None,
+                 line: int | None = None) -> None:
+        super().__init__(f"{message} (limit: {limit})", file=file, line=line)
+        self.limit = limit
+
+
+class RefusedInputError(InputError):
+    """Input refused by the trust policy (e.g. xacro in --untrusted mode)."""
+
+
+class ModelBuildError(InputError):
+    """Pinocchio could not build a model from validated text."""
+
+
+class FrameNotFoundError(JacobError):
+    """No frame of that name in the model."""
+
+    def __init__(
+        self,
+        name: str,
+        suggestions: Sequence[str],
+        leaves: Sequence[str],
+        *,
+        file: str | None = None,
+    ) -> None:
+        parts = [f"no frame named '{name}'"]
+        if suggestions:
+            parts.append("did you mean: " + ", ".join(suggestions))
+        if leaves:
+            parts.append("leaf links: " + ", ".join(leaves))
+        super().__init__("; ".join(parts), file=file)
+        self.name = name
+        self.suggestions = list(suggestions)
+        self.leaves = list(leaves)
+
+
+class ConfigurationError(JacobError):
+    """A joint configuration (q, qdot, joint values) is invalid."""
+
+
+class SettingsError(JacobError):
+    """A jacob configuration file ([tool.jacob], jacob.toml) is invalid."""
+
+
+class NonFiniteResultError(JacobError):
+    """A computation produced NaN or infinity where a number must be reported."""
+
+    exit_code = ExitCode.INTERNAL_ERROR
+
+
+class InternalError(JacobError):
+    """A bug in jacob or a caught native crash."""
+
+    exit_code = ExitCode.INTERNAL_ERROR

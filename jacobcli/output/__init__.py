@@ -1,0 +1,1 @@
+"""output layer of jacob."""
