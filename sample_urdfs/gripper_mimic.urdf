@@ -6,7 +6,8 @@
     left_finger_joint  : prismatic along palm +y, 0 .. 0.04 m (the actuated finger)
     right_finger_joint : prismatic along palm -y, <mimic joint="left_finger_joint"
                          multiplier="1" offset="0"/>, so the jaws open symmetrically.
-    tcp                : fixed frame centred between the fingertips, 0.16 m above the pitch axis.
+    tcp                : fixed frame centred between the fingers, 0.10 m above the palm frame
+                         (the pitch axis), 0.02 m below the fingertips.
   Dimensions: base column 0.10 m, yaw link 0.10 m, palm 0.08 x 0.12 x 0.04 m (z up),
   fingers 0.02 x 0.02 x 0.08 m starting 0.04 m above the palm frame.
   Pinocchio: nq = nv = 4 with mimic=False, nq = nv = 3 with mimic=True.
@@ -133,7 +134,7 @@
   <joint name="tcp_joint" type="fixed">
     <parent link="palm"/>
     <child link="tcp"/>
-    <origin xyz="0 0 0.06" rpy="0 0 0"/>
+    <origin xyz="0 0 0.10" rpy="0 0 0"/>
   </joint>
 
   <link name="tcp"/>
