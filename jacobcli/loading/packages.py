@@ -1,0 +1,323 @@
+"""Resolving ROS package names to directories, for ``package://`` URIs and xacro's ``$(find)``.
+
+One :class:`PackageResolver` answers both questions, with this precedence (first hit wins):
+
+1. explicit mappings given as ``--package NAME=DIR``;
+2. search roots given as ``--package-path DIR``, crawled for ``package.xml`` manifests;
+3. environment roots from ``ROS_PACKAGE_PATH`` (crawled) and ``AMENT_PREFIX_PATH``
+   (``<prefix>/share/<pkg>``, i.e. the root ``<prefix>/share`` is crawled);
+4. walking up from the input file to an ancestor directory that is the package.
+
+No ROS installation is needed. Manifests are read with a locked-down lxml parser (no entities,
+no DTD, no network) and only their ``<name>`` is used.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from collections import deque
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+from urllib.parse import unquote, urlparse
+
+from lxml import etree
+
+from jacobcli.errors import InputError, PackageNotFoundError, RefusedInputError, UsageError
+
+MANIFEST = "package.xml"
+MAX_MANIFEST_BYTES = 1024 * 1024
+MAX_CRAWL_DEPTH = 8
+MAX_CRAWL_DIRS = 20_000
+SKIPPED_DIR_NAMES = frozenset({".venv", "node_modules", "__pycache__"})
+_PACKAGE_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.\-]*")
+
+
+def _manifest_parser() -> etree.XMLParser:
+    return etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False)
+
+
+def read_package_name(manifest: Path) -> str | None:
+    """Return the ``<name>`` of a ``package.xml``, or None if it is unreadable or has none."""
+    try:
+        with manifest.open("rb") as handle:
+            data = handle.read(MAX_MANIFEST_BYTES + 1)
+    except OSError:
+        return None
+    if len(data) > MAX_MANIFEST_BYTES:
+        return None
+    try:
+        root = etree.fromstring(data, _manifest_parser())
+    except etree.XMLSyntaxError:
+        return None
+    if root.tag != "package":
+        return None
+    name = root.findtext("name")
+    return name.strip() if name and name.strip() else None
+
+
+def check_package_name(package: str) -> str:
+    """Return ``package`` if it is a plausible package name, else raise InputError."""
+    if not _PACKAGE_NAME.fullmatch(package) or package in {".", ".."}:
+        raise InputError(f"invalid package name {package!r}")
+    return package
+
+
+def _is_within(path: Path, root: Path) -> bool:
+    return path == root or root in path.parents
+
+
+def crawl_packages(root: Path) -> dict[str, Path]:
+    """Map package names to directories found under ``root``.
+
+    Breadth-first and sorted, so the shallowest (then alphabetically first) package of a name
+    wins. A directory holding a ``package.xml`` is a package and is not descended into (ROS
+    convention). Hidden directories, ``.venv``, ``node_modules`` and symlinks leading outside
+    ``root`` are skipped; at most ``MAX_CRAWL_DEPTH`` levels and ``MAX_CRAWL_DIRS`` directories
+    are visited.
+    """
+    found: dict[str, Path] = {}
+    real_root = Path(os.path.realpath(root))
+    queue: deque[tuple[Path, int]] = deque([(root, 0)])
+    visited = 0
+    while queue and visited < MAX_CRAWL_DIRS:
+        directory, depth = queue.popleft()
+        visited += 1
+        manifest = directory / MANIFEST
+        if manifest.is_file():
+            name = read_package_name(manifest)
+            if name:
+                found.setdefault(name, directory)
+            continue
+        if depth >= MAX_CRAWL_DEPTH:
+            continue
+        try:
+            entries = sorted(os.scandir(directory), key=lambda entry: entry.name)
+        except OSError:
+            continue
+        for entry in entries:
+            if entry.name.startswith(".") or entry.name in SKIPPED_DIR_NAMES:
+                continue
+            try:
+                if not entry.is_dir():
+                    continue
+                if entry.is_symlink() and not _is_within(
+                    Path(os.path.realpath(entry.path)), real_root
+                ):
+                    continue
+            except OSError:
+                continue
+            queue.append((Path(entry.path), depth + 1))
+    return found
+
+
+def _is_package_dir(directory: Path) -> bool:
+    return (directory / MANIFEST).is_file()
+
+
+@dataclass(frozen=True)
+class PackageResolver:
+    """Finds package directories; see the module docstring for the precedence.
+
+    Attributes:
+        explicit: ``--package NAME=DIR`` mappings (highest precedence).
+        search_roots: ``--package-path`` directories, crawled for ``package.xml``.
+        env_roots: Roots from ``ROS_PACKAGE_PATH`` and ``AMENT_PREFIX_PATH`` (as
+            ``<prefix>/share``), crawled the same way.
+        start_file: The input file; its ancestors are tried last.
+    """
+
+    explicit: Mapping[str, Path]
+    search_roots: Sequence[Path]
+    env_roots: Sequence[Path]
+    start_file: Path | None
+    _crawls: dict[Path, dict[str, Path]] = field(
+        default_factory=dict, init=False, repr=False, compare=False, hash=False
+    )
+
+    @classmethod
+    def from_options(
+        cls,
+        packages: Sequence[str],
+        package_paths: Sequence[str],
+        start_file: Path | None,
+        environ: Mapping[str, str] | None = None,
+    ) -> PackageResolver:
+        """Build a resolver from ``--package``/``--package-path`` values and the environment.
+
+        Args:
+            packages: ``NAME=DIR`` strings; a later mapping of the same name wins.
+            package_paths: Directories to crawl for packages.
+            start_file: The input file (None for stdin).
+            environ: Environment to read ``ROS_PACKAGE_PATH``/``AMENT_PREFIX_PATH`` from
+                (defaults to ``os.environ``). Missing directories there are ignored.
+
+        Raises:
+            UsageError: Bad ``NAME=DIR`` syntax, invalid name, or a missing directory.
+        """
+        environ = os.environ if environ is None else environ
+        explicit = dict(_parse_mapping(text) for text in packages)
+        search_roots = [_existing_dir(text, "--package-path") for text in package_paths]
+        return cls(
+            explicit=explicit,
+            search_roots=search_roots,
+            env_roots=env_roots_from(environ),
+            start_file=start_file.absolute() if start_file is not None else None,
+        )
+
+    def find(self, package: str) -> Path:
+        """Return the directory of ``package``.
+
+        Tries explicit mappings, then search roots, then environment roots, then the ancestors
+        of the start file (an ancestor matches if its ``package.xml`` names the package, or if
+        its directory name is the package and it is or lies inside a package, which covers
+        example-robot-data's ``share/example-robot-data`` and ``robots/<pkg>_description``).
+
+        Raises:
+            PackageNotFoundError: Listing every place that was searched.
+            InputError: ``package`` is not a valid package name.
+        """
+        check_package_name(package)
+        if package in self.explicit:
+            return self.explicit[package]
+        searched: list[str] = []
+        for kind, roots in (("--package-path", self.search_roots), ("environment", self.env_roots)):
+            for root in roots:
+                hit = self._find_under(root, package)
+                if hit is not None:
+                    return hit
+                searched.append(f"{root} ({kind})")
+        if self.start_file is not None:
+            hit = self._find_upwards(package)
+            if hit is not None:
+                return hit
+            searched.append(f"ancestors of {self.start_file}")
+        raise PackageNotFoundError(package, searched)
+
+    def resolve_uri(self, uri: str, base_dir: Path | None) -> Path:
+        """Turn a mesh or include URI into a path (not checked for existence).
+
+        Handles ``package://pkg/rel`` (``rel`` may not climb out of the package),
+        ``file:///abs`` (and ``file://localhost/abs``), absolute paths, and relative paths
+        (against ``base_dir``, else the start file's directory, else the working directory).
+
+        Raises:
+            PackageNotFoundError: The package cannot be found.
+            RefusedInputError: A ``package://`` path climbs out of its package.
+            InputError: Unsupported scheme or malformed URI.
+        """
+        parsed = urlparse(uri)
+        if parsed.scheme == "package":
+            package_dir = self.find(unquote(parsed.netloc))
+            relative = unquote(parsed.path).lstrip("/")
+            target = Path(os.path.normpath(package_dir / relative))
+            if not _is_within(target, Path(os.path.normpath(package_dir))):
+                raise RefusedInputError(f"{uri} points outside its package directory")
+            return target
+        if parsed.scheme == "file":
+            if parsed.netloc not in {"", "localhost"}:
+                raise InputError(f"unsupported file URI host in {uri!r}")
+            return Path(unquote(parsed.path))
+        if parsed.scheme and len(parsed.scheme) > 1:
+            raise InputError(f"unsupported URI scheme '{parsed.scheme}' in {uri!r}")
+        path = Path(uri)
+        if path.is_absolute():
+            return path
+        if base_dir is None:
+            base_dir = self.start_file.parent if self.start_file is not None else Path.cwd()
+        return Path(os.path.normpath(base_dir / path))
+
+    def allowed_roots(self) -> list[Path]:
+        """Directories (symlinks resolved) that file access may be confined to.
+
+        The start file's directory tree, the nearest enclosing package of the start file, every
+        explicit package directory, every search root and every environment root.
+        """
+        roots: list[Path] = []
+        if self.start_file is not None:
+            start_dir = self.start_file.parent
+            roots.append(start_dir)
+            enclosing = next(
+                (d for d in (start_dir, *start_dir.parents) if _is_package_dir(d)), None
+            )
+            if enclosing is not None:
+                roots.append(enclosing)
+        roots.extend(self.explicit.values())
+        roots.extend(self.search_roots)
+        roots.extend(self.env_roots)
+        unique: dict[Path, None] = {}
+        for root in roots:
+            unique.setdefault(Path(os.path.realpath(root)), None)
+        return list(unique)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return a JSON-ready form (for handing the resolver to the xacro worker)."""
+        return {
+            "explicit": {name: str(path) for name, path in self.explicit.items()},
+            "search_roots": [str(path) for path in self.search_roots],
+            "env_roots": [str(path) for path in self.env_roots],
+            "start_file": None if self.start_file is None else str(self.start_file),
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> PackageResolver:
+        """Rebuild a resolver from :meth:`to_dict` output."""
+        start = data.get("start_file")
+        return cls(
+            explicit={name: Path(path) for name, path in data["explicit"].items()},
+            search_roots=[Path(path) for path in data["search_roots"]],
+            env_roots=[Path(path) for path in data["env_roots"]],
+            start_file=None if start is None else Path(start),
+        )
+
+    def _find_under(self, root: Path, package: str) -> Path | None:
+        direct = root / package
+        if _is_package_dir(direct) and read_package_name(direct / MANIFEST) == package:
+            return direct
+        if root not in self._crawls:
+            self._crawls[root] = crawl_packages(root)
+        return self._crawls[root].get(package)
+
+    def _find_upwards(self, package: str) -> Path | None:
+        assert self.start_file is not None
+        ancestors = list(self.start_file.parents)
+        for index, directory in enumerate(ancestors):
+            if _is_package_dir(directory) and (
+                directory.name == package or read_package_name(directory / MANIFEST) == package
+            ):
+                return directory
+            if directory.name == package and any(map(_is_package_dir, ancestors[index + 1 :])):
+                return directory
+        return None
+
+
+def env_roots_from(environ: Mapping[str, str]) -> list[Path]:
+    """Return existing ``ROS_PACKAGE_PATH`` dirs and ``<prefix>/share`` of ``AMENT_PREFIX_PATH``."""
+    candidates = [Path(p) for p in environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]
+    candidates += [
+        Path(p) / "share" for p in environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p
+    ]
+    unique: dict[Path, None] = {}
+    for path in candidates:
+        if path.is_dir():
+            unique.setdefault(path.absolute(), None)
+    return list(unique)
+
+
+def _parse_mapping(text: str) -> tuple[str, Path]:
+    name, sep, directory = text.partition("=")
+    name = name.strip()
+    if not sep or not name or not directory:
+        raise UsageError(f"--package expects NAME=DIR, got {text!r}")
+    if not _PACKAGE_NAME.fullmatch(name) or name in {".", ".."}:
+        raise UsageError(f"--package {text!r}: {name!r} is not a valid package name")
+    return name, _existing_dir(directory, f"--package {name}=DIR")
+
+
+def _existing_dir(text: str, option: str) -> Path:
+    path = Path(text).expanduser()
+    if not path.is_dir():
+        raise UsageError(f"{option}: {text} is not an existing directory")
+    return path.absolute()
