@@ -27,7 +27,8 @@ HEADER = (
 )
 
 
-def expand() -> str:
+def expand(mappings: dict[str, str] | None = None) -> str:
+    """Expand arm.urdf.xacro; ``mappings`` overrides xacro args (e.g. {"upper_len": "0.5"})."""
     original = substitution_args._eval_find
 
     def _find(pkg: str) -> str:
@@ -37,7 +38,7 @@ def expand() -> str:
 
     substitution_args._eval_find = _find
     try:
-        doc = xacro.process_file(str(PKG_DIR / "urdf" / "arm.urdf.xacro"))
+        doc = xacro.process_file(str(PKG_DIR / "urdf" / "arm.urdf.xacro"), mappings=mappings or {})
     finally:
         substitution_args._eval_find = original
     body = doc.documentElement.toprettyxml(indent="  ")
