@@ -77,9 +77,7 @@ class XacroError(InputError):
 class PackageNotFoundError(InputError):
     """A ``package://`` URI or ``$(find pkg)`` could not be resolved."""
 
-    def __init__(
-        self, package: str, searched: Sequence[str], *, file: str | None = None
-    ) -> None:
+    def __init__(self, package: str, searched: Sequence[str], *, file: str | None = None) -> None:
         where = ", ".join(searched) if searched else "nowhere (no search roots configured)"
         super().__init__(
             f"package '{package}' not found; looked in: {where}. "
@@ -93,8 +91,9 @@ class PackageNotFoundError(InputError):
 class ResourceLimitError(InputError):
     """A named resource limit (size, depth, count, time, memory) was hit."""
 
-    def __init__(self, limit: str, message: str, *, file: str | None = None,
-                 line: int | None = None) -> None:
+    def __init__(
+        self, limit: str, message: str, *, file: str | None = None, line: int | None = None
+    ) -> None:
         super().__init__(f"{message} (limit: {limit})", file=file, line=line)
         self.limit = limit
 

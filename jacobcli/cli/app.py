@@ -1,0 +1,55 @@
+"""The Typer application: global options and the list of subcommands.
+
+Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer at import time.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from jacobcli import __version__
+
+COMMAND_MODULES = ("cmd_inspect",)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"jacob {__version__}")
+        raise typer.Exit(0)
+
+
+def build_app() -> typer.Typer:
+    """Create the app and register every subcommand."""
+    import importlib
+
+    app = typer.Typer(
+        name="jacob",
+        help="URDF Jacobian inspector and checker: frame Jacobians you can trust, and a CI gate.",
+        context_settings={"help_option_names": ["-h", "--help"]},
+        no_args_is_help=True,
+        add_completion=False,
+        pretty_exceptions_enable=False,
+        rich_markup_mode=None,
+    )
+
+    @app.callback()
+    def _root(
+        version: Annotated[
+            bool | None,
+            typer.Option(
+                "--version",
+                "-V",
+                callback=_version,
+                is_eager=True,
+                help="Show the version and exit.",
+            ),
+        ] = None,
+    ) -> None:
+        """URDF Jacobian inspector and checker built on Pinocchio."""
+
+    for name in COMMAND_MODULES:
+        module = importlib.import_module(f"jacobcli.cli.{name}")
+        module.register(app)
+    return app

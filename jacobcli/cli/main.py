@@ -1,0 +1,81 @@
+"""The ``jacob`` entry point: run the Typer app and map every failure to an exit code.
+
+Known errors print one line, ``jacob: error: <file>[:<line>]: <message>``, on stderr;
+``--debug`` or ``JACOB_DEBUG=1`` adds the traceback.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import traceback
+from collections.abc import Sequence
+from typing import Any
+
+from jacobcli.errors import ExitCode, JacobError
+
+
+def _debug(argv: Sequence[str]) -> bool:
+    return "--debug" in argv or os.environ.get("JACOB_DEBUG", "") not in ("", "0")
+
+
+def _click_exceptions() -> Any:
+    """Click's exception module: vendored inside Typer >= 0.29, the click package before."""
+    try:
+        from typer._click import exceptions
+    except ImportError:  # Typer < 0.29 depends on click
+        from click import exceptions  # type: ignore[no-redef]
+    return exceptions
+
+
+def _error_line(text: str) -> None:
+    from jacobcli.output.text import plain
+
+    sys.stderr.write(f"jacob: error: {plain(text)}\n")
+    sys.stderr.flush()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
+    import typer
+
+    from jacobcli.cli.app import build_app
+
+    click = _click_exceptions()
+
+    args = list(sys.argv[1:] if argv is None else argv)
+    debug = _debug(args)
+    args = [a for a in args if a != "--debug"]
+    try:
+        result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
+    except click.UsageError as error:
+        if debug:
+            traceback.print_exc()
+        _error_line(error.format_message())
+        return int(ExitCode.INPUT_ERROR)
+    except typer.Abort:
+        _error_line("aborted")
+        return 130
+    except JacobError as error:
+        if debug:
+            traceback.print_exc()
+        _error_line(error.one_line())
+        return int(error.exit_code)
+    except click.ClickException as error:
+        _error_line(error.format_message())
+        return int(error.exit_code)
+    except BrokenPipeError:
+        return int(ExitCode.OK)
+    except Exception as error:  # a bug: say so in one line, never a bare traceback
+        if debug:
+            traceback.print_exc()
+        _error_line(
+            f"internal error: {type(error).__name__}: {error} (run with --debug for the traceback)"
+        )
+        return int(ExitCode.INTERNAL_ERROR)
+    return int(result) if isinstance(result, int) else int(ExitCode.OK)
+
+
+def run() -> None:
+    """Console-script wrapper: exit the process with :func:`main`'s code."""
+    sys.exit(main())

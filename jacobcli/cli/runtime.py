@@ -1,0 +1,70 @@
+"""Glue used by every subcommand: load the robot, resolve frames and configurations, emit output."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING, Any
+
+from jacobcli.cli.options import CommonArgs
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from jacobcli.kinematics.configuration import ResolvedConfigurations
+    from jacobcli.kinematics.robot import FrameRef, Robot
+
+
+def load_robot(common: CommonArgs) -> Robot:
+    """Load the input named by the shared options into a :class:`Robot`."""
+    from jacobcli.loading.loader import load_robot as load
+
+    return load(common.load_options())
+
+
+def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) -> FrameRef | None:
+    """The ``--frame`` (or the unique leaf link when omitted and ``required``)."""
+    if common.frame is not None:
+        return robot.frame(common.frame)
+    return robot.default_frame() if required else None
+
+
+def resolve_frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:
+    """Every ``--frame`` given, or every leaf link when none is."""
+    if common.frames:
+        return [robot.frame(name) for name in common.frames]
+    return [robot.frame(name) for name in robot.leaf_links()]
+
+
+def configurations(
+    robot: Robot, common: CommonArgs, *, default_samples: int = 0
+) -> ResolvedConfigurations:
+    """The configurations the shared options ask for."""
+    from jacobcli.kinematics.configuration import resolve_configurations
+
+    return resolve_configurations(
+        robot, common.configuration_request(default_samples=default_samples)
+    )
+
+
+def stdout_console(common: CommonArgs) -> Console:
+    """Console for the human report on stdout."""
+    from jacobcli.output.console import make_console
+
+    return make_console(common.color)
+
+
+def warn(common: CommonArgs, messages: Iterable[str], *, file: str | None = None) -> None:
+    """Print warnings on stderr, one line each (never into machine output)."""
+    from jacobcli.output.text import plain
+
+    for message in messages:
+        prefix = f"{plain(file)}: " if file else ""
+        sys.stderr.write(f"jacob: warning: {prefix}{plain(' '.join(message.split()))}\n")
+
+
+def emit_json(document: Mapping[str, Any]) -> None:
+    """Write a JSON document to stdout (never through rich, which wraps lines)."""
+    from jacobcli.output.jsonable import write_json
+
+    write_json(document, sys.stdout)

@@ -1,0 +1,1 @@
+"""Computations behind each subcommand: typed results, no printing."""

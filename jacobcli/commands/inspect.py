@@ -1,0 +1,130 @@
+"""``jacob inspect``: the model, its joints and tree, and a frame's placement and Jacobian."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from jacobcli.commands.model_summary import ModelSummary, summarize_model
+from jacobcli.kinematics.configuration import Configuration
+from jacobcli.kinematics.joints import JointInfo
+from jacobcli.kinematics.placement import Placement, describe_placement
+from jacobcli.kinematics.reference import Reference
+from jacobcli.kinematics.robot import FrameRef, Robot
+
+
+@dataclass(frozen=True)
+class TreeNode:
+    """A link and the joints (with their child subtrees) hanging from it."""
+
+    link: str
+    joint: str | None
+    joint_type: str | None
+    children: tuple[TreeNode, ...]
+
+
+@dataclass(frozen=True)
+class FrameAtConfiguration:
+    """A frame's placement and Jacobian at one configuration."""
+
+    label: str
+    q: np.ndarray
+    placement: Placement
+    jacobian: np.ndarray
+
+
+@dataclass(frozen=True)
+class FrameReport:
+    """The frame, the joints that move it, and its kinematics at each configuration."""
+
+    frame: FrameRef
+    reference: Reference
+    chain: tuple[str, ...]
+    columns: tuple[str, ...]
+    evaluations: tuple[FrameAtConfiguration, ...]
+
+
+@dataclass(frozen=True)
+class InspectResult:
+    """Everything ``jacob inspect`` reports."""
+
+    model: ModelSummary
+    joints: tuple[JointInfo, ...]
+    tree: TreeNode | None
+    frames: tuple[FrameRef, ...] | None
+    frame_report: FrameReport | None
+
+
+def kinematic_tree(robot: Robot) -> TreeNode:
+    """The URDF tree from the root link, built iteratively (deep chains are fine)."""
+    description = robot.description
+    by_parent: dict[str, list[tuple[str, str, str]]] = {}
+    for joint in description.joints:
+        by_parent.setdefault(joint.parent, []).append((joint.name, joint.type, joint.child))
+    # Post-order without recursion: children are finished before their parent.
+    order: list[tuple[str, str | None, str | None]] = []
+    stack: list[tuple[str, str | None, str | None]] = [(description.root_link, None, None)]
+    while stack:
+        item = stack.pop()
+        order.append(item)
+        stack.extend((child, name, kind) for name, kind, child in by_parent.get(item[0], []))
+    built: dict[str, TreeNode] = {}
+    for link, joint, kind in reversed(order):
+        children = tuple(built[child] for _, _, child in by_parent.get(link, []) if child in built)
+        built[link] = TreeNode(link=link, joint=joint, joint_type=kind, children=children)
+    return built[description.root_link]
+
+
+def supporting_chain(robot: Robot, frame: FrameRef) -> tuple[str, ...]:
+    """Names of the joints from the root to the frame's parent joint (universe excluded)."""
+    joint_id = int(robot.model.frames[frame.index].parentJoint)
+    return tuple(
+        str(robot.model.names[int(j)]) for j in robot.model.supports[joint_id] if int(j) > 0
+    )
+
+
+def frame_report(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference,
+    configurations: tuple[Configuration, ...],
+) -> FrameReport:
+    """Placement and Jacobian (6 x nv, rows [v; w] in ``reference``) at each configuration."""
+    evaluations = tuple(
+        FrameAtConfiguration(
+            label=c.label,
+            q=c.q,
+            placement=describe_placement(robot.frame_placement(c.q, frame)),
+            jacobian=robot.frame_jacobian(c.q, frame, reference),
+        )
+        for c in configurations
+    )
+    return FrameReport(
+        frame=frame,
+        reference=reference,
+        chain=supporting_chain(robot, frame),
+        columns=tuple(robot.velocity_labels()),
+        evaluations=evaluations,
+    )
+
+
+def inspect_robot(
+    robot: Robot,
+    *,
+    frame: FrameRef | None = None,
+    reference: Reference = Reference.LOCAL_WORLD_ALIGNED,
+    configurations: tuple[Configuration, ...] = (),
+    with_tree: bool = False,
+    with_frames: bool = False,
+) -> InspectResult:
+    """Collect the model summary, joint table and (optionally) tree, frames and frame report."""
+    return InspectResult(
+        model=summarize_model(robot),
+        joints=robot.joints,
+        tree=kinematic_tree(robot) if with_tree else None,
+        frames=tuple(robot.frame_at(i) for i in range(robot.model.nframes))
+        if with_frames
+        else None,
+        frame_report=frame_report(robot, frame, reference, configurations) if frame else None,
+    )

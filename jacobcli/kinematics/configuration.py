@@ -1,0 +1,277 @@
+"""Joint configurations from the command line: keywords, raw vectors, per-joint values, files.
+
+Every configuration is a Pinocchio ``q`` of length nq. Continuous joints are stored as
+(cos, sin), free-flyers as xyz + quaternion (x, y, z, w); joint values given by the user
+(``--joint``) are angles in rad (or degrees with ``--degrees``) or positions in m.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from jacobcli.errors import ConfigurationError
+
+if TYPE_CHECKING:
+    from jacobcli.kinematics.joints import JointInfo
+    from jacobcli.kinematics.robot import Robot
+
+KEYWORDS = ("neutral", "mid", "random")
+UNBOUNDED_TRANSLATION_BOX = 1.0
+"""Random configurations draw unbounded translations uniformly in [-1, 1] m."""
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """A labelled configuration ``q`` (length nq)."""
+
+    label: str
+    q: np.ndarray
+
+
+@dataclass(frozen=True)
+class ConfigurationRequest:
+    """What the user asked for; resolved against a robot by :func:`resolve_configurations`."""
+
+    keyword: str = "neutral"
+    q_values: Sequence[float] | None = None
+    joint_values: Mapping[str, float] | None = None
+    q_file: Path | None = None
+    samples: int = 0
+    seed: int = 0
+    degrees: bool = False
+    strict_limits: bool = False
+
+
+@dataclass(frozen=True)
+class ResolvedConfigurations:
+    """The configurations to evaluate, plus warnings (e.g. outside limits)."""
+
+    configurations: tuple[Configuration, ...]
+    warnings: tuple[str, ...]
+    seed: int
+
+
+def parse_q_text(text: str) -> list[float]:
+    """Parse ``v1,v2,...`` (commas and/or spaces)."""
+    parts = [p for p in text.replace(",", " ").split() if p]
+    try:
+        return [float(p) for p in parts]
+    except ValueError as error:
+        raise ConfigurationError(f"--q expects numbers separated by commas: {error}") from error
+
+
+def parse_joint_assignments(items: Sequence[str]) -> dict[str, float]:
+    """Parse repeated ``NAME=VALUE`` items."""
+    values: dict[str, float] = {}
+    for item in items:
+        name, found, value = item.partition("=")
+        if not found or not name.strip():
+            raise ConfigurationError(f"--joint expects NAME=VALUE, got '{item}'")
+        try:
+            values[name.strip()] = float(value)
+        except ValueError as error:
+            raise ConfigurationError(f"--joint {name}: '{value}' is not a number") from error
+    return values
+
+
+def neutral(robot: Robot) -> np.ndarray:
+    """Pinocchio's neutral configuration (zero angles, identity quaternions)."""
+    import pinocchio as pin
+
+    return np.asarray(pin.neutral(robot.model), dtype=float)
+
+
+def mid_range(robot: Robot) -> np.ndarray:
+    """Mid-range of finite limits for scalar joints; neutral elsewhere."""
+    q = neutral(robot)
+    for joint in robot.joints:
+        if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
+            q[joint.idx_q] = 0.5 * (joint.lower[0] + joint.upper[0])
+    return q
+
+
+def random_configuration(robot: Robot, rng: np.random.Generator) -> np.ndarray:
+    """A random configuration inside the limits.
+
+    Bounded scalar joints: uniform in [lower, upper]. Continuous joints: angle uniform in
+    [-pi, pi]. Unbounded translations: uniform in the box of half-width
+    ``UNBOUNDED_TRANSLATION_BOX``. Rotations of free-flyer, planar and spherical joints: the
+    exponential of a tangent vector uniform in [-pi, pi]^k (quaternions stay normalised).
+    """
+    v = np.zeros(robot.nv)
+    for joint in robot.joints:
+        if joint.nv == 0 or (joint.nq == 1 and _bounded(joint)):
+            continue
+        block = slice(joint.idx_v, joint.idx_v + joint.nv)
+        v[block] = [
+            rng.uniform(-UNBOUNDED_TRANSLATION_BOX, UNBOUNDED_TRANSLATION_BOX)
+            if label.endswith((":vx", ":vy", ":vz")) or joint.kind == "prismatic"
+            else rng.uniform(-math.pi, math.pi)
+            for label in joint.velocity_labels
+        ]
+    q = robot.integrate(neutral(robot), v)
+    for joint in robot.joints:
+        if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
+            q[joint.idx_q] = rng.uniform(joint.lower[0], joint.upper[0])
+    return q
+
+
+def _bounded(joint: JointInfo) -> bool:
+    return (
+        len(joint.lower) == 1
+        and math.isfinite(joint.lower[0])
+        and math.isfinite(joint.upper[0])
+        and joint.lower[0] <= joint.upper[0]
+    )
+
+
+def from_joint_values(robot: Robot, values: Mapping[str, float], degrees: bool) -> np.ndarray:
+    """Neutral configuration with the named scalar joints set (rad or m; deg if asked)."""
+    q = neutral(robot)
+    for name, value in values.items():
+        if not math.isfinite(value):
+            raise ConfigurationError(f"joint '{name}': value is not finite")
+        joint = robot.joint(name)
+        angle = math.radians(value) if degrees and joint.is_angular else value
+        if joint.kind == "continuous":
+            q[joint.idx_q : joint.idx_q + 2] = (math.cos(angle), math.sin(angle))
+        elif joint.nq == 1:
+            q[joint.idx_q] = angle
+        elif joint.kind == "mimic":
+            raise ConfigurationError(
+                f"joint '{name}' mimics '{joint.mimic_of}': set that joint instead"
+            )
+        else:
+            raise ConfigurationError(
+                f"joint '{name}' is a {joint.kind} joint with nq = {joint.nq}: use --q"
+            )
+    return q
+
+
+def from_vector(robot: Robot, values: Sequence[float], degrees: bool) -> np.ndarray:
+    """A raw Pinocchio configuration of length nq (quaternions are normalised)."""
+    q = np.asarray(values, dtype=float).reshape(-1)
+    if q.shape[0] != robot.nq:
+        labels = ", ".join(robot.configuration_labels())
+        raise ConfigurationError(
+            f"--q has {q.shape[0]} values but the model needs nq = {robot.nq} ({labels})"
+        )
+    if not np.all(np.isfinite(q)):
+        raise ConfigurationError("--q contains NaN or infinite values")
+    if degrees:
+        for joint in robot.joints:
+            if joint.nq == 1 and joint.is_angular:
+                q[joint.idx_q] = math.radians(q[joint.idx_q])
+    import pinocchio as pin
+
+    return np.asarray(pin.normalize(robot.model, q), dtype=float)
+
+
+def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]:
+    if not path.exists():
+        raise ConfigurationError("no such file", file=str(path))
+    if path.suffix == ".npy":
+        try:
+            array = np.load(path, allow_pickle=False)
+        except (ValueError, OSError) as error:
+            raise ConfigurationError(f"cannot read .npy: {error}", file=str(path)) from error
+        rows = np.atleast_2d(array)
+        return [
+            Configuration(f"{path.name}[{i}]", from_vector(robot, row, degrees))
+            for i, row in enumerate(rows)
+        ]
+    try:
+        content: Any = json.loads(path.read_text(encoding="utf-8"))
+    except (ValueError, OSError) as error:
+        raise ConfigurationError(f"not valid JSON: {error}", file=str(path)) from error
+    items = content if isinstance(content, list) and _is_list_of_configs(content) else [content]
+    configurations = []
+    for i, item in enumerate(items):
+        label = f"{path.name}[{i}]"
+        if isinstance(item, Mapping):
+            q = from_joint_values(robot, _float_mapping(item, path), degrees)
+        elif isinstance(item, list):
+            q = from_vector(robot, item, degrees)
+        else:
+            raise ConfigurationError(
+                f"entry {i} is neither a list of numbers nor a {{joint: value}} object",
+                file=str(path),
+            )
+        configurations.append(Configuration(label, q))
+    return configurations
+
+
+def _is_list_of_configs(content: list[Any]) -> bool:
+    return bool(content) and all(isinstance(item, (list, Mapping)) for item in content)
+
+
+def _float_mapping(item: Mapping[str, Any], path: Path) -> dict[str, float]:
+    values = {}
+    for name, value in item.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigurationError(f"joint '{name}': value is not a number", file=str(path))
+        values[str(name)] = float(value)
+    return values
+
+
+def limit_violations(robot: Robot, q: np.ndarray, tolerance: float = 1e-9) -> list[str]:
+    """Names of scalar joints whose value in ``q`` lies outside their finite limits."""
+    outside = []
+    for joint in robot.joints:
+        if joint.nq == 1 and _bounded(joint):
+            value = q[joint.idx_q]
+            if value < joint.lower[0] - tolerance or value > joint.upper[0] + tolerance:
+                bounds = f"[{joint.lower[0]:.6g}, {joint.upper[0]:.6g}]"
+                outside.append(f"{joint.name} = {value:.6g} outside {bounds}")
+    return outside
+
+
+def resolve_configurations(robot: Robot, request: ConfigurationRequest) -> ResolvedConfigurations:
+    """Turn a request into the list of configurations to evaluate (explicit ones first)."""
+    configurations: list[Configuration] = []
+    if request.q_file is not None:
+        configurations.extend(_load_q_file(robot, request.q_file, request.degrees))
+    if request.q_values is not None:
+        configurations.append(
+            Configuration("q", from_vector(robot, request.q_values, request.degrees))
+        )
+    if request.joint_values:
+        configurations.append(
+            Configuration("joints", from_joint_values(robot, request.joint_values, request.degrees))
+        )
+    if not configurations:
+        keyword = request.keyword
+        if keyword not in KEYWORDS:
+            raise ConfigurationError(
+                f"unknown configuration keyword '{keyword}' ({', '.join(KEYWORDS)})"
+            )
+        if keyword == "mid":
+            configurations.append(Configuration("mid", mid_range(robot)))
+        elif keyword == "neutral":
+            configurations.append(Configuration("neutral", neutral(robot)))
+    rng = np.random.default_rng(request.seed)
+    count = (
+        request.samples
+        if request.samples > 0
+        else (1 if request.keyword == "random" and not configurations else 0)
+    )
+    for i in range(count):
+        configurations.append(Configuration(f"random[{i}]", random_configuration(robot, rng)))
+    warnings = []
+    for configuration in configurations:
+        outside = limit_violations(robot, configuration.q)
+        if outside:
+            message = f"configuration '{configuration.label}' is outside the limits: " + "; ".join(
+                outside
+            )
+            if request.strict_limits:
+                raise ConfigurationError(message, file=robot.description.display_name)
+            warnings.append(message)
+    return ResolvedConfigurations(tuple(configurations), tuple(warnings), request.seed)

@@ -1,0 +1,107 @@
+"""Building the Pinocchio model from validated URDF text.
+
+Pinocchio's URDF parser writes its diagnostics straight to file descriptor 2 (with C++ source
+lines) and raises only "does not contain a valid URDF model"; we capture descriptor 2 while it
+runs and fold the first meaningful line into jacob's own message.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
+
+from jacobcli.errors import ModelBuildError
+
+ROOT_JOINTS = ("fixed", "free-flyer", "planar")
+
+
+@dataclass(frozen=True)
+class BuiltModel:
+    """A Pinocchio model plus how mimic joints were treated and what the parser said."""
+
+    model: Any
+    mimic_applied: bool
+    warnings: tuple[str, ...]
+
+
+@contextlib.contextmanager
+def captured_stderr_fd() -> Iterator[list[str]]:
+    """Redirect file descriptor 2 to a temporary file; yield a list filled with its lines."""
+    lines: list[str] = []
+    with tempfile.TemporaryFile(mode="w+b") as sink:
+        saved = os.dup(2)
+        try:
+            os.dup2(sink.fileno(), 2)
+            yield lines
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            sink.seek(0)
+            text = sink.read(65536).decode("utf-8", errors="replace")
+            lines.extend(line.strip() for line in text.splitlines() if line.strip())
+
+
+def _first_parser_error(lines: list[str]) -> str | None:
+    for line in lines:
+        lowered = line.lower()
+        if "error" in lowered or "failed" in lowered or "invalid" in lowered:
+            # Drop "at line N in /path/to/file.cpp" tails from the C++ parser.
+            return line.split(" at line ")[0].removeprefix("Error:").strip()
+    return lines[0] if lines else None
+
+
+def _root_joint_model(kind: str) -> Any:
+    import pinocchio as pin
+
+    if kind == "free-flyer":
+        return pin.JointModelFreeFlyer()
+    if kind == "planar":
+        return pin.JointModelPlanar()
+    return None
+
+
+def build_model(urdf_text: str, *, root_joint: str, mimic: bool, file: str) -> BuiltModel:
+    """Build a Pinocchio model from URDF text.
+
+    With ``mimic`` True, mimic joints follow their targets (nv counts independent joints only).
+    When Pinocchio cannot honour a mimic, the model is rebuilt with independent joints and a
+    warning says so; it never falls back silently.
+    """
+    if root_joint not in ROOT_JOINTS:
+        raise ModelBuildError(f"unknown root joint '{root_joint}'", file=file)
+    warnings: list[str] = []
+    if mimic:
+        try:
+            model = _build(urdf_text, root_joint, True, file)
+            return BuiltModel(model, True, tuple(warnings))
+        except ModelBuildError as error:
+            warnings.append(
+                f"Pinocchio cannot honour the mimic joints ({error.message}); "
+                "treating them as independent joints"
+            )
+    model = _build(urdf_text, root_joint, False, file)
+    return BuiltModel(model, False, tuple(warnings))
+
+
+def _build(urdf_text: str, root_joint: str, mimic: bool, file: str) -> Any:
+    import pinocchio as pin
+
+    root = _root_joint_model(root_joint)
+    with captured_stderr_fd() as lines:
+        try:
+            if root is None:
+                model = pin.buildModelFromXML(urdf_text, mimic=mimic)
+            else:
+                model = pin.buildModelFromXML(urdf_text, root, mimic=mimic)
+        except (ValueError, RuntimeError, IndexError, KeyError) as error:
+            failure: Exception | None = error
+        else:
+            failure = None
+    if failure is not None:
+        detail = _first_parser_error(lines) or str(failure).splitlines()[0]
+        raise ModelBuildError(f"Pinocchio could not build the model: {detail}", file=file)
+    return model

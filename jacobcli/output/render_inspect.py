@@ -1,0 +1,175 @@
+"""Rich and JSON rendering of ``jacob inspect``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rich.console import Console
+from rich.table import Table
+from rich.tree import Tree
+
+from jacobcli.commands.inspect import FrameReport, InspectResult, TreeNode
+from jacobcli.kinematics.reference import ROW_LABELS
+from jacobcli.output.jsonable import labelled_matrix, to_jsonable
+from jacobcli.output.tables import key_value_table, matrix_table, number, vector
+from jacobcli.output.text import safe
+
+
+def inspect_json(result: InspectResult) -> dict[str, Any]:
+    """The ``result`` block of the JSON envelope."""
+    document: dict[str, Any] = {"joints": to_jsonable(result.joints)}
+    if result.tree is not None:
+        document["tree"] = to_jsonable(result.tree)
+    if result.frames is not None:
+        document["frames"] = to_jsonable(result.frames)
+    report = result.frame_report
+    if report is not None:
+        document["chain"] = list(report.chain)
+        document["evaluations"] = [
+            {
+                "label": e.label,
+                "q": e.q,
+                "placement": to_jsonable(e.placement),
+                "jacobian": labelled_matrix(e.jacobian, ROW_LABELS, report.columns),
+            }
+            for e in report.evaluations
+        ]
+    return to_jsonable(document)
+
+
+def _summary(result: InspectResult, path: str, sha256: str) -> Table:
+    m = result.model
+    mimic = "none"
+    if m.mimic_joints:
+        how = "honoured" if m.mimic_applied else "treated as independent joints"
+        mimic = (
+            ", ".join(
+                f"{safe(j.joint)} = {number(j.multiplier)} * {safe(j.target)} + {number(j.offset)}"
+                for j in m.mimic_joints
+            )
+            + f" ({how})"
+        )
+    return key_value_table(
+        [
+            ("robot", safe(m.name)),
+            ("file", safe(path)),
+            ("sha256", sha256),
+            ("nq / nv", f"{m.nq} / {m.nv}"),
+            ("joints / frames / links", f"{m.njoints} / {m.nframes} / {m.nlinks}"),
+            ("root link", safe(m.root_link)),
+            ("root joint", m.root_joint),
+            ("floating base", "yes" if m.floating_base else "no"),
+            ("mimic joints", mimic),
+        ],
+        title="Model",
+    )
+
+
+def _joint_table(result: InspectResult) -> Table:
+    table = Table(title="Joints", header_style="bold")
+    for column in (
+        "joint",
+        "type",
+        "parent -> child",
+        "axis",
+        "lower",
+        "upper",
+        "effort",
+        "velocity",
+        "idx_q",
+        "idx_v",
+        "nq",
+        "nv",
+    ):
+        table.add_column(
+            column,
+            justify="right"
+            if column in ("lower", "upper", "effort", "velocity", "idx_q", "idx_v", "nq", "nv")
+            else "left",
+        )
+    for j in result.joints:
+        kind = j.kind if j.mimic_of is None else f"mimic of {safe(j.mimic_of)}"
+        table.add_row(
+            safe(j.name),
+            kind,
+            f"{safe(j.parent_link or '?')} -> {safe(j.child_link or '?')}",
+            vector(j.axis, 3) if j.axis else "-",
+            ", ".join(number(v, 4) for v in j.lower) or "-",
+            ", ".join(number(v, 4) for v in j.upper) or "-",
+            ", ".join(number(v, 4) for v in j.effort) or "-",
+            ", ".join(number(v, 4) for v in j.velocity) or "-",
+            str(j.idx_q),
+            str(j.idx_v),
+            str(j.nq),
+            str(j.nv),
+        )
+    return table
+
+
+def _tree(node: TreeNode) -> Tree:
+    root = Tree(f"[bold]{safe(node.link)}[/bold]")
+    stack: list[tuple[Tree, TreeNode]] = [(root, node)]
+    while stack:
+        branch, current = stack.pop()
+        for child in current.children:
+            label = (
+                f"{safe(child.joint or '')} ({child.joint_type}) -> [bold]{safe(child.link)}[/bold]"
+            )
+            stack.append((branch.add(label), child))
+    return root
+
+
+def _frames_table(result: InspectResult) -> Table:
+    table = Table(title="Frames", header_style="bold")
+    for column in ("index", "frame", "type", "parent joint"):
+        table.add_column(column)
+    for f in result.frames or ():
+        table.add_row(str(f.index), safe(f.name), f.kind, safe(f.parent_joint))
+    return table
+
+
+def _frame_report(console: Console, report: FrameReport) -> None:
+    movers = safe(", ".join(report.chain)) or "nothing (fixed to the root)"
+    console.print(
+        f"[bold]Frame[/bold] {safe(report.frame.name)} ({report.frame.kind}, parent joint "
+        f"{safe(report.frame.parent_joint)}); moved by: {movers}"
+    )
+    if report.frame.note:
+        console.print(f"note: {safe(report.frame.note)}")
+    for e in report.evaluations:
+        p = e.placement
+        console.print(f"\n[bold]Configuration[/bold] {safe(e.label)}: q = {vector(e.q)}")
+        console.print(
+            key_value_table(
+                [
+                    ("translation (m)", vector(p.translation)),
+                    ("rpy (rad)", vector(p.rpy)),
+                    ("quaternion (x, y, z, w)", vector(p.quaternion)),
+                ]
+            )
+        )
+        console.print(
+            matrix_table(
+                p.rotation, ("x", "y", "z"), ("x", "y", "z"), title="Rotation (world from frame)"
+            )
+        )
+        console.print(
+            matrix_table(
+                e.jacobian,
+                ROW_LABELS,
+                report.columns,
+                title=f"Jacobian ({report.reference.value})",
+            )
+        )
+
+
+def render_inspect(console: Console, result: InspectResult, path: str, sha256: str) -> None:
+    """Print the inspect report as rich tables."""
+    console.print(_summary(result, path, sha256))
+    console.print(_joint_table(result))
+    if result.tree is not None:
+        console.print(_tree(result.tree))
+    if result.frames is not None:
+        console.print(_frames_table(result))
+    if result.frame_report is not None:
+        _frame_report(console, result.frame_report)
