@@ -74,6 +74,10 @@ class XacroError(InputError):
     """xacro expansion failed or was refused."""
 
 
+class NotARobotError(XacroError):
+    """The xacro file expands to no robot links (a macro-only file meant for inclusion)."""
+
+
 class PackageNotFoundError(InputError):
     """A ``package://`` URI or ``$(find pkg)`` could not be resolved."""
 

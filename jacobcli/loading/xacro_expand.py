@@ -1,0 +1,299 @@
+"""Expanding xacro to URDF in a sandboxed child process. xacro files are code.
+
+A xacro file can evaluate Python expressions (``${...}``, ``$(eval ...)``), read environment
+variables (``$(env)``, ``$(optenv)``), include other files (also by glob) and load YAML. jacob
+therefore never expands xacro in its own process: :func:`expand_xacro` runs PyPI xacro in a
+child (``python -m jacobcli.loading.xacro_worker``) and only the expanded XML text comes back.
+In ``--untrusted`` mode xacro is refused outright (:func:`refuse_untrusted_xacro`).
+
+What is protected:
+
+- Secrets in the environment: the child gets a scrubbed environment (only ``PATH``, ``LANG``,
+  ``LC_ALL``, ``LC_CTYPE`` and the ``PYTHONPATH`` it needs), so ``$(env VAR)`` and
+  ``$(optenv VAR)`` see none of the parent's variables; stdin is not inherited.
+- File reads by xacro: includes (also globbed and ``$(find)``-based) and ``load_yaml`` may only
+  read files inside the input file's directory tree, its enclosing package and the declared
+  package directories (:meth:`PackageResolver.allowed_roots` plus packages ``$(find)``
+  resolved); symlinks are resolved before checking; anything else raises
+  :class:`~jacobcli.errors.RefusedInputError` naming the path.
+- Resources: CPU time (``RLIMIT_CPU``), address space (``RLIMIT_AS``), wall-clock time (the
+  process group is killed), output size, include nesting depth and Python recursion, each
+  reported as :class:`~jacobcli.errors.ResourceLimitError` with its ``limit`` name
+  (``xacro_cpu_seconds``, ``xacro_memory``, ``xacro_wall_seconds``, ``xacro_output_bytes``,
+  ``xacro_include_depth``, ``xacro_recursion_depth``). ``RLIMIT_FSIZE`` is 0, so the child
+  cannot write a non-empty file, and core dumps are off.
+- Expressions: ``${...}`` runs with xacro's restricted globals (no builtins; names starting
+  with ``__`` rejected) and without ``python.vars``; ``$(eval ...)`` sees only a small set of
+  pure builtins (no ``open``, ``exec``, ``eval``, ``compile``, ``__import__``, ``getattr``).
+- A Python audit hook in the child refuses opening files for writing, reading outside the
+  allowed roots and Python's own installation, listing directories outside them, starting
+  processes, sockets, ``ctypes``, and creating, renaming, removing or chmod-ing files.
+
+What is not protected:
+
+- xacro's expression sandbox is Python ``eval`` with restricted globals, which is not a
+  security boundary; a clever escape runs with the user's privileges inside the child, where
+  the audit hook and the resource limits above still apply. Audit hooks are not a complete
+  sandbox either (native code can bypass them); there is no seccomp, namespace or chroot.
+- Reading: any file inside the allowed roots can be read and may appear in the output, and
+  format-string tricks in ``${}`` can reveal reprs of Python objects in the child.
+- Other processes: nothing stops the child from reading files its user can read if a
+  sandbox escape defeats the audit hook; do not expand xacro from sources you do not trust.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import resource
+import selectors
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, NoReturn
+
+import jacobcli
+from jacobcli.errors import (
+    InputError,
+    InternalError,
+    JacobError,
+    NotARobotError,
+    PackageNotFoundError,
+    RefusedInputError,
+    ResourceLimitError,
+    XacroError,
+)
+from jacobcli.loading.packages import PackageResolver
+
+MIB = 1024 * 1024
+_PASSED_ENVIRONMENT = ("PATH", "LANG", "LC_ALL", "LC_CTYPE")
+_STDERR_TAIL_BYTES = 64 * 1024
+_CHUNK = 64 * 1024
+
+
+@dataclass(frozen=True)
+class XacroLimits:
+    """Resource caps for one xacro expansion.
+
+    Attributes:
+        cpu_seconds: CPU time of the child (``RLIMIT_CPU``).
+        memory_bytes: Address space of the child (``RLIMIT_AS``).
+        wall_seconds: Wall-clock time before the child's process group is killed.
+        output_bytes: Size of the expanded URDF (UTF-8 bytes).
+        max_include_depth: Nesting depth of ``xacro:include``.
+    """
+
+    cpu_seconds: int = 20
+    memory_bytes: int = 1024 * MIB
+    wall_seconds: float = 30.0
+    output_bytes: int = 32 * MIB
+    max_include_depth: int = 32
+
+
+DEFAULT_XACRO_LIMITS = XacroLimits()
+
+
+def is_xacro_path(path: Path) -> bool:
+    """Whether ``path`` names a xacro file (``.xacro``, including ``.urdf.xacro``)."""
+    return path.name.lower().endswith(".xacro")
+
+
+def refuse_untrusted_xacro(path: Path) -> NoReturn:
+    """Raise the ``--untrusted`` refusal for a xacro input."""
+    raise RefusedInputError(
+        f"{path.name} is xacro, which is code; --untrusted refuses it; "
+        "expand it yourself with xacro and pass the URDF",
+        file=str(path),
+    )
+
+
+def expand_xacro(
+    path: Path,
+    args: Mapping[str, str],
+    resolver: PackageResolver,
+    limits: XacroLimits = DEFAULT_XACRO_LIMITS,
+) -> str:
+    """Expand ``path`` with xacro ``args`` in a sandboxed child and return the URDF XML text.
+
+    Raises:
+        XacroError: xacro failed (one line: file, xacro's message, line if xacro gives one).
+        NotARobotError: The file expands to no ``<link>`` (a macro-only file).
+        PackageNotFoundError: ``$(find pkg)`` could not be resolved.
+        RefusedInputError: An include or ``load_yaml`` left the allowed directories.
+        ResourceLimitError: A limit was hit; ``limit`` names it.
+        InternalError: The child died in an unexpected way.
+    """
+    shown = str(path)
+    request = {
+        "path": str(path.absolute()),
+        "args": {str(key): str(value) for key, value in args.items()},
+        "resolver": resolver.to_dict(),
+        "limits": {
+            "max_output_bytes": limits.output_bytes,
+            "max_include_depth": limits.max_include_depth,
+        },
+    }
+    outcome = _run_worker(json.dumps(request).encode(), limits)
+    if outcome.limit is not None:
+        raise ResourceLimitError(outcome.limit, _LIMIT_MESSAGES[outcome.limit](limits), file=shown)
+    try:
+        response = json.loads(outcome.stdout)
+    except ValueError:
+        response = None
+    if outcome.returncode != 0 or not isinstance(response, dict):
+        raise _crash_error(outcome, limits, shown)
+    if response.get("ok"):
+        return str(response["xml"])
+    raise _error_from_payload(response["error"], limits, shown, str(path.absolute()))
+
+
+_LIMIT_MESSAGES = {
+    "xacro_cpu_seconds": lambda lim: f"xacro expansion used more than {lim.cpu_seconds} s of CPU",
+    "xacro_wall_seconds": lambda lim: f"xacro expansion took longer than {lim.wall_seconds} s",
+    "xacro_output_bytes": lambda lim: f"xacro output is larger than {lim.output_bytes} bytes",
+    "xacro_memory": lambda lim: f"xacro expansion needed more than {lim.memory_bytes} bytes",
+}
+
+
+def _error_from_payload(
+    error: Mapping[str, Any], limits: XacroLimits, shown: str, absolute: str
+) -> JacobError:
+    file = error.get("file") or shown
+    if file == absolute:
+        file = shown
+    kind = error["kind"]
+    message = str(error.get("message", ""))
+    if kind == "package_not_found":
+        return PackageNotFoundError(error["package"], error["searched"], file=file)
+    if kind == "refused":
+        return RefusedInputError(message, file=file)
+    if kind == "limit":
+        limit = error["limit"]
+        if limit in _LIMIT_MESSAGES:
+            message = _LIMIT_MESSAGES[limit](limits)
+        return ResourceLimitError(limit, message, file=file)
+    if kind == "not_a_robot":
+        return NotARobotError(message, file=file)
+    if kind == "input":
+        return InputError(message, file=file)
+    return XacroError(f"xacro: {message}", file=file, line=error.get("line"))
+
+
+@dataclass
+class _Outcome:
+    returncode: int
+    stdout: bytes
+    stderr_tail: bytes
+    limit: str | None = None
+
+
+def _crash_error(outcome: _Outcome, limits: XacroLimits, shown: str) -> JacobError:
+    code = outcome.returncode
+    if code in (-signal.SIGXCPU, -signal.SIGKILL):
+        limit = "xacro_cpu_seconds"
+        return ResourceLimitError(limit, _LIMIT_MESSAGES[limit](limits), file=shown)
+    tail = outcome.stderr_tail.decode("utf-8", "replace").strip().splitlines()
+    if any("MemoryError" in line for line in tail):
+        limit = "xacro_memory"
+        return ResourceLimitError(limit, _LIMIT_MESSAGES[limit](limits), file=shown)
+    how = f"signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
+    last = tail[-1] if tail else "no output"
+    return InternalError(f"xacro worker failed ({how}): {last}", file=shown)
+
+
+def _child_environment() -> dict[str, str]:
+    environment = {key: os.environ[key] for key in _PASSED_ENVIRONMENT if key in os.environ}
+    environment["PYTHONPATH"] = str(Path(jacobcli.__file__).resolve().parent.parent)
+    environment["PYTHONNOUSERSITE"] = "1"
+    return environment
+
+
+def _limit_child(limits: XacroLimits) -> None:
+    cpu = max(1, int(limits.cpu_seconds))
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
+    resource.setrlimit(resource.RLIMIT_AS, (limits.memory_bytes, limits.memory_bytes))
+    resource.setrlimit(resource.RLIMIT_FSIZE, (0, 0))
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
+def _kill_group(process: subprocess.Popen[bytes]) -> None:
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+
+
+def _run_worker(request: bytes, limits: XacroLimits) -> _Outcome:
+    command = [sys.executable, "-s"]
+    if sys.version_info >= (3, 11):
+        command.append("-P")  # keep the working directory off sys.path
+    command += ["-m", "jacobcli.loading.xacro_worker"]
+    process = subprocess.Popen(
+        command,
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=_child_environment(),
+        cwd="/",
+        start_new_session=True,
+        preexec_fn=lambda: _limit_child(limits),  # the CLI is single-threaded
+    )
+    try:
+        return _communicate(process, request, limits)
+    finally:
+        if process.poll() is None:
+            _kill_group(process)
+        for stream in (process.stdin, process.stdout, process.stderr):
+            if stream is not None and not stream.closed:
+                stream.close()
+
+
+def _communicate(process: subprocess.Popen[bytes], request: bytes, limits: XacroLimits) -> _Outcome:
+    assert process.stdin and process.stdout and process.stderr
+    deadline = time.monotonic() + limits.wall_seconds
+    max_stdout = 6 * limits.output_bytes + MIB  # JSON escaping can grow the text
+    stdout, stderr = bytearray(), bytearray()
+    pending = memoryview(request)
+    selector = selectors.DefaultSelector()
+    os.set_blocking(process.stdin.fileno(), False)
+    selector.register(process.stdin, selectors.EVENT_WRITE)
+    selector.register(process.stdout, selectors.EVENT_READ)
+    selector.register(process.stderr, selectors.EVENT_READ)
+    with selector:
+        while selector.get_map():
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                _kill_group(process)
+                return _Outcome(process.returncode, b"", bytes(stderr), "xacro_wall_seconds")
+            for key, _events in selector.select(remaining):
+                stream = key.fileobj
+                if stream is process.stdin:
+                    try:
+                        pending = pending[os.write(process.stdin.fileno(), pending[:_CHUNK]) :]
+                    except BrokenPipeError:
+                        pending = pending[:0]
+                    if not pending:
+                        selector.unregister(stream)
+                        process.stdin.close()
+                    continue
+                chunk = os.read(key.fd, _CHUNK)
+                if not chunk:
+                    selector.unregister(stream)
+                elif stream is process.stdout:
+                    stdout += chunk
+                    if len(stdout) > max_stdout:
+                        _kill_group(process)
+                        return _Outcome(process.returncode, b"", b"", "xacro_output_bytes")
+                else:
+                    stderr += chunk
+                    del stderr[:-_STDERR_TAIL_BYTES]
+    try:
+        process.wait(max(0.0, deadline - time.monotonic()))
+    except subprocess.TimeoutExpired:
+        _kill_group(process)
+        return _Outcome(process.returncode, b"", bytes(stderr), "xacro_wall_seconds")
+    return _Outcome(process.returncode, bytes(stdout), bytes(stderr))
