@@ -64,8 +64,10 @@ INERTIA_ABS_TOLERANCE = 1e-12  # kg m^2: below this a principal moment counts as
 SUSPICIOUS_ORIGIN_METRES = 10.0
 SUSPICIOUS_REVOLUTE_SPAN_RAD = 4 * 2 * math.pi
 
-_FLOAT = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?")
+_FLOAT = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"
+_FLOAT_VECTORS = {n: re.compile(rf"\s*{_FLOAT}(?:\s+{_FLOAT}){{{n - 1}}}\s*") for n in (1, 3)}
 _CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+_LIMIT_KEYS = ("lower", "upper", "effort", "velocity")
 _INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
 _JOINT_SCALARS = {
     "dynamics": ("damping", "friction"),
@@ -260,10 +262,9 @@ class _Validator:
                     f"<{element.tag}> of {self.owner} lacks attribute '{attribute}'",
                 )
             return None
-        parts = raw.split()
-        if len(parts) == count and all(_FLOAT.fullmatch(part) for part in parts):
-            values = tuple(float(part) for part in parts)
-            if all(math.isfinite(value) for value in values):
+        if _FLOAT_VECTORS[count].fullmatch(raw):
+            values = tuple(map(float, raw.split()))
+            if all(map(math.isfinite, values)):
                 return values
         shown = raw if len(raw) <= 40 else raw[:37] + "..."
         wanted = "a finite number" if count == 1 else f"{count} finite numbers"
@@ -342,24 +343,35 @@ class _Validator:
     # -- joints ------------------------------------------------------------------------
 
     def _check_joint(self, joint: etree._Element) -> None:
+        first: dict[str, etree._Element] = {}
+        for element in joint:
+            tag = element.tag
+            first.setdefault(tag, element)
+            for attribute in _JOINT_SCALARS.get(tag, ()):
+                self.scalar(element, attribute)
         kind = self._joint_type(joint)
-        xyz = self.origin(joint)
+        origin = first.get("origin")
+        xyz = None
+        if origin is not None:
+            self.numbers(origin, "rpy", 3)
+            xyz = self.numbers(origin, "xyz", 3)
         if xyz is not None and math.hypot(*xyz) > SUSPICIOUS_ORIGIN_METRES:
+            distance = f"{math.hypot(*xyz):.3g} m"
             self.warn(
                 "J124",
-                joint.find("origin"),
-                f"{self.owner} origin is "
-                f"{math.hypot(*xyz):.3g} m from its parent link (more than "
-                f"{SUSPICIOUS_ORIGIN_METRES:g} m)",
+                origin,
+                f"{self.owner} origin is {distance} from its parent link "
+                f"(more than {SUSPICIOUS_ORIGIN_METRES:g} m)",
             )
-        parent, child = self._joint_end(joint, "parent"), self._joint_end(joint, "child")
+        parent = self._joint_end(joint, first.get("parent"), "parent")
+        child = self._joint_end(joint, first.get("child"), "child")
         if child is not None:
             self.named_children.add(child)
             if parent is not None:
                 self.edges.append((parent, child, joint))
-        axis = joint.find("axis")
+        axis = first.get("axis")
         direction = self.numbers(axis, "xyz", 3)
-        if direction is not None and kind in AXIS_TYPES:
+        if axis is not None and direction is not None and kind in AXIS_TYPES:
             norm = math.hypot(*direction)
             if norm == 0:
                 self.error("J111", axis, f"{kind} {self.owner} has axis 0 0 0")
@@ -369,14 +381,10 @@ class _Validator:
                     axis,
                     f"{self.owner} axis has length {norm:.6g}, not 1 (Pinocchio normalises it)",
                 )
-        for tag, attributes in _JOINT_SCALARS.items():
-            for element in joint.iterchildren(tag):
-                for attribute in attributes:
-                    self.scalar(element, attribute)
-        mimic = joint.find("mimic")
+        mimic = first.get("mimic")
         if mimic is not None:
             self.mimics.append((self.subject, mimic.get("joint"), mimic))
-        self._check_limit(joint, kind, is_mimic=mimic is not None)
+        self._check_limit(joint, first.get("limit"), kind, is_mimic=mimic is not None)
 
     def _joint_type(self, joint: etree._Element) -> str | None:
         kind = joint.get("type")
@@ -390,8 +398,9 @@ class _Validator:
         self.error("J109", joint, f"{self.owner} has unknown type {kind!r}{hint}")
         return None
 
-    def _joint_end(self, joint: etree._Element, end: str) -> str | None:
-        element = joint.find(end)
+    def _joint_end(
+        self, joint: etree._Element, element: etree._Element | None, end: str
+    ) -> str | None:
         link = element.get("link") if element is not None else None
         if not link:
             self.error("J104", joint, f"{self.owner} has no <{end} link=...>")
@@ -401,16 +410,18 @@ class _Validator:
             return None
         return link
 
-    def _check_limit(self, joint: etree._Element, kind: str | None, is_mimic: bool) -> None:
-        limit = joint.find("limit")
+    def _check_limit(
+        self, joint: etree._Element, limit: etree._Element | None, kind: str | None, is_mimic: bool
+    ) -> None:
         if limit is None:
             if kind in LIMITED_TYPES:
                 self.error("J113", joint, f"{kind} {self.owner} has no <limit>")
             return
+        present = limit.attrib
         lower, upper, effort, velocity = (
-            self.scalar(limit, key) for key in ("lower", "upper", "effort", "velocity")
+            self.scalar(limit, key) if key in present else None for key in _LIMIT_KEYS
         )
-        missing = " and ".join(key for key in ("effort", "velocity") if limit.get(key) is None)
+        missing = " and ".join(key for key in ("effort", "velocity") if key not in present)
         if missing:
             self.error("J113", limit, f"<limit> of {self.owner} lacks required {missing}")
         if kind in ONE_DOF_TYPES and not is_mimic:
@@ -419,7 +430,7 @@ class _Validator:
                     self.warn("J115", limit, f"{self.owner} has {key} limit {value:g}")
         if kind not in LIMITED_TYPES:
             return
-        unbounded = " and ".join(key for key in ("lower", "upper") if limit.get(key) is None)
+        unbounded = " and ".join(key for key in ("lower", "upper") if key not in present)
         if unbounded:
             self.warn(
                 "J113", limit, f"<limit> of {kind} {self.owner} lacks {unbounded} (defaults to 0)"
