@@ -13,6 +13,7 @@ from enum import Enum
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from jacobcli.errors import JacobError
     from jacobcli.kinematics.robot import FrameRef, Robot
     from jacobcli.loading.description import Description
     from jacobcli.loading.loader import LoadOptions
@@ -71,6 +72,8 @@ class CheckContext:
     robot: Robot | None = None
     frames: tuple[FrameRef, ...] = ()
     settings: Mapping[str, Any] = field(default_factory=dict)
+    load_error: JacobError | None = None
+    """The error that stopped loading (input-stage rules turn it into a finding)."""
     cache: dict[str, Any] = field(default_factory=dict)
     """Results shared between rules of one file (e.g. one fd-check run serving J201 and J203)."""
 

@@ -75,8 +75,13 @@ def _expanded_text(options: LoadOptions, source: SourceBytes) -> tuple[bytes, bo
     return text.encode("utf-8"), True
 
 
-def load_description(options: LoadOptions) -> Description:
-    """Read, expand, strictly parse and validate an input; raise on any structural error."""
+def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> Description:
+    """Read, expand, strictly parse and validate an input.
+
+    With ``raise_on_error`` (the default) the first structural error raises
+    :class:`UrdfStructureError`; without it the description is returned with every problem in
+    ``problems`` (``jacob check`` reports them all) and must not be handed to Pinocchio.
+    """
     from jacobcli.loading.structure import validate_structure
     from jacobcli.loading.xml_strict import parse_strict
 
@@ -86,7 +91,7 @@ def load_description(options: LoadOptions) -> Description:
     root = parse_strict(data, name, options.limits)
     report = validate_structure(root, name, options.limits)
     first = report.first_error()
-    if first is not None:
+    if first is not None and raise_on_error:
         more = len(report.errors) - 1
         suffix = f" (and {more} more error{'s' if more > 1 else ''})" if more > 0 else ""
         raise UrdfStructureError(
