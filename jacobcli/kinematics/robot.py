@@ -167,10 +167,12 @@ class Robot:
         joint_id = int(self.model.frames[frame.index].parentJoint)
         indices: set[int] = set()
         for support in self.model.supports[joint_id]:
+            if int(support) == 0:  # the universe: a dummy joint with idx_v = -1
+                continue
             joint = self.model.joints[int(support)]
             width = max(int(joint.nv), _extended_nv(joint))
             indices.update(range(int(joint.idx_v), int(joint.idx_v) + width))
-        return np.array(sorted(i for i in indices if i < self.nv), dtype=int)
+        return np.array(sorted(i for i in indices if 0 <= i < self.nv), dtype=int)
 
     # ----- kinematics -------------------------------------------------------------------------
     def check_configuration(self, q: np.ndarray) -> np.ndarray:
