@@ -210,11 +210,14 @@ def xacro_hooks(resolver: PackageResolver, confinement: Confinement) -> Iterator
 
 
 def install_audit_hook(confinement: Confinement) -> None:
-    """Refuse, for the rest of this process, writes, reads outside the allowed roots and Python's
-    own directories, process creation, networking, ctypes and file-system changes."""
+    """Refuse, for the rest of this process, file writes, reads and listings outside the allowed
+    roots and Python's own directories (prefixes and the jacobcli package), process creation,
+    signals, networking, ctypes and file-system changes."""
     sys.dont_write_bytecode = True
-    python_roots = {os.path.realpath(p) for p in (sys.prefix, sys.base_prefix, sys.exec_prefix)}
-    python_roots.update(os.path.realpath(p) for p in sys.path if p and os.path.isdir(p))
+    jacob_package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    python_roots = [
+        os.path.realpath(p) for p in (sys.prefix, sys.base_prefix, sys.exec_prefix, jacob_package)
+    ]
 
     def readable(path: Any) -> bool:
         if isinstance(path, int):

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<robot name="$(arg prefix)arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+<robot name="arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <xacro:arg name="prefix" default=""/>
   <xacro:arg name="upper_length" default="0.5"/>
   <xacro:include filename="$(find arm_pkg)/urdf/link_macro.xacro"/>
