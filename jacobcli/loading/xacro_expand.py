@@ -9,36 +9,42 @@ In ``--untrusted`` mode xacro is refused outright (:func:`refuse_untrusted_xacro
 What is protected:
 
 - Secrets in the environment: the child gets a scrubbed environment (only ``PATH``, ``LANG``,
-  ``LC_ALL``, ``LC_CTYPE`` and the ``PYTHONPATH`` it needs), so ``$(env VAR)`` and
-  ``$(optenv VAR)`` see none of the parent's variables; stdin is not inherited.
+  ``LC_ALL``, ``LC_CTYPE``, plus the ``PYTHONPATH`` it needs to import jacob and
+  ``PYTHONNOUSERSITE``), so ``$(env VAR)`` and ``$(optenv VAR)`` see none of the parent's other
+  variables. stdin is a pipe carrying only the request; the working directory is ``/`` and is
+  kept off ``sys.path``.
 - File reads by xacro: includes (also globbed and ``$(find)``-based) and ``load_yaml`` may only
-  read files inside the input file's directory tree, its enclosing package and the declared
-  package directories (:meth:`PackageResolver.allowed_roots` plus packages ``$(find)``
-  resolved); symlinks are resolved before checking; anything else raises
-  :class:`~jacobcli.errors.RefusedInputError` naming the path.
+  read files inside the input file's directory tree, its nearest enclosing package, the
+  ``--package`` directories, the ``--package-path`` roots, the ``ROS_PACKAGE_PATH`` and
+  ``<AMENT_PREFIX_PATH>/share`` roots, and packages that ``$(find)`` resolved
+  (:meth:`PackageResolver.allowed_roots`). Symlinks are resolved before checking; anything
+  else raises :class:`~jacobcli.errors.RefusedInputError` naming the path.
 - Resources: CPU time (``RLIMIT_CPU``), address space (``RLIMIT_AS``), wall-clock time (the
-  process group is killed), output size, include nesting depth and Python recursion, each
-  reported as :class:`~jacobcli.errors.ResourceLimitError` with its ``limit`` name
-  (``xacro_cpu_seconds``, ``xacro_memory``, ``xacro_wall_seconds``, ``xacro_output_bytes``,
-  ``xacro_include_depth``, ``xacro_recursion_depth``). ``RLIMIT_FSIZE`` is 0, so the child
-  cannot write a non-empty file, and core dumps are off.
+  child's process group is killed), output size, include nesting depth and Python's
+  recursion limit, each reported as :class:`~jacobcli.errors.ResourceLimitError` with its
+  ``limit`` name (``xacro_cpu_seconds``, ``xacro_memory``, ``xacro_wall_seconds``,
+  ``xacro_output_bytes``, ``xacro_include_depth``, ``xacro_recursion_depth``).
+  ``RLIMIT_FSIZE`` is 0 (the child cannot write a non-empty file) and core dumps are off.
 - Expressions: ``${...}`` runs with xacro's restricted globals (no builtins; names starting
-  with ``__`` rejected) and without ``python.vars``; ``$(eval ...)`` sees only a small set of
-  pure builtins (no ``open``, ``exec``, ``eval``, ``compile``, ``__import__``, ``getattr``).
-- A Python audit hook in the child refuses opening files for writing, reading outside the
-  allowed roots and Python's own installation, listing directories outside them, starting
-  processes, sockets, ``ctypes``, and creating, renaming, removing or chmod-ing files.
+  with ``__`` rejected) and without ``python.vars``; ``$(eval ...)`` sees only pure builtins
+  (``abs``, ``len``, ``str``, ``int``, ``float``, ``min``, ``max``, ``round``, ``sorted``,
+  ...), not ``open``, ``exec``, ``eval``, ``compile``, ``__import__`` or ``getattr``.
+- A Python audit hook in the child refuses opening files for writing, reading or listing
+  outside the allowed roots and Python's own prefixes (``sys.prefix``, ``sys.base_prefix``,
+  e.g. all of ``/usr``), starting processes, signals, sockets, ``ctypes``, and creating,
+  renaming, removing or chmod-ing files.
 
 What is not protected:
 
-- xacro's expression sandbox is Python ``eval`` with restricted globals, which is not a
-  security boundary; a clever escape runs with the user's privileges inside the child, where
-  the audit hook and the resource limits above still apply. Audit hooks are not a complete
-  sandbox either (native code can bypass them); there is no seccomp, namespace or chroot.
-- Reading: any file inside the allowed roots can be read and may appear in the output, and
-  format-string tricks in ``${}`` can reveal reprs of Python objects in the child.
-- Other processes: nothing stops the child from reading files its user can read if a
-  sandbox escape defeats the audit hook; do not expand xacro from sources you do not trust.
+- xacro's expression evaluation is Python ``eval`` with restricted globals, which is not a
+  security boundary. Code that escapes it runs as the user inside the child, still under the
+  audit hook, the resource limits and the scrubbed environment; audit hooks can be bypassed
+  by native code, and there is no seccomp filter, namespace or chroot.
+- Anything inside the allowed roots (and, after an escape, Python's prefixes) can be read and
+  copied into the expanded URDF; format-string tricks in ``${}`` can reveal reprs of objects
+  in the child.
+- The expanded URDF itself is untrusted input for the rest of jacob and goes through the same
+  validation as any URDF.
 """
 
 from __future__ import annotations
@@ -201,9 +207,16 @@ def _crash_error(outcome: _Outcome, limits: XacroLimits, shown: str) -> JacobErr
     if any("MemoryError" in line for line in tail):
         limit = "xacro_memory"
         return ResourceLimitError(limit, _LIMIT_MESSAGES[limit](limits), file=shown)
-    how = f"signal {signal.Signals(-code).name}" if code < 0 else f"exit status {code}"
+    how = f"signal {_signal_name(-code)}" if code < 0 else f"exit status {code}"
     last = tail[-1] if tail else "no output"
     return InternalError(f"xacro worker failed ({how}): {last}", file=shown)
+
+
+def _signal_name(number: int) -> str:
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return str(number)
 
 
 def _child_environment() -> dict[str, str]:
