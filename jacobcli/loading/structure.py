@@ -233,16 +233,16 @@ class _Validator:
         name = element.get("name")
         self.owner, self.subject = f"{kind} '{name}'", name or ""
         if name is None or not name.strip():
-            self.owner = f"unnamed {kind}"
+            self.owner, self.subject = f"unnamed {kind}", ""
             self.error("J101", element, f"<{kind}> without a name")
-        elif _CONTROL_CHARS.search(name):
+            return
+        if _CONTROL_CHARS.search(name):
             self.error("J101", element, f"{kind} name {name!r} contains control characters")
-        if name is not None and name in seen:
+        if name in seen:
             first = seen[name].sourceline
-            self.error(
-                duplicate_rule, element, f"{kind} '{name}' declared again (first at line {first})"
-            )
-        elif name is not None:
+            message = f"{kind} '{name}' declared again (first at line {first})"
+            self.error(duplicate_rule, element, message)
+        else:
             seen[name] = element
 
     # -- numbers -----------------------------------------------------------------------

@@ -1,0 +1,715 @@
+"""Structural validation: every rule on small inline URDFs, real robots, huge generated trees."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from jacobcli.errors import ResourceLimitError, UrdfStructureError
+from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
+from jacobcli.loading.structure import RULES, StructureReport, validate_structure
+from jacobcli.loading.xml_strict import parse_strict
+
+ROBOTS = (
+    Path(__file__).resolve().parents[1]
+    / ".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots"
+)
+EXAMPLE_URDFS = sorted(p for p in ROBOTS.rglob("*.urdf") if p.name != "ur3.urdf")
+BIG = InputLimits(max_links=100_000, max_joints=100_000, max_tree_depth=100_000)
+
+
+def check(body: str, limits: InputLimits = DEFAULT_LIMITS) -> StructureReport:
+    """Validate ``<robot name="r">`` + body lines; the body starts on line 2."""
+    text = '<robot name="r">\n' + body.strip("\n") + "\n</robot>\n"
+    return validate_structure(parse_strict(text.encode(), "r.urdf", limits), "r.urdf", limits)
+
+
+def found(report: StructureReport, severity: str | None = None) -> list[tuple[str, int | None]]:
+    return [
+        (p.rule_id, p.line) for p in report.problems if severity is None or p.severity == severity
+    ]
+
+
+def only(report: StructureReport, rule_id: str):
+    """The single problem with ``rule_id``."""
+    matches = [p for p in report.problems if p.rule_id == rule_id]
+    assert len(matches) == 1, report.problems
+    return matches[0]
+
+
+def revolute(name: str, parent: str, child: str, extra: str = "", limit: str | None = None) -> str:
+    limit = limit if limit is not None else 'lower="-1" upper="1" effort="1" velocity="1"'
+    return (
+        f'<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
+        f'<axis xyz="0 0 1"/><limit {limit}/>{extra}</joint>'
+    )
+
+
+LINKS_AB = '<link name="a"/>\n<link name="b"/>'
+
+
+# -- a clean robot and the tree summary -----------------------------------------------
+
+
+def test_clean_tree_has_no_problems_and_a_summary() -> None:
+    report = check(
+        '<link name="base"/>\n<link name="arm"/>\n<link name="left"/>\n<link name="right"/>\n'
+        + revolute("shoulder", "base", "arm")
+        + "\n"
+        + '<joint name="l" type="fixed"><parent link="arm"/><child link="left"/></joint>\n'
+        + '<joint name="r" type="fixed"><parent link="arm"/><child link="right"/></joint>'
+    )
+    assert report.problems == ()
+    assert report.first_error() is None
+    assert report.link_names == ("base", "arm", "left", "right")
+    assert report.joint_names == ("shoulder", "l", "r")
+    assert report.root_link == "base"
+    assert dict(report.children) == {
+        "base": ("arm",),
+        "arm": ("left", "right"),
+        "left": (),
+        "right": (),
+    }
+    assert dict(report.joint_links) == {
+        "shoulder": ("base", "arm"),
+        "l": ("arm", "left"),
+        "r": ("arm", "right"),
+    }
+    assert report.leaf_links() == ("left", "right")
+
+
+def test_single_link_robot_is_its_own_root_and_leaf() -> None:
+    report = check('<link name="only"/>')
+    assert report.problems == ()
+    assert report.root_link == "only"
+    assert report.leaf_links() == ("only",)
+
+
+def test_all_problems_are_accumulated_in_line_order() -> None:
+    report = check(
+        '<link name="a"/>\n'
+        '<link name="a"/>\n'
+        '<joint name="j" type="Revolute"><parent link="a"/><child link="ghost"/></joint>\n'
+        '<link name=""/>'
+    )
+    assert found(report) == [("J102", 3), ("J104", 4), ("J109", 4), ("J101", 5)]
+    first = report.first_error()
+    assert first is not None and first.rule_id == "J102"
+    error = first.to_error("r.urdf")
+    assert isinstance(error, UrdfStructureError)
+    assert (error.rule_id, error.line, error.file) == ("J102", 3, "r.urdf")
+
+
+def test_every_rule_has_a_kebab_case_name() -> None:
+    assert sorted(RULES) == [f"J{n}" for n in range(101, 126)]
+    assert all(name == name.lower() and " " not in name for name in RULES.values())
+
+
+# -- names and duplicates -------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("element", "subject"),
+    [
+        ("<link/>", None),
+        ('<link name=""/>', None),
+        ('<link name="   "/>', None),
+        ('<link name="a&#9;b"/>', "a\tb"),
+        ('<link name="a&#x7f;"/>', "a\x7f"),
+        ('<joint name="" type="fixed"><parent link="a"/><child link="b"/></joint>', None),
+    ],
+    ids=["link-missing", "link-empty", "link-blank", "tab", "del", "joint-empty"],
+)
+def test_empty_or_control_character_names(element: str, subject: str | None) -> None:
+    report = check(LINKS_AB + "\n" + element)
+    problem = only(report, "J101")
+    assert (problem.severity, problem.line, problem.subject) == ("error", 4, subject)
+    assert problem.element == element[1:].split()[0].rstrip("/>")
+
+
+def test_duplicate_link_and_joint_names() -> None:
+    report = check(
+        LINKS_AB
+        + '\n<link name="c"/>\n<link name="b"/>\n'
+        + '<joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
+        + '<joint name="j" type="fixed"><parent link="a"/><child link="c"/></joint>'
+    )
+    duplicate_link = only(report, "J102")
+    assert (duplicate_link.line, duplicate_link.subject) == (5, "b")
+    assert "first at line 3" in duplicate_link.message
+    assert (only(report, "J103").line, only(report, "J103").subject) == (7, "j")
+    assert report.link_names == ("a", "b", "c")
+
+
+# -- tree shape ------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("joint", "fragment"),
+    [
+        ('<joint name="j" type="fixed"><child link="b"/></joint>', "no <parent"),
+        ('<joint name="j" type="fixed"><parent link="a"/><child/></joint>', "no <child"),
+        ('<joint name="j" type="fixed"><parent link="x"/><child link="b"/></joint>', "'x'"),
+        ('<joint name="j" type="fixed"><parent link="a"/><child link="y"/></joint>', "'y'"),
+    ],
+    ids=["no-parent", "child-without-link", "unknown-parent", "unknown-child"],
+)
+def test_missing_link(joint: str, fragment: str) -> None:
+    problem = only(check(LINKS_AB + "\n" + joint), "J104")
+    assert (problem.line, problem.subject, problem.element) == (4, "j", "joint")
+    assert fragment in problem.message
+
+
+def test_multiple_parents() -> None:
+    report = check(
+        LINKS_AB
+        + '\n<link name="c"/>\n'
+        + '<joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>\n'
+        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'
+    )
+    problem = only(report, "J105")
+    assert (problem.line, problem.subject) == (6, "c")
+    assert "'j1', 'j2'" in problem.message
+
+
+def test_cycle_below_a_root() -> None:
+    report = check(
+        '<link name="root"/>\n'
+        + LINKS_AB
+        + "\n"
+        + '<joint name="j0" type="fixed"><parent link="root"/><child link="a"/></joint>\n'
+        + '<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
+        + '<joint name="j2" type="fixed"><parent link="b"/><child link="a"/></joint>'
+    )
+    cycle = only(report, "J106")
+    assert cycle.message == "kinematic cycle: 'a' -> 'b' -> 'a'"
+    assert (cycle.line, cycle.subject) == (7, "j2")
+    assert only(report, "J105").subject == "a"
+    assert report.root_link == "root"
+
+
+def test_cycle_without_a_root() -> None:
+    report = check(
+        LINKS_AB
+        + '\n<link name="c"/>\n'
+        + '<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
+        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>\n'
+        + '<joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint>'
+    )
+    assert only(report, "J106").message == "kinematic cycle: 'a' -> 'b' -> 'c' -> 'a'"
+    assert "no root link" in only(report, "J107").message
+    assert report.root_link is None
+
+
+def test_joint_connecting_a_link_to_itself() -> None:
+    report = check(
+        '<link name="a"/>\n<joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint>'
+    )
+    assert only(report, "J106").message == "kinematic cycle: 'a' -> 'a'"
+
+
+def test_long_cycle_message_is_shortened() -> None:
+    count = 50
+    links = "\n".join(f'<link name="l{i}"/>' for i in range(count))
+    joints = "\n".join(
+        f'<joint name="j{i}" type="fixed"><parent link="l{i}"/>'
+        f'<child link="l{(i + 1) % count}"/></joint>'
+        for i in range(count)
+    )
+    message = only(check(links + "\n" + joints), "J106").message
+    assert "(50 in all)" in message
+    assert len(message) < 200
+
+
+def test_multiple_roots() -> None:
+    report = check(LINKS_AB + '\n<link name="c"/>')
+    problem = only(report, "J107")
+    assert (problem.line, problem.subject) == (3, "b")
+    assert "3 root links" in problem.message
+    assert report.root_link is None
+
+
+def test_no_links() -> None:
+    assert found(check("<material name='m'/>")) == [("J108", 1)]
+
+
+# -- joint types and numbers ----------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("type_attribute", "fragment"),
+    [
+        ('type="Revolute"', "did you mean 'revolute'"),
+        ('type="contiuous"', "did you mean 'continuous'"),
+        ('type="ball"', "unknown type 'ball'"),
+        ("", "has no type"),
+    ],
+)
+def test_unknown_joint_type(type_attribute: str, fragment: str) -> None:
+    joint = f'<joint name="j" {type_attribute}><parent link="a"/><child link="b"/></joint>'
+    problem = only(check(LINKS_AB + "\n" + joint), "J109")
+    assert problem.line == 4
+    assert fragment in problem.message
+
+
+@pytest.mark.parametrize(
+    "kind", ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"]
+)
+def test_every_urdf_joint_type_is_known(kind: str) -> None:
+    limit = '<limit lower="0" upper="1" effort="1" velocity="1"/>'
+    joint = f'<joint name="j" type="{kind}"><parent link="a"/><child link="b"/>{limit}</joint>'
+    assert "J109" not in {p.rule_id for p in check(LINKS_AB + "\n" + joint).problems}
+
+
+MALFORMED = [
+    ('<origin xyz="1 0"/>', "xyz", "1 0"),
+    ('<origin xyz="1 0 0 0"/>', "xyz", "1 0 0 0"),
+    ('<origin rpy="nan 0 0"/>', "rpy", "nan 0 0"),
+    ('<origin xyz=""/>', "xyz", ""),
+    ('<axis xyz="inf 0 1"/>', "xyz", "inf 0 1"),
+    ('<axis xyz="1,0,0"/>', "xyz", "1,0,0"),
+    ('<limit lower="abc" upper="1" effort="1" velocity="1"/>', "lower", "abc"),
+    ('<limit lower="0" upper="1e999" effort="1" velocity="1"/>', "upper", "1e999"),
+    ('<limit lower="0" upper="1" effort="" velocity="1"/>', "effort", ""),
+    ('<limit lower="0" upper="1" effort="1" velocity="1_0"/>', "velocity", "1_0"),
+    ('<limit lower="0" upper="1" effort="0x10" velocity="1"/>', "effort", "0x10"),
+    ('<limit lower="-Infinity" upper="1" effort="1" velocity="1"/>', "lower", "-Infinity"),
+    ('<mimic joint="other" multiplier="two"/>', "multiplier", "two"),
+    ('<mimic joint="other" offset="1 2"/>', "offset", "1 2"),
+    ('<dynamics damping="NaN"/>', "damping", "NaN"),
+    ('<dynamics friction="1.0.0"/>', "friction", "1.0.0"),
+]
+
+
+@pytest.mark.parametrize(("element", "attribute", "value"), MALFORMED)
+def test_malformed_joint_numbers(element: str, attribute: str, value: str) -> None:
+    tag = element[1:].split()[0].rstrip("/>")
+    body = (
+        LINKS_AB
+        + '\n<link name="c"/>\n'
+        + revolute("other", "a", "c")
+        + '\n<joint name="j" type="revolute"><parent link="a"/><child link="b"/>\n'
+        + (
+            element
+            if tag == "limit"
+            else element + '\n<limit lower="0" upper="1" effort="1" velocity="1"/>'
+        )
+        + "\n</joint>"
+    )
+    report = check(body)
+    problem = only(report, "J110")
+    assert (problem.line, problem.element, problem.subject) == (7, tag, "j")
+    assert f"{attribute}={value!r}" in problem.message
+    assert "joint 'j'" in problem.message
+
+
+@pytest.mark.parametrize(
+    ("inertial", "fragment"),
+    [
+        (
+            '<mass value="1e400"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>',
+            "value='1e400'",
+        ),
+        ('<mass/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>', "'value'"),
+        ('<mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0"/>', "'izz'"),
+        ('<mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="x"/>', "izz='x'"),
+        ('<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>', "no <mass>"),
+        ('<mass value="1"/>', "no <inertia>"),
+        (
+            '<origin xyz="0 0 a"/><mass value="1"/>'
+            '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>',
+            "xyz='0 0 a'",
+        ),
+    ],
+    ids=["mass-overflow", "mass-no-value", "no-izz", "izz-text", "no-mass", "no-inertia", "origin"],
+)
+def test_malformed_inertial_numbers(inertial: str, fragment: str) -> None:
+    problem = only(check(f'<link name="a">\n<inertial>\n{inertial}\n</inertial>\n</link>'), "J110")
+    assert problem.line in (3, 4)
+    assert problem.subject == "a"
+    assert fragment in problem.message
+
+
+def test_malformed_geometry_numbers() -> None:
+    report = check(
+        '<link name="a">\n<visual><geometry><box size="1 1"/></geometry></visual>\n'
+        '<collision><origin rpy="0 0 x"/><geometry><mesh filename="m.stl" scale="1 1 1"/>'
+        "</geometry></collision>\n</link>"
+    )
+    assert found(report) == [("J110", 3), ("J110", 4)]
+
+
+# -- axes and limits ------------------------------------------------------------------
+
+
+def test_zero_axis_on_a_moving_joint_only() -> None:
+    body = LINKS_AB + '\n<link name="c"/>\n'
+    moving = '<joint name="m" type="continuous"><parent link="a"/><child link="b"/>\n'
+    fixed = '<joint name="f" type="fixed"><parent link="a"/><child link="c"/>'
+    report = check(
+        body + moving + '<axis xyz="0 0 0"/></joint>\n' + fixed + '<axis xyz="0 0 0"/></joint>'
+    )
+    assert found(report) == [("J111", 6)]
+    assert only(report, "J111").subject == "m"
+
+
+@pytest.mark.parametrize(
+    ("xyz", "warned"),
+    [("0 0 2", True), ("0.6 0.8 0.1", True), ("0 0 1.0000001", False), ("0.6 0.8 0", False)],
+)
+def test_non_unit_axis_is_a_warning(xyz: str, warned: bool) -> None:
+    joint = (
+        f'<joint name="j" type="prismatic"><parent link="a"/><child link="b"/>\n'
+        f'<axis xyz="{xyz}"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>'
+    )
+    report = check(LINKS_AB + "\n" + joint)
+    assert found(report) == ([("J112", 5)] if warned else [])
+    if warned:
+        problem = only(report, "J112")
+        assert problem.severity == "warning"
+        expected = float(np.linalg.norm([float(v) for v in xyz.split()]))
+        assert f"{expected:.6g}" in problem.message
+
+
+@pytest.mark.parametrize(
+    ("joint", "expected"),
+    [
+        (revolute("j", "a", "b", limit="").replace("<limit />", ""), [("J113", "error")]),
+        (
+            '<joint name="j" type="prismatic"><parent link="a"/><child link="b"/></joint>',
+            [("J113", "error")],
+        ),
+        (revolute("j", "a", "b", limit='lower="-1" upper="1" velocity="1"'), [("J113", "error")]),
+        (revolute("j", "a", "b", limit='lower="-1" upper="1"'), [("J113", "error")]),
+        (
+            '<joint name="j" type="continuous"><parent link="a"/><child link="b"/>'
+            '<limit effort="1"/></joint>',
+            [("J113", "error")],
+        ),
+        (revolute("j", "a", "b", limit='upper="1" effort="1" velocity="1"'), [("J113", "warning")]),
+        (revolute("j", "a", "b", limit='effort="1" velocity="1"'), [("J113", "warning")]),
+        ('<joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint>', []),
+    ],
+    ids=[
+        "revolute-no-limit",
+        "prismatic-no-limit",
+        "no-effort",
+        "no-effort-velocity",
+        "continuous-no-velocity",
+        "no-lower",
+        "no-bounds",
+        "continuous-unlimited",
+    ],
+)
+def test_missing_limit(joint: str, expected: list[tuple[str, str]]) -> None:
+    report = check(LINKS_AB + "\n" + joint)
+    assert [(p.rule_id, p.severity) for p in report.problems] == expected
+    assert all(p.line == 4 for p in report.problems)
+
+
+def test_missing_limit_message_names_the_element() -> None:
+    joint = '<joint name="j" type="revolute"><parent link="a"/><child link="b"/></joint>'
+    assert "has no <limit>" in only(check(LINKS_AB + "\n" + joint), "J113").message
+
+
+@pytest.mark.parametrize(
+    ("limit", "inverted"),
+    [
+        ('lower="1" upper="-1" effort="1" velocity="1"', True),
+        ('lower="0.5" effort="1" velocity="1"', True),  # upper defaults to 0
+        ('lower="1" upper="1" effort="1" velocity="1"', False),
+        ('upper="-0.5" effort="1" velocity="1"', True),  # lower defaults to 0
+    ],
+)
+def test_inverted_limits(limit: str, inverted: bool) -> None:
+    report = check(LINKS_AB + "\n" + revolute("j", "a", "b", limit=limit))
+    assert ("J114" in {p.rule_id for p in report.errors}) is inverted
+
+
+def test_zero_effort_or_velocity_warns_on_actuated_joints_only() -> None:
+    report = check(
+        LINKS_AB
+        + '\n<link name="c"/>\n'
+        + revolute("j", "a", "b", limit='lower="-1" upper="1" effort="0" velocity="-2"')
+        + "\n"
+        + revolute(
+            "m",
+            "a",
+            "c",
+            limit='lower="-1" upper="1" effort="0" velocity="0"',
+            extra='<mimic joint="j"/>',
+        )
+    )
+    assert [(p.rule_id, p.severity, p.subject) for p in report.problems] == [
+        ("J115", "warning", "j"),
+        ("J115", "warning", "j"),
+    ]
+    assert "velocity limit -2" in report.problems[1].message + report.problems[0].message
+
+
+# -- mimics ---------------------------------------------------------------------------
+
+
+def _mimic_robot(*joints: tuple[str, str, str | None]) -> str:
+    """Joints (name, type, mimicked joint or None), each with its own child link."""
+    links = ['<link name="base"/>'] + [f'<link name="l_{name}"/>' for name, _, _ in joints]
+    lines = []
+    for name, kind, target in joints:
+        mimic = "" if target is None else f'<mimic joint="{target}"/>'
+        lines.append(
+            f'<joint name="{name}" type="{kind}"><parent link="base"/><child link="l_{name}"/>'
+            f'<limit lower="-1" upper="1" effort="1" velocity="1"/>{mimic}</joint>'
+        )
+    return "\n".join(links + lines)
+
+
+@pytest.mark.parametrize(
+    ("joints", "rule_id", "subject", "fragment"),
+    [
+        ((("a", "revolute", "ghost"),), "J116", "a", "undeclared joint 'ghost'"),
+        ((("a", "revolute", ""),), "J116", "a", "names no joint"),
+        ((("a", "revolute", "a"),), "J117", "a", "mimics itself"),
+        ((("a", "fixed", None), ("b", "revolute", "a")), "J118", "b", "'fixed'"),
+        ((("a", "revolute", "b"), ("b", "revolute", "a")), "J119", "a", "'a' -> 'b' -> 'a'"),
+        (
+            (("a", "revolute", None), ("b", "revolute", "a"), ("c", "revolute", "b")),
+            "J120",
+            "c",
+            "itself a mimic",
+        ),
+    ],
+    ids=["missing-target", "empty-target", "self", "fixed-target", "cycle", "mimic-of-mimic"],
+)
+def test_mimic_rules(joints, rule_id: str, subject: str, fragment: str) -> None:
+    report = check(_mimic_robot(*joints))
+    problem = only(report, rule_id)
+    assert problem.subject == subject
+    assert fragment in problem.message
+    assert problem.element == "mimic"
+    assert problem.line == 3 + len(joints) + [j[0] for j in joints].index(subject)
+    assert problem.severity == ("warning" if rule_id == "J120" else "error")
+
+
+def test_mimic_cycle_is_not_also_mimic_of_mimic() -> None:
+    joints = (("a", "revolute", "c"), ("b", "revolute", "a"), ("c", "revolute", "b"))
+    report = check(_mimic_robot(*joints))
+    assert [p.rule_id for p in report.problems] == ["J119"]
+
+
+# -- inertia --------------------------------------------------------------------------
+
+
+def _inertial_link(mass: str, tensor: np.ndarray) -> str:
+    values = dict(
+        zip(
+            ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"],
+            tensor[np.triu_indices(3)].tolist(),
+            strict=True,
+        )
+    )
+    inertia = " ".join(f'{key}="{value!r}"' for key, value in values.items())
+    return (
+        f'<link name="a">\n<inertial>\n<mass value="{mass}"/>\n<inertia {inertia}/>\n'
+        "</inertial>\n</link>"
+    )
+
+
+def _rotation_x(angle: float) -> np.ndarray:
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+@pytest.mark.parametrize(("mass", "severity"), [("-1", "error"), ("0", "warning")])
+def test_non_positive_mass(mass: str, severity: str) -> None:
+    problem = only(check(_inertial_link(mass, np.eye(3))), "J121")
+    assert (problem.severity, problem.line, problem.element) == (severity, 4, "mass")
+
+
+def test_indefinite_inertia() -> None:
+    # [[1, 2, 0], [2, 1, 0], [0, 0, 1]] has eigenvalues 1 - 2, 1 + 2 and 1.
+    tensor = np.array([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    problem = only(check(_inertial_link("1", tensor)), "J122")
+    assert (problem.severity, problem.line, problem.subject) == ("error", 5, "a")
+    assert "-1, 1, 3" in problem.message
+
+
+@pytest.mark.parametrize(
+    ("moments", "violates"),
+    [
+        ((1.0, 1.0, 3.0), True),
+        ((1.0, 1.0, 2.0), False),
+        ((1.0, 1.0, 2.0 + 1e-9), False),
+        ((1.0, 1.0, 2.001), True),
+        ((0.0, 0.0, 0.0), False),
+        ((0.0, 1.0, 1.0), False),
+    ],
+)
+def test_triangle_inequality_on_principal_moments(moments, violates: bool) -> None:
+    # Rotating about x mixes y and z: diag(1, 1, 3) becomes diagonal (1, 2, 2), which would
+    # pass a naive check on the diagonal; the principal moments still violate it.
+    rotation = _rotation_x(np.pi / 4)
+    tensor = rotation @ np.diag(moments) @ rotation.T
+    report = check(_inertial_link("1", tensor))
+    assert [(p.rule_id, p.severity) for p in report.problems] == (
+        [("J123", "warning")] if violates else []
+    )
+
+
+def test_numerical_noise_around_zero_inertia_is_not_flagged() -> None:
+    tensor = np.array([[1e-20, 2e-20, 0.0], [2e-20, 1e-20, 0.0], [0.0, 0.0, 0.0]])
+    assert check(_inertial_link("0.001", tensor)).problems == ()
+
+
+# -- suspicious values ----------------------------------------------------------------
+
+
+@pytest.mark.parametrize(("xyz", "warned"), [("6 8 0.5", True), ("6 7.9 0", False)])
+def test_suspicious_origin(xyz: str, warned: bool) -> None:
+    joint = (
+        f'<joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
+        f'<origin xyz="{xyz}"/></joint>'
+    )
+    report = check(LINKS_AB + "\n" + joint)
+    assert found(report, "warning") == ([("J124", 4)] if warned else [])
+
+
+@pytest.mark.parametrize(
+    ("lower", "upper", "kind", "warned"),
+    [
+        ("-180", "180", "revolute", True),
+        ("-12", "12", "revolute", False),
+        ("-180", "180", "prismatic", False),
+    ],
+)
+def test_suspicious_angle_limits(lower: str, upper: str, kind: str, warned: bool) -> None:
+    joint = (
+        f'<joint name="j" type="{kind}"><parent link="a"/><child link="b"/>'
+        f'<limit lower="{lower}" upper="{upper}" effort="1" velocity="1"/></joint>'
+    )
+    assert found(check(LINKS_AB + "\n" + joint), "warning") == ([("J125", 4)] if warned else [])
+
+
+# -- huge generated trees -------------------------------------------------------------
+
+
+def _generated(count: int, star: bool) -> bytes:
+    lines = ['<robot name="big">'] + [f'<link name="l{i}"/>' for i in range(count + 1)]
+    for i in range(count):
+        parent = 0 if star else i
+        lines.append(
+            f'<joint name="j{i}" type="revolute"><parent link="l{parent}"/>'
+            f'<child link="l{i + 1}"/><axis xyz="0 0 1"/>'
+            '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        )
+    return "\n".join([*lines, "</robot>"]).encode()
+
+
+@pytest.fixture(scope="module")
+def chain_50k() -> bytes:
+    return _generated(50_000, star=False)
+
+
+@pytest.fixture(scope="module")
+def star_50k() -> bytes:
+    return _generated(50_000, star=True)
+
+
+@pytest.mark.parametrize("shape", ["chain_50k", "star_50k"])
+def test_fifty_thousand_links_are_capped_by_default(shape: str, request) -> None:
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitError) as caught:
+        parse_strict(request.getfixturevalue(shape), "big.urdf")
+    assert caught.value.limit == "max_links"
+    assert time.perf_counter() - start < 1.0
+
+
+def test_fifty_thousand_link_chain_with_raised_caps(chain_50k: bytes) -> None:
+    root = parse_strict(chain_50k, "big.urdf", BIG)
+    start = time.perf_counter()
+    report = validate_structure(root, "big.urdf", BIG)
+    assert time.perf_counter() - start < 3.0
+    assert report.problems == ()
+    assert report.root_link == "l0"
+    assert report.leaf_links() == ("l50000",)
+    assert report.children["l49999"] == ("l50000",)
+    assert len(report.joint_names) == 50_000
+
+
+def test_fifty_thousand_link_chain_exceeds_tree_depth(chain_50k: bytes) -> None:
+    limits = InputLimits(max_links=100_000, max_joints=100_000)
+    root = parse_strict(chain_50k, "big.urdf", limits)
+    start = time.perf_counter()
+    with pytest.raises(ResourceLimitError) as caught:
+        validate_structure(root, "big.urdf", limits)
+    assert caught.value.limit == "max_tree_depth"
+    assert "'l1001'" in caught.value.message
+    assert caught.value.line == 1002 + 1  # <link name="l1001"> is on line 1003
+    assert time.perf_counter() - start < 3.0
+
+
+def test_tree_depth_at_the_cap_is_accepted() -> None:
+    body = _generated(20, star=False).decode().split("\n", 1)[1].rsplit("\n", 1)[0]
+    assert check(body, InputLimits(max_tree_depth=20)).problems == ()
+    with pytest.raises(ResourceLimitError):
+        check(body, InputLimits(max_tree_depth=19))
+
+
+def test_fifty_thousand_link_star_with_raised_caps(star_50k: bytes) -> None:
+    root = parse_strict(star_50k, "big.urdf", BIG)
+    start = time.perf_counter()
+    report = validate_structure(root, "big.urdf", BIG)
+    assert time.perf_counter() - start < 3.0
+    assert report.problems == ()
+    assert len(report.children["l0"]) == 50_000
+    assert len(report.leaf_links()) == 50_000
+
+
+def test_fifty_thousand_link_cycle_is_found_iteratively() -> None:
+    count = 50_000
+    links = "\n".join(f'<link name="l{i}"/>' for i in range(count))
+    joints = "\n".join(
+        f'<joint name="j{i}" type="fixed"><parent link="l{i}"/>'
+        f'<child link="l{(i + 1) % count}"/></joint>'
+        for i in range(count)
+    )
+    start = time.perf_counter()
+    report = check(links + "\n" + joints, BIG)
+    assert time.perf_counter() - start < 3.0
+    assert [p.rule_id for p in report.problems] == ["J107", "J106"]
+    assert "(50000 in all)" in only(report, "J106").message
+
+
+# -- example-robot-data ---------------------------------------------------------------
+
+KNOWN_DEFECTS = {
+    # Mimic targets lack the Left_/Right_ prefix their joints carry.
+    "alex_psyonic_hands.urdf": {
+        ("J116", f"{side}_{finger}_q2")
+        for side in ("Left", "Right")
+        for finger in ("index", "middle", "ring", "pinky")
+    },
+    # Off-diagonal ixz larger than the diagonal allows: indefinite tensors.
+    "romeo_laas_small.urdf": {
+        ("J122", "body"),
+        ("J122", "LHipPitch_link"),
+        ("J122", "RHipPitch_link"),
+    },
+    # Antenna inertia with ixy = 6.1e-8 > ixx, iyy: indefinite.
+    **{
+        name: {("J122", "base_antenna_left_link"), ("J122", "base_antenna_right_link")}
+        for name in ("tiago.urdf", "tiago_dual.urdf", "tiago_no_hand.urdf")
+    },
+}
+
+
+@pytest.mark.skipif(not EXAMPLE_URDFS, reason="example-robot-data not installed")
+@pytest.mark.parametrize("path", EXAMPLE_URDFS, ids=lambda p: p.name)
+def test_example_robot_data_has_only_known_errors(path: Path) -> None:
+    report = validate_structure(parse_strict(path.read_bytes(), str(path)), str(path))
+    assert {(p.rule_id, p.subject) for p in report.errors} == KNOWN_DEFECTS.get(path.name, set())
+    assert report.root_link is not None
+    assert len(report.link_names) == len(set(report.link_names)) > 0
+    assert all(p.line for p in report.problems)
