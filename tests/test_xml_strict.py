@@ -7,11 +7,12 @@ import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any, TypeVar
 
 import pytest
 from lxml import etree
 
-from jacobcli.errors import ResourceLimitError, UrdfStructureError, XmlSyntaxError
+from jacobcli.errors import JacobError, ResourceLimitError, UrdfStructureError, XmlSyntaxError
 from jacobcli.loading import xml_strict
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.xml_strict import parse_strict
@@ -22,6 +23,7 @@ ROBOTS = (
 )
 EXAMPLE_URDFS = sorted(ROBOTS.rglob("*.urdf"))
 SECRET = "TOP-SECRET-CONTENT-4711"
+E = TypeVar("E", bound=JacobError)
 
 
 def parse(text: str | bytes, limits: InputLimits = DEFAULT_LIMITS) -> etree._Element:
@@ -29,7 +31,7 @@ def parse(text: str | bytes, limits: InputLimits = DEFAULT_LIMITS) -> etree._Ele
     return parse_strict(data, "robot.urdf", limits)
 
 
-def fails(error: type[Exception], text: str | bytes, limits: InputLimits = DEFAULT_LIMITS):
+def fails(error: type[E], text: str | bytes, limits: InputLimits = DEFAULT_LIMITS) -> E:
     """Parse, expect ``error`` within two seconds, return the exception."""
     start = time.perf_counter()
     with pytest.raises(error) as caught:
@@ -433,6 +435,6 @@ def test_fifty_thousand_links_hit_the_link_cap_early() -> None:
 
 @pytest.mark.parametrize("field", ["max_bytes", "max_links", "max_tree_depth"])
 @pytest.mark.parametrize("value", [0, -1, 1.5, True])
-def test_limits_must_be_positive_integers(field: str, value: object) -> None:
+def test_limits_must_be_positive_integers(field: str, value: Any) -> None:
     with pytest.raises(ValueError, match=field):
         InputLimits(**{field: value})

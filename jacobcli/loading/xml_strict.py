@@ -231,7 +231,7 @@ def _drain(parser: etree.XMLPullParser, budget: _Budget) -> None:
 
 def _translate_syntax_error(
     exc: etree.XMLSyntaxError, parser: etree.XMLPullParser, file: str
-) -> XmlSyntaxError:
+) -> XmlSyntaxError | ResourceLimitError:
     """Turn an lxml error into a one-line :class:`XmlSyntaxError` (or a named cap)."""
     # The push parser sometimes reports a generic "no element found" at close(); the real
     # first error is in its own error log.
