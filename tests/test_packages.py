@@ -85,8 +85,8 @@ def test_package_name_comes_from_manifest_not_directory(tmp_path: Path) -> None:
 
 
 def test_crawl_is_cached_per_resolver(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    make_package(tmp_path / "one", "one")
-    make_package(tmp_path / "two", "two")
+    make_package(tmp_path / "dir_one", "one")  # names differ from directories: lookups crawl
+    make_package(tmp_path / "dir_two", "two")
     calls: list[Path] = []
     original = packages.crawl_packages
 
@@ -96,9 +96,8 @@ def test_crawl_is_cached_per_resolver(tmp_path: Path, monkeypatch: pytest.Monkey
 
     monkeypatch.setattr(packages, "crawl_packages", counting)
     search = resolver(package_paths=[str(tmp_path)])
-    (tmp_path / "one" / "renamed").mkdir()  # direct lookups by dir name fail: must crawl
-    assert search.find("two") == tmp_path / "two"
-    assert search.find("one") == tmp_path / "one"
+    assert search.find("two") == tmp_path / "dir_two"
+    assert search.find("one") == tmp_path / "dir_one"
     with pytest.raises(PackageNotFoundError):
         search.find("three")
     assert calls == [tmp_path]
