@@ -216,6 +216,18 @@ def test_allowed_roots(tmp_path: Path) -> None:
     assert roots == [real / "pkg" / "urdf", real / "pkg", real / "explicit", real]
 
 
+def test_allowed_roots_cover_a_symlinked_input_file(tmp_path: Path) -> None:
+    real_pkg = make_package(tmp_path / "src" / "pkg", "pkg")
+    (real_pkg / "urdf").mkdir()
+    (real_pkg / "urdf" / "r.urdf.xacro").write_text("<robot/>")
+    (tmp_path / "devel").mkdir()
+    link = tmp_path / "devel" / "r.urdf.xacro"
+    link.symlink_to(real_pkg / "urdf" / "r.urdf.xacro")
+    roots = resolver(start_file=link).allowed_roots()
+    real = tmp_path.resolve()
+    assert roots == [real / "devel", real / "src" / "pkg" / "urdf", real / "src" / "pkg"]
+
+
 def test_to_dict_round_trip(tmp_path: Path) -> None:
     original = resolver(
         packages=[f"p={tmp_path}"], package_paths=[str(tmp_path)], start_file=ARM_XACRO

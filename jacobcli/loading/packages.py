@@ -232,18 +232,22 @@ class PackageResolver:
     def allowed_roots(self) -> list[Path]:
         """Directories (symlinks resolved) that file access may be confined to.
 
-        The start file's directory tree, the nearest enclosing package of the start file, every
-        explicit package directory, every search root and every environment root.
+        The start file's directory and nearest enclosing package (for both the path as given
+        and its symlink-resolved target), every explicit package directory, every search root
+        and every environment root.
         """
         roots: list[Path] = []
         if self.start_file is not None:
-            start_dir = self.start_file.parent
-            roots.append(start_dir)
-            enclosing = next(
-                (d for d in (start_dir, *start_dir.parents) if _is_package_dir(d)), None
-            )
-            if enclosing is not None:
-                roots.append(enclosing)
+            for start_dir in (
+                self.start_file.parent,
+                Path(os.path.realpath(self.start_file)).parent,
+            ):
+                roots.append(start_dir)
+                enclosing = next(
+                    (d for d in (start_dir, *start_dir.parents) if _is_package_dir(d)), None
+                )
+                if enclosing is not None:
+                    roots.append(enclosing)
         roots.extend(self.explicit.values())
         roots.extend(self.search_roots)
         roots.extend(self.env_roots)
