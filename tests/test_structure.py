@@ -713,3 +713,24 @@ def test_example_robot_data_has_only_known_errors(path: Path) -> None:
     assert report.root_link is not None
     assert len(report.link_names) == len(set(report.link_names)) > 0
     assert all(p.line for p in report.problems)
+
+
+@pytest.mark.skipif(not EXAMPLE_URDFS, reason="example-robot-data not installed")
+@pytest.mark.parametrize("name", ["panda.urdf", "talos_reduced.urdf", "solo12.urdf", "pr2.urdf"])
+def test_tree_summary_agrees_with_pinocchio(name: str) -> None:
+    pin = pytest.importorskip("pinocchio")
+    path = next(p for p in EXAMPLE_URDFS if p.name == name)
+    root = parse_strict(path.read_bytes(), str(path))
+    report = validate_structure(root, str(path))
+    model = pin.buildModelFromXML(path.read_text())
+    bodies = [frame.name for frame in model.frames if frame.type == pin.FrameType.BODY]
+    assert set(bodies) == set(report.link_names)
+    assert bodies[0] == report.root_link
+    types = {joint.get("name"): joint.get("type") for joint in root.iterfind("joint")}
+    moving = [joint for joint in report.joint_names if types[joint] != "fixed"]
+    assert sorted(moving) == sorted(model.names[1:])
+    for joint in moving:
+        parent_link, child_link = report.joint_links[joint]
+        body = model.frames[model.getFrameId(child_link)]
+        assert model.names[body.parentJoint] == joint
+        assert child_link in report.children[parent_link]

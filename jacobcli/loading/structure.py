@@ -1,10 +1,13 @@
 """Structural validation of a strictly parsed URDF (see :mod:`jacobcli.loading.xml_strict`).
 
 Checks names, the kinematic tree, joint types, numbers, axes, limits, mimics and inertias,
-accumulating every problem with a stable rule id. Nothing here recurses, so chains and
-stars of tens of thousands of links are handled in linear time. Resource caps raise
+accumulating every problem with a stable rule id (:data:`RULES`). Nothing here recurses,
+so chains and stars of tens of thousands of links are handled in linear time. Resource
+caps (``max_links``, ``max_joints``, ``max_tree_depth``) raise
 :class:`jacobcli.errors.ResourceLimitError`; everything else becomes a
-:class:`StructureProblem`.
+:class:`StructureProblem`. Problems are errors except the warnings J112, J115, J120,
+J123 (a tensor that breaks the triangle inequality is still positive, so dynamics stay
+well defined), J124, J125, a zero mass (J121) and a missing lower/upper bound (J113).
 """
 
 from __future__ import annotations
