@@ -1,0 +1,261 @@
+"""``jacob ik-step``: one damped least-squares velocity IK step (or a resolved-rate loop)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from jacobcli.cli import runtime
+from jacobcli.cli.options import CommonArgs, shared_options
+
+TARGET = "Target"
+SOLVER = "Solver"
+
+
+@shared_options(frame=True, configuration=True)
+def ik_step_command(
+    common: CommonArgs,
+    twist: Annotated[
+        str | None,
+        typer.Option(
+            "--twist",
+            help="Desired twist 'vx vy vz wx wy wz' (m/s, rad/s) in --reference.",
+            rich_help_panel=TARGET,
+        ),
+    ] = None,
+    target_xyz: Annotated[
+        str | None,
+        typer.Option(
+            "--target-xyz", help="Target position x,y,z (m, world).", rich_help_panel=TARGET
+        ),
+    ] = None,
+    target_rpy: Annotated[
+        str | None,
+        typer.Option(
+            "--target-rpy", help="Target orientation r,p,y (rad, world).", rich_help_panel=TARGET
+        ),
+    ] = None,
+    target_quat: Annotated[
+        str | None,
+        typer.Option(
+            "--target-quat", help="Target orientation quaternion x,y,z,w.", rich_help_panel=TARGET
+        ),
+    ] = None,
+    gain: Annotated[
+        float, typer.Option("--gain", help="Pose error gain (1/s).", rich_help_panel=SOLVER)
+    ] = 1.0,
+    task: Annotated[
+        str,
+        typer.Option(
+            "--task",
+            "-t",
+            help="Task rows: all, linear, angular, vx,vy,...",
+            rich_help_panel=SOLVER,
+        ),
+    ] = "all",
+    task_weights: Annotated[
+        str | None,
+        typer.Option("--task-weights", help="One weight per task row.", rich_help_panel=SOLVER),
+    ] = None,
+    length_scale: Annotated[
+        float | None,
+        typer.Option(
+            "--length-scale", help="Metres: angular rows times L.", rich_help_panel=SOLVER
+        ),
+    ] = None,
+    damping: Annotated[
+        float, typer.Option("--damping", help="DLS damping lambda.", rich_help_panel=SOLVER)
+    ] = 1e-3,
+    adaptive_damping: Annotated[
+        bool,
+        typer.Option(
+            "--adaptive-damping",
+            help="Raise lambda when sigma_min < epsilon: lambda^2 = damping^2 + "
+            "(1 - (sigma_min/epsilon)^2) lambda_max^2.",
+            rich_help_panel=SOLVER,
+        ),
+    ] = False,
+    damping_epsilon: Annotated[
+        float,
+        typer.Option(
+            "--damping-epsilon", help="Adaptive damping threshold epsilon.", rich_help_panel=SOLVER
+        ),
+    ] = 0.05,
+    damping_max: Annotated[
+        float,
+        typer.Option("--damping-max", help="Adaptive damping lambda_max.", rich_help_panel=SOLVER),
+    ] = 0.1,
+    nullspace: Annotated[
+        str | None,
+        typer.Option(
+            "--nullspace",
+            help="Secondary task in the null space: mid-range.",
+            rich_help_panel=SOLVER,
+        ),
+    ] = None,
+    nullspace_gain: Annotated[
+        float,
+        typer.Option("--nullspace-gain", help="Secondary task gain (1/s).", rich_help_panel=SOLVER),
+    ] = 1.0,
+    dt: Annotated[
+        float,
+        typer.Option(
+            "--dt",
+            help="Step duration (s): q_next = integrate(q, qdot dt).",
+            rich_help_panel=SOLVER,
+        ),
+    ] = 0.01,
+    respect_velocity_limits: Annotated[
+        bool,
+        typer.Option(
+            "--respect-velocity-limits",
+            help="Scale qdot uniformly to stay within the URDF velocity limits.",
+            rich_help_panel=SOLVER,
+        ),
+    ] = False,
+    iterations: Annotated[
+        int,
+        typer.Option(
+            "--iterations", help="Resolved-rate loop: at most K steps.", rich_help_panel=SOLVER
+        ),
+    ] = 1,
+    tol: Annotated[
+        float,
+        typer.Option(
+            "--tol",
+            help="Stop when the task pose error norm is below this.",
+            rich_help_panel=SOLVER,
+        ),
+    ] = 1e-4,
+    rank_tol: Annotated[
+        float, typer.Option("--rank-tol", help="Relative rank tolerance.", rich_help_panel=SOLVER)
+    ] = 1e-6,
+) -> int:
+    """One velocity IK step toward a twist or pose: qdot, q_next, tracking, gains, limits."""
+    import numpy as np
+
+    from jacobcli.commands.ik_step import IkSettings, PoseTarget, ik_run, rotation_from
+    from jacobcli.commands.joint_columns import joint_columns
+    from jacobcli.commands.svd import generic_rank
+    from jacobcli.errors import UsageError
+    from jacobcli.numerics.tasks import make_task, parse_numbers
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_ik_step import ik_json, render_ik
+
+    pose_given = target_xyz is not None or target_rpy is not None or target_quat is not None
+    if (twist is None) == (not pose_given):
+        raise UsageError(
+            "give exactly one target: --twist, or --target-xyz/--target-rpy/--target-quat"
+        )
+    if dt <= 0 or damping < 0 or tol <= 0:
+        raise UsageError("--dt and --tol must be positive and --damping non-negative")
+    spec = make_task(
+        task, parse_numbers(task_weights, "--task-weights") if task_weights else None, length_scale
+    )
+    twist_values = None
+    target = None
+    if twist is not None:
+        twist_values = np.asarray(parse_numbers(twist, "--twist"))
+        if twist_values.shape != (6,):
+            raise UsageError("--twist expects 6 numbers: vx vy vz wx wy wz")
+    else:
+        xyz = parse_numbers(target_xyz, "--target-xyz") if target_xyz else None
+        if xyz is not None and len(xyz) != 3:
+            raise UsageError("--target-xyz expects 3 numbers x,y,z")
+        rotation = rotation_from(
+            parse_numbers(target_rpy, "--target-rpy") if target_rpy else None,
+            parse_numbers(target_quat, "--target-quat") if target_quat else None,
+        )
+        target = PoseTarget(
+            translation=np.asarray(xyz) if xyz is not None else None, rotation=rotation
+        )
+    settings = IkSettings(
+        task=spec,
+        damping=damping,
+        adaptive=adaptive_damping,
+        epsilon=damping_epsilon,
+        lambda_max=damping_max,
+        gain=gain,
+        dt=dt,
+        nullspace=nullspace,
+        nullspace_gain=nullspace_gain,
+        respect_velocity_limits=respect_velocity_limits,
+        rank_tol=rank_tol,
+    )
+    robot = runtime.load_robot(common)
+    frame = runtime.resolve_frame(robot, common)
+    assert frame is not None
+    reference = common.reference_frame()
+    resolved = runtime.configurations(robot, common)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    if frame.note:
+        warnings.append(frame.note)
+    generic = generic_rank(robot, frame, reference, spec, seed=common.seed, rank_tol=rank_tol)
+    runs = [
+        ik_run(
+            robot,
+            frame,
+            reference,
+            c.q,
+            settings,
+            twist=twist_values,
+            target=target,
+            iterations=iterations,
+            tol=tol,
+            label=c.label,
+            generic=generic,
+        )
+        for c in resolved.configurations
+    ]
+    for run in runs:
+        if run.step.velocity_exceeded and not respect_velocity_limits:
+            warnings.append(
+                f"{run.label}: qdot exceeds the velocity limit of "
+                + ", ".join(run.step.velocity_exceeded)
+                + " (--respect-velocity-limits scales the step)"
+            )
+        if run.converged is False and iterations > 1:
+            warnings.append(f"{run.label}: did not converge in {run.iterations} iterations")
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    columns = joint_columns(robot)
+    if common.json:
+        runtime.emit_json(
+            make_envelope(
+                "ik-step",
+                result=ik_json(runs, spec, columns, reference),
+                robot=robot,
+                frame=frame,
+                reference=reference,
+                configurations=resolved.configurations,
+                warnings=warnings,
+                settings={
+                    "task": list(spec.labels),
+                    "task_weights": list(spec.weights),
+                    "gain": gain,
+                    "damping": damping,
+                    "adaptive_damping": adaptive_damping,
+                    "damping_epsilon": damping_epsilon,
+                    "damping_max": damping_max,
+                    "nullspace": nullspace,
+                    "nullspace_gain": nullspace_gain,
+                    "dt": dt,
+                    "respect_velocity_limits": respect_velocity_limits,
+                    "iterations": iterations,
+                    "tol": tol,
+                    "rank_tol": rank_tol,
+                    "generic_rank": generic,
+                    "seed": common.seed,
+                },
+            )
+        )
+    else:
+        render_ik(runtime.stdout_console(common), runs, spec, columns, reference, frame)
+    return 0
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``ik-step`` to the app."""
+    app.command(
+        "ik-step", help="One damped least-squares velocity IK step toward a twist or pose."
+    )(ik_step_command)

@@ -1,0 +1,121 @@
+"""``jacob svd``: where is the robot singular? Singular values, rank, conditioning, directions."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from jacobcli.cli import runtime
+from jacobcli.cli.options import CommonArgs, shared_options
+
+TASK_HELP = "Task rows: all, linear, angular or a list such as vx,vy,wz."
+
+
+@shared_options(frame=True, configuration=True)
+def svd_command(
+    common: CommonArgs,
+    task: Annotated[str, typer.Option("--task", "-t", help=TASK_HELP)] = "all",
+    weights: Annotated[
+        str | None, typer.Option("--weights", help="One positive weight per task row: w1,w2,...")
+    ] = None,
+    length_scale: Annotated[
+        float | None,
+        typer.Option("--length-scale", help="Metres: angular rows are multiplied by L."),
+    ] = None,
+    rank_tol: Annotated[
+        float,
+        typer.Option(
+            "--rank-tol", help="Relative rank tolerance: sigma counts if > tol*sigma_max."
+        ),
+    ] = 1e-6,
+    rank_atol: Annotated[
+        float, typer.Option("--rank-atol", help="Absolute floor of the rank threshold.")
+    ] = 1e-10,
+    generic_samples: Annotated[
+        int,
+        typer.Option("--generic-samples", help="Random samples estimating the generic rank."),
+    ] = 32,
+    near_singular: Annotated[
+        float,
+        typer.Option("--near-singular", help="Near-singular when sigma_min is below this."),
+    ] = 1e-2,
+    min_sigma: Annotated[
+        float | None,
+        typer.Option("--min-sigma", help="Gate: exit 1 if sigma_min < S at any configuration."),
+    ] = None,
+) -> int:
+    """Singular values of the task Jacobian, rank against the generic rank, directions."""
+    from jacobcli.commands.svd import svd_report
+    from jacobcli.errors import UsageError
+    from jacobcli.numerics.tasks import MIXED_UNITS_WARNING, make_task, parse_numbers
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_svd import render_svd, svd_json
+
+    if generic_samples < 1:
+        raise UsageError("--generic-samples must be at least 1")
+    spec = make_task(task, parse_numbers(weights, "--weights") if weights else None, length_scale)
+    robot = runtime.load_robot(common)
+    frame = runtime.resolve_frame(robot, common)
+    assert frame is not None
+    reference = common.reference_frame()
+    resolved = runtime.configurations(robot, common)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    if frame.note:
+        warnings.append(frame.note)
+    if spec.mixed_units:
+        warnings.append(MIXED_UNITS_WARNING)
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    report = svd_report(
+        robot,
+        frame,
+        reference,
+        resolved.configurations,
+        spec,
+        rank_tol=rank_tol,
+        abs_tol=rank_atol,
+        near_singular=near_singular,
+        generic_samples=generic_samples,
+        seed=common.seed,
+    )
+    failed = min_sigma is not None and any(
+        not e.min_singular_value >= min_sigma for e in report.evaluations
+    )
+    if common.json:
+        result = svd_json(report)
+        result["gate"] = {"min_sigma": min_sigma, "failed": failed}
+        runtime.emit_json(
+            make_envelope(
+                "svd",
+                result=result,
+                robot=robot,
+                frame=frame,
+                reference=reference,
+                configurations=resolved.configurations,
+                warnings=warnings,
+                settings={
+                    "task": list(spec.labels),
+                    "weights": list(spec.weights),
+                    "length_scale": length_scale,
+                    "rank_tol": rank_tol,
+                    "rank_atol": rank_atol,
+                    "generic_samples": generic_samples,
+                    "seed": common.seed,
+                    "near_singular": near_singular,
+                    "min_sigma": min_sigma,
+                },
+            )
+        )
+    else:
+        console = runtime.stdout_console(common)
+        render_svd(console, report)
+        if failed:
+            console.print(f"[bold red]FAIL[/bold red]: minimum singular value below {min_sigma}")
+    return 1 if failed else 0
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``svd`` to the app."""
+    app.command("svd", help="Where is the robot singular? SVD, rank, conditioning, directions.")(
+        svd_command
+    )

@@ -1,0 +1,136 @@
+"""Rich and JSON rendering of ``jacob svd``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rich.console import Console
+
+from jacobcli.commands.svd import SvdEvaluation, SvdReport
+from jacobcli.output.jsonable import labelled_matrix, to_jsonable
+from jacobcli.output.tables import key_value_table, matrix_table, number, vector
+from jacobcli.output.text import safe
+
+
+def _sigma_labels(count: int) -> list[str]:
+    return [f"s{i + 1}" for i in range(count)]
+
+
+def _evaluation_json(report: SvdReport, e: SvdEvaluation) -> dict[str, Any]:
+    sigmas = _sigma_labels(e.singular_values.size)
+    return {
+        "label": e.label,
+        "q": e.q,
+        "singular_values": e.singular_values,
+        "rank_threshold": e.threshold,
+        "rank": e.rank,
+        "generic_rank": e.generic_rank,
+        "rank_deficiency": e.rank_deficiency,
+        "singular": e.singular,
+        "condition_number": e.condition_number,
+        "min_singular_value": e.min_singular_value,
+        "manipulability": e.manipulability,
+        "nullspace_dim": e.nullspace_dim,
+        "left_vectors": labelled_matrix(e.left_vectors, report.task.labels, sigmas),
+        "right_vectors": labelled_matrix(e.right_vectors, report.columns, sigmas),
+    }
+
+
+def svd_json(report: SvdReport) -> dict[str, Any]:
+    """The ``result`` block: task, generic rank, one evaluation per configuration, statistics."""
+    return to_jsonable(
+        {
+            "task": {
+                "rows": list(report.task.labels),
+                "weights": list(report.task.weights),
+                "length_scale": report.task.length_scale,
+            },
+            "mixed_units": report.task.mixed_units,
+            "generic_rank": report.generic_rank,
+            "evaluations": [_evaluation_json(report, e) for e in report.evaluations],
+            "statistics": report.statistics,
+        }
+    )
+
+
+def _dominant(vector_values: Any, labels: tuple[str, ...]) -> str:
+    """The labels carrying most of a unit vector, as ``+0.71 vx -0.71 wz``."""
+    pairs = sorted(zip(vector_values, labels, strict=False), key=lambda p: -abs(p[0]))
+    kept = [f"{v:+.2f} {safe(name)}" for v, name in pairs if abs(v) >= 0.1][:4]
+    return " ".join(kept) or "-"
+
+
+def _evaluation(console: Console, report: SvdReport, e: SvdEvaluation) -> None:
+    status = (
+        f"[bold red]singular[/bold red] (rank drops by {e.rank_deficiency})"
+        if e.singular
+        else "not singular"
+    )
+    console.print(f"\n[bold]Configuration[/bold] {safe(e.label)}: q = {vector(e.q)}")
+    pairs = [
+        ("rank", f"{e.rank} of generic rank {e.generic_rank}: {status}"),
+        ("singular values", vector(e.singular_values)),
+        ("rank threshold", number(e.threshold)),
+        ("min singular value", number(e.min_singular_value)),
+        ("condition number", number(e.condition_number)),
+        ("manipulability", number(e.manipulability)),
+        ("null-space dim", str(e.nullspace_dim)),
+    ]
+    if e.generic_rank > 0:
+        index = e.generic_rank - 1
+        pairs.append(
+            ("weakest task direction", _dominant(e.left_vectors[:, index], report.task.labels))
+        )
+        pairs.append(
+            ("its joint combination", _dominant(e.right_vectors[:, index], report.columns))
+        )
+    console.print(key_value_table(pairs))
+    sigmas = _sigma_labels(e.singular_values.size)
+    console.print(
+        matrix_table(e.left_vectors, report.task.labels, sigmas, title="Left singular vectors")
+    )
+    console.print(
+        matrix_table(e.right_vectors, report.columns, sigmas, title="Right singular vectors")
+    )
+
+
+def render_svd(console: Console, report: SvdReport) -> None:
+    """Print the SVD report: one block per configuration, then the workspace statistics."""
+    task = report.task
+    weights = f" weights {vector(task.weights)}" if task.weighted else ""
+    console.print(
+        f"[bold]Frame[/bold] {safe(report.frame.name)} ({report.reference.value}); task "
+        f"{', '.join(task.labels)}{weights}; generic rank {report.generic_rank} "
+        f"(max over {report.generic_samples} samples, seed {report.seed}); rank tolerance "
+        f"{number(report.rank_tol)} relative, {number(report.abs_tol)} absolute"
+    )
+    if task.mixed_units:
+        console.print("[yellow]mixed units:[/yellow] linear and angular rows are unweighted")
+    for e in report.evaluations:
+        _evaluation(console, report, e)
+    stats = report.statistics
+    if stats is not None:
+        console.print(
+            key_value_table(
+                [
+                    ("configurations", str(stats.count)),
+                    (
+                        "min singular value (min / median / max)",
+                        f"{number(stats.min_sigma_min)} / {number(stats.median_sigma_min)} / "
+                        f"{number(stats.max_sigma_min)}",
+                    ),
+                    (
+                        "manipulability (min / median / max)",
+                        f"{number(stats.min_manipulability)} / "
+                        f"{number(stats.median_manipulability)} / "
+                        f"{number(stats.max_manipulability)}",
+                    ),
+                    (
+                        f"near-singular (< {number(stats.near_singular_threshold)})",
+                        f"{100 * stats.near_singular_fraction:.1f} %",
+                    ),
+                    ("worst configuration", safe(stats.worst_label)),
+                ],
+                title="Workspace statistics",
+            )
+        )
