@@ -734,3 +734,26 @@ def test_tree_summary_agrees_with_pinocchio(name: str) -> None:
         body = model.frames[model.getFrameId(child_link)]
         assert model.names[body.parentJoint] == joint
         assert child_link in report.children[parent_link]
+
+
+NATIVE_PARSER_REFUSES = {
+    "J104": '<link name="a"/>\n<joint name="j" type="fixed"><parent link="a"/>'
+    '<child link="ghost"/></joint>',
+    "J109": LINKS_AB + '\n<joint name="j" type="Revolute"><parent link="a"/>'
+    '<child link="b"/></joint>',
+    "J110": LINKS_AB + '\n<joint name="j" type="fixed"><origin xyz="1 0"/><parent link="a"/>'
+    '<child link="b"/></joint>',
+    "J113": LINKS_AB + '\n<joint name="j" type="continuous"><parent link="a"/>'
+    '<child link="b"/><limit effort="1"/></joint>',
+    "J102": LINKS_AB + '\n<link name="a"/>\n<joint name="j" type="fixed"><parent link="a"/>'
+    '<child link="b"/></joint>',
+}
+
+
+@pytest.mark.parametrize("rule_id", sorted(NATIVE_PARSER_REFUSES))
+def test_errors_that_the_native_urdf_parser_also_refuses(rule_id: str) -> None:
+    pin = pytest.importorskip("pinocchio")
+    body = NATIVE_PARSER_REFUSES[rule_id]
+    assert [p.rule_id for p in check(body).errors] == [rule_id]
+    with pytest.raises(ValueError):
+        pin.buildModelFromXML('<robot name="r">\n' + body + "\n</robot>")
