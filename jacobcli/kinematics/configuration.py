@@ -106,17 +106,21 @@ def random_configuration(robot: Robot, rng: np.random.Generator) -> np.ndarray:
     exponential of a tangent vector uniform in [-pi, pi]^k (quaternions stay normalised).
     """
     v = np.zeros(robot.nv)
+    # Translations are written into q directly: integrating a free-flyer or planar twist
+    # couples them with the rotation and would leave the box.
+    translations: list[tuple[int, float]] = []
     for joint in robot.joints:
         if joint.nv == 0 or (joint.nq == 1 and _bounded(joint)):
             continue
-        block = slice(joint.idx_v, joint.idx_v + joint.nv)
-        v[block] = [
-            rng.uniform(-UNBOUNDED_TRANSLATION_BOX, UNBOUNDED_TRANSLATION_BOX)
-            if label.endswith((":vx", ":vy", ":vz")) or joint.kind == "prismatic"
-            else rng.uniform(-math.pi, math.pi)
-            for label in joint.velocity_labels
-        ]
+        for offset, label in enumerate(joint.velocity_labels):
+            if label.endswith((":vx", ":vy", ":vz")) or joint.kind == "prismatic":
+                value = rng.uniform(-UNBOUNDED_TRANSLATION_BOX, UNBOUNDED_TRANSLATION_BOX)
+                translations.append((joint.idx_q + offset, value))
+            else:
+                v[joint.idx_v + offset] = rng.uniform(-math.pi, math.pi)
     q = robot.integrate(neutral(robot), v)
+    for index, value in translations:
+        q[index] = value
     for joint in robot.joints:
         if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
             q[joint.idx_q] = rng.uniform(joint.lower[0], joint.upper[0])

@@ -80,7 +80,7 @@ def _kind(shortname: str) -> tuple[str, tuple[str, ...], tuple[str, ...]] | None
 
 
 def _scalar_kind(shortname: str) -> str:
-    if shortname.startswith("JointModelRUB"):
+    if shortname.startswith(("JointModelRUB", "JointModelRevoluteUnbounded")):
         return "continuous"
     if shortname.startswith("JointModelR"):
         return "revolute"

@@ -21,6 +21,12 @@ if TYPE_CHECKING:
     from jacobcli.loading.packages import PackageResolver
 
 
+NON_KINEMATIC_RULES = frozenset({"J121", "J122"})
+"""Structural errors about inertia (negative mass, indefinite tensor): they leave the kinematic
+model intact, so loading warns about them instead of refusing the file (``jacob check`` still
+reports them as errors). Tiago's antennas, for one, have indefinite inertia tensors."""
+
+
 @dataclass(frozen=True)
 class LoadOptions:
     """Everything that decides how an input becomes a model."""
@@ -90,9 +96,10 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     name = source.display_name
     root = parse_strict(data, name, options.limits)
     report = validate_structure(root, name, options.limits)
-    first = report.first_error()
-    if first is not None and raise_on_error:
-        more = len(report.errors) - 1
+    blocking = [p for p in report.errors if p.rule_id not in NON_KINEMATIC_RULES]
+    if blocking and raise_on_error:
+        first = blocking[0]
+        more = len(blocking) - 1
         suffix = f" (and {more} more error{'s' if more > 1 else ''})" if more > 0 else ""
         raise UrdfStructureError(
             f"{first.message} [{first.rule_id} {first.rule_name}]{suffix}",
@@ -130,13 +137,18 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         mimic=options.mimic,
         file=description.display_name,
     )
+    inertial = [
+        f"line {p.line}: {p.message} [{p.rule_id} {p.rule_name}]; kinematics are unaffected"
+        for p in description.problems
+        if p.severity == "error" and p.rule_id in NON_KINEMATIC_RULES
+    ]
     return Robot(
         model=built.model,
         description=description,
         mimic_requested=options.mimic,
         mimic_applied=built.mimic_applied,
         root_joint=options.root_joint,
-        warnings=list(built.warnings),
+        warnings=inertial + list(built.warnings),
     )
 
 

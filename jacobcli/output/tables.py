@@ -36,7 +36,12 @@ def matrix_table(
     digits: int = 5,
 ) -> Table:
     """A labelled matrix as a rich table (first column: row labels)."""
-    table = Table(title=safe(title) if title else None, show_lines=False, header_style="bold")
+    table = Table(
+        title=safe(title) if title else None,
+        show_lines=False,
+        header_style="bold",
+        min_width=len(title) + 4 if title else None,  # narrow matrices would wrap the title
+    )
     table.add_column("", style="bold")
     for col in cols:
         table.add_column(safe(col), justify="right")

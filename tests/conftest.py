@@ -1,0 +1,123 @@
+"""Shared test fixtures: sample paths, example-robot-data, a clean environment, running jacob."""
+
+from __future__ import annotations
+
+import contextlib
+import importlib.metadata
+import io
+import sys
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SAMPLES = REPO / "sample_urdfs"
+SCHEMA_PATH = REPO / "jacobcli" / "schema" / "jacob-output.schema.json"
+
+_ENV_EXACT = ("NO_COLOR", "FORCE_COLOR", "ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH")
+
+
+def _find_erd_robots() -> Path | None:
+    """example-robot-data's ``robots`` directory, located from the installed distribution."""
+    try:
+        dist = importlib.metadata.distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError:
+        return None
+    for file in dist.files or ():
+        parts = file.parts
+        if "example-robot-data" in parts and "robots" in parts:
+            index = parts.index("robots")
+            if index > 0 and parts[index - 1] == "example-robot-data":
+                robots = Path(str(dist.locate_file(Path(*parts[: index + 1]))))
+                if robots.is_dir():
+                    return robots
+    return None
+
+
+ERD_ROBOTS: Path | None = _find_erd_robots()
+"""``.../cmeel.prefix/share/example-robot-data/robots`` or None when not installed."""
+
+requires_erd = pytest.mark.skipif(ERD_ROBOTS is None, reason="example-robot-data not installed")
+
+
+def erd(relative: str) -> Path:
+    """A file under example-robot-data's robots directory (skips the test if absent)."""
+    if ERD_ROBOTS is None:
+        pytest.skip("example-robot-data not installed")
+    path = ERD_ROBOTS / relative
+    if not path.exists():
+        pytest.skip(f"{relative} not in this example-robot-data")
+    return path
+
+
+@pytest.fixture
+def clean_env(monkeypatch: pytest.MonkeyPatch) -> pytest.MonkeyPatch:
+    """Remove the variables that change jacob's behaviour (colour, JACOB_*, ROS paths)."""
+    import os
+
+    for name in list(os.environ):
+        if name in _ENV_EXACT or name.startswith("JACOB_"):
+            monkeypatch.delenv(name, raising=False)
+    return monkeypatch
+
+
+@dataclass(frozen=True)
+class JacobRun:
+    """The outcome of one in-process ``jacob`` invocation."""
+
+    code: int
+    stdout: str
+    stderr: str
+
+    def json(self) -> dict:
+        """Parse stdout as the one JSON document it must be."""
+        import json
+
+        return json.loads(self.stdout)
+
+
+@contextlib.contextmanager
+def _stdin(data: bytes | str | None) -> Iterator[None]:
+    if data is None:
+        yield
+        return
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    saved = sys.stdin
+    sys.stdin = io.TextIOWrapper(io.BytesIO(raw), encoding="utf-8")  # .buffer holds the bytes
+    try:
+        yield
+    finally:
+        sys.stdin = saved
+
+
+def run_jacob(args: Sequence[str | Path], input: bytes | str | None = None) -> JacobRun:
+    """Call ``jacobcli.cli.main.main`` in-process, capturing stdout, stderr and the exit code."""
+    from jacobcli.cli.main import main
+
+    out, err = io.StringIO(), io.StringIO()
+    with _stdin(input), contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main([str(a) for a in args])
+    return JacobRun(code=code, stdout=out.getvalue(), stderr=err.getvalue())
+
+
+@pytest.fixture
+def jacob(clean_env: pytest.MonkeyPatch) -> Callable[..., JacobRun]:
+    """``run_jacob`` in a clean environment."""
+    return run_jacob
+
+
+@pytest.fixture(scope="session")
+def output_schema() -> dict:
+    """The JSON schema every ``--format json`` document must satisfy."""
+    import json
+
+    return json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
+
+
+def validate_output(document: dict, schema: dict) -> None:
+    """Validate a jacob JSON document against the output schema (raises on failure)."""
+    import jsonschema
+
+    jsonschema.Draft202012Validator(schema).validate(document)
