@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from rich.console import Console
+from rich.table import Table
 
 from jacobcli.commands.svd import SvdEvaluation, SvdReport
 from jacobcli.output.jsonable import labelled_matrix, to_jsonable
@@ -94,8 +95,24 @@ def _evaluation(console: Console, report: SvdReport, e: SvdEvaluation) -> None:
     )
 
 
+def _overview(report: SvdReport) -> Table:
+    table = Table(title="Configurations", header_style="bold")
+    for name in ("configuration", "rank", "sigma_min", "condition", "manipulability", ""):
+        table.add_column(name, justify="left" if name in ("configuration", "") else "right")
+    for e in report.evaluations:
+        table.add_row(
+            safe(e.label),
+            f"{e.rank}/{e.generic_rank}",
+            number(e.min_singular_value),
+            number(e.condition_number),
+            number(e.manipulability),
+            "[bold red]singular[/bold red]" if e.singular else "",
+        )
+    return table
+
+
 def render_svd(console: Console, report: SvdReport) -> None:
-    """Print the SVD report: one block per configuration, then the workspace statistics."""
+    """Print one block per configuration; for several, an overview and the worst in detail."""
     task = report.task
     weights = f" weights {vector(task.weights)}" if task.weighted else ""
     console.print(
@@ -106,31 +123,35 @@ def render_svd(console: Console, report: SvdReport) -> None:
     )
     if task.mixed_units:
         console.print("[yellow]mixed units:[/yellow] linear and angular rows are unweighted")
-    for e in report.evaluations:
-        _evaluation(console, report, e)
     stats = report.statistics
-    if stats is not None:
-        console.print(
-            key_value_table(
-                [
-                    ("configurations", str(stats.count)),
-                    (
-                        "min singular value (min / median / max)",
-                        f"{number(stats.min_sigma_min)} / {number(stats.median_sigma_min)} / "
-                        f"{number(stats.max_sigma_min)}",
-                    ),
-                    (
-                        "manipulability (min / median / max)",
-                        f"{number(stats.min_manipulability)} / "
-                        f"{number(stats.median_manipulability)} / "
-                        f"{number(stats.max_manipulability)}",
-                    ),
-                    (
-                        f"near-singular (< {number(stats.near_singular_threshold)})",
-                        f"{100 * stats.near_singular_fraction:.1f} %",
-                    ),
-                    ("worst configuration", safe(stats.worst_label)),
-                ],
-                title="Workspace statistics",
-            )
+    if stats is None:
+        for e in report.evaluations:
+            _evaluation(console, report, e)
+        return
+    console.print(_overview(report))
+    console.print(f"\nDetail of the worst configuration, {safe(stats.worst_label)}:")
+    _evaluation(console, report, report.evaluations[stats.worst_index])
+    console.print(
+        key_value_table(
+            [
+                ("configurations", str(stats.count)),
+                (
+                    "min singular value (min / median / max)",
+                    f"{number(stats.min_sigma_min)} / {number(stats.median_sigma_min)} / "
+                    f"{number(stats.max_sigma_min)}",
+                ),
+                (
+                    "manipulability (min / median / max)",
+                    f"{number(stats.min_manipulability)} / "
+                    f"{number(stats.median_manipulability)} / "
+                    f"{number(stats.max_manipulability)}",
+                ),
+                (
+                    f"near-singular (< {number(stats.near_singular_threshold)})",
+                    f"{100 * stats.near_singular_fraction:.1f} %",
+                ),
+                ("worst configuration", safe(stats.worst_label)),
+            ],
+            title="Workspace statistics",
         )
+    )
