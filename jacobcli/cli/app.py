@@ -11,7 +11,7 @@ import typer
 
 from jacobcli import __version__
 
-COMMAND_MODULES = ("cmd_inspect", "cmd_svd", "cmd_ik_step", "cmd_torque")
+COMMAND_MODULES = ("cmd_inspect", "cmd_svd", "cmd_ik_step", "cmd_torque", "cmd_fd_check")
 
 
 def _version(value: bool) -> None:

@@ -1,0 +1,116 @@
+"""``jacob fd-check``: compare a frame Jacobian with manifold finite differences."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from jacobcli.cli import runtime
+from jacobcli.cli.options import CommonArgs, shared_options
+
+DEFAULT_SAMPLES = 24
+
+
+@shared_options(frame=True, configuration=True, default_samples=DEFAULT_SAMPLES)
+def fd_check_command(
+    common: CommonArgs,
+    eps: Annotated[
+        float | None,
+        typer.Option("--eps", help="Central-difference step (default 1e-5).", show_default=False),
+    ] = None,
+    eps_sweep: Annotated[
+        bool, typer.Option("--eps-sweep", help="Also print the error for steps 1e-1 .. 1e-10.")
+    ] = False,
+    atol: Annotated[
+        float | None,
+        typer.Option("--atol", help="Absolute tolerance (default 1e-6).", show_default=False),
+    ] = None,
+    rtol: Annotated[
+        float | None,
+        typer.Option(
+            "--rtol", help="Relative tolerance, times max |J| (default 1e-5).", show_default=False
+        ),
+    ] = None,
+    cross_parser: Annotated[
+        bool,
+        typer.Option(
+            "--cross-parser", help="Also compare with yourdfpy's forward kinematics (slower)."
+        ),
+    ] = False,
+    extra_checks: Annotated[
+        bool,
+        typer.Option(
+            "--extra-checks/--no-extra-checks",
+            help="J q̇, reference-frame, dJ/dt and null-space checks (default on).",
+        ),
+    ] = True,
+) -> int:
+    """Check a frame Jacobian against finite differences; exit 1 when it is wrong."""
+    from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, fd_check
+    from jacobcli.errors import UsageError
+    from jacobcli.numerics.finite_difference import DEFAULT_EPS
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_fd_check import fd_check_json, render_fd_check
+
+    step = DEFAULT_EPS if eps is None else eps
+    absolute = DEFAULT_ATOL if atol is None else atol
+    relative = DEFAULT_RTOL if rtol is None else rtol
+    if not 0.0 < step < 1.0:
+        raise UsageError(f"--eps must be in (0, 1), got {step}")
+    if absolute < 0 or relative < 0:
+        raise UsageError("--atol and --rtol must be non-negative")
+    robot = runtime.load_robot(common)
+    frame = runtime.resolve_frame(robot, common)
+    assert frame is not None
+    reference = common.reference_frame()
+    resolved = runtime.configurations(robot, common, default_samples=DEFAULT_SAMPLES)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    if frame.note:
+        warnings.append(frame.note)
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    result = fd_check(
+        robot,
+        frame,
+        reference,
+        resolved.configurations,
+        eps=step,
+        atol=absolute,
+        rtol=relative,
+        seed=resolved.seed,
+        cross_parser=cross_parser,
+        extra_checks=extra_checks,
+        eps_sweep=eps_sweep,
+    )
+    if common.json:
+        runtime.emit_json(
+            make_envelope(
+                "fd-check",
+                result=fd_check_json(result),
+                robot=robot,
+                frame=frame,
+                reference=reference,
+                configurations=resolved.configurations,
+                settings={
+                    "eps": step,
+                    "atol": absolute,
+                    "rtol": relative,
+                    "seed": resolved.seed,
+                    "samples": len(resolved.configurations),
+                    "cross_parser": cross_parser,
+                    "extra_checks": extra_checks,
+                    "eps_sweep": eps_sweep,
+                },
+                warnings=warnings,
+            )
+        )
+    else:
+        render_fd_check(runtime.stdout_console(common), result)
+    return 0 if result.passed else 1
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``fd-check`` to the app."""
+    app.command("fd-check", help="Check a frame Jacobian against manifold finite differences.")(
+        fd_check_command
+    )

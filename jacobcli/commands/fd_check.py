@@ -1,0 +1,319 @@
+"""``jacob fd-check``: is a frame Jacobian right? Finite differences, identities, a second parser.
+
+Library API (stable; ``jacob check`` rules such as J201 ``jacobian-fd-mismatch`` call it):
+
+- :func:`fd_check` runs everything over a list of configurations and returns a
+  :class:`FdCheckResult`;
+- :func:`compare_jacobian` judges one analytic Jacobian against a reference one;
+- :func:`jacobian_fd_sweep` is the error-against-step study of ``--eps-sweep``;
+- :func:`jacobcli.kinematics.fd_kernel.fd_jacobian` is the finite-difference Jacobian itself.
+
+Tolerances: a configuration passes when ``max |J - J_fd| <= atol + rtol * max |J|``; the
+identity checks use the same rule with their own magnitudes, the placement cross-check uses
+``atol`` (m and rad).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from jacobcli.commands.fd_cross_check import CrossParserSummary, CrossParserTracker
+from jacobcli.kinematics.configuration import Configuration
+from jacobcli.kinematics.consistency import IdentityEvaluator
+from jacobcli.kinematics.fd_kernel import WORLD_COMPARISON, FrameFiniteDifference
+from jacobcli.kinematics.reference import Reference
+from jacobcli.kinematics.robot import FrameRef, Robot
+from jacobcli.numerics.finite_difference import (
+    DEFAULT_EPS,
+    SWEEP_STEPS,
+    EpsSweep,
+    ErrorStats,
+    ScalarWorst,
+    ScalarWorstTracker,
+    WorstCase,
+    WorstCaseAccumulator,
+    allowed_error,
+    error_stats,
+    summarize_sweep,
+)
+
+DEFAULT_ATOL = 1e-6
+DEFAULT_RTOL = 1e-5
+VELOCITY_SEED_OFFSET = 1
+"""Joint velocities of checks (a) and (c) come from ``default_rng(seed + 1)``, uniform in ±1."""
+
+AnalyticJacobian = Callable[[np.ndarray], np.ndarray]
+"""``q -> 6 x nv`` Jacobian under test (default: Pinocchio's ``computeFrameJacobian``)."""
+
+
+@dataclass(frozen=True)
+class JacobianComparison:
+    """One analytic Jacobian judged against a reference: statistics, threshold, verdict."""
+
+    stats: ErrorStats
+    allowed: float
+    passed: bool
+
+
+def compare_jacobian(
+    analytic: np.ndarray, reference: np.ndarray, *, atol: float, rtol: float
+) -> JacobianComparison:
+    """Judge ``analytic`` against ``reference`` (same shape, 6 x k): ``atol + rtol max|J|``."""
+    stats = error_stats(analytic, reference)
+    scale = float(np.max(np.abs(analytic), initial=0.0))
+    allowed = allowed_error(atol, rtol, scale)
+    return JacobianComparison(stats=stats, allowed=allowed, passed=bool(stats.max_abs <= allowed))
+
+
+@dataclass(frozen=True)
+class CheckSummary:
+    """One named check over every configuration: worst residual, threshold, verdict."""
+
+    name: str
+    description: str
+    applicable: bool
+    worst: ScalarWorst
+    note: str | None = None
+
+    @property
+    def passed(self) -> bool:
+        """True when not applicable or no configuration failed."""
+        return not self.applicable or self.worst.passed
+
+
+@dataclass(frozen=True)
+class ConfigurationSummary:
+    """Summary numbers of the finite-difference comparison at one configuration."""
+
+    label: str
+    max_abs: float
+    max_linear: float
+    max_angular: float
+    worst_column: int | None
+    allowed: float
+    passed: bool
+
+
+@dataclass(frozen=True)
+class FdCheckResult:
+    """Everything ``jacob fd-check`` found for one frame.
+
+    ``column_max`` has one entry per velocity index (nv); non-supporting columns are 0 by
+    construction (and checked to be exactly zero in the analytic Jacobian). ``worst_q`` is
+    the configuration with the largest ``error / allowed``.
+    """
+
+    frame: FrameRef
+    reference: Reference
+    eps: float
+    atol: float
+    rtol: float
+    seed: int
+    column_labels: tuple[str, ...]
+    support_columns: tuple[int, ...]
+    worst: WorstCase
+    worst_q: np.ndarray | None
+    configurations: tuple[ConfigurationSummary, ...]
+    checks: tuple[CheckSummary, ...]
+    cross_parser: CrossParserSummary | None
+    eps_sweep: EpsSweep | None
+    world_comparison: str | None
+
+    @property
+    def fd_passed(self) -> bool:
+        """True when every configuration's finite-difference comparison passed."""
+        return self.worst.failures == 0
+
+    @property
+    def passed(self) -> bool:
+        """True when the FD comparison, every applicable check and the cross-check passed."""
+        cross_ok = self.cross_parser is None or self.cross_parser.passed
+        return self.fd_passed and all(c.passed for c in self.checks) and cross_ok
+
+
+def pinocchio_jacobian(robot: Robot, frame: FrameRef, reference: Reference) -> AnalyticJacobian:
+    """Pinocchio's frame Jacobian at ``q`` as a function (6 x nv, rows [v; w])."""
+    return lambda q: robot.frame_jacobian(q, frame, reference)
+
+
+def jacobian_fd_sweep(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference,
+    configurations: Sequence[Configuration],
+    *,
+    steps: Sequence[float] = SWEEP_STEPS,
+    analytic: AnalyticJacobian | None = None,
+) -> EpsSweep:
+    """Worst |J - J_fd| over ``configurations`` at each step, and the best step."""
+    kernel = FrameFiniteDifference(robot, frame)
+    jacobian_of = analytic or pinocchio_jacobian(robot, frame, reference)
+    analytic_blocks = [jacobian_of(c.q)[:, kernel.columns] for c in configurations]
+    errors = []
+    for eps in steps:
+        worst = 0.0
+        for configuration, block in zip(configurations, analytic_blocks, strict=True):
+            fd = kernel.block(configuration.q, reference, eps)
+            worst = max(worst, error_stats(block, fd).max_abs)
+        errors.append(worst)
+    return summarize_sweep(steps, errors)
+
+
+class _IdentityTrackers:
+    """Worst cases of checks (a)-(d) over the configurations."""
+
+    def __init__(self, atol: float, rtol: float) -> None:
+        self.velocity = ScalarWorstTracker(atol, rtol)
+        self.frames = ScalarWorstTracker(atol, rtol)
+        self.time_variation = ScalarWorstTracker(atol, rtol)
+        self.null_space = ScalarWorstTracker(atol, rtol)
+        self.redundant = 0
+        self.rank_min: int | None = None
+
+    def add(
+        self, evaluator: IdentityEvaluator, label: str, q: np.ndarray, v: np.ndarray, eps: float
+    ) -> None:
+        errors = evaluator.evaluate(q, v, eps)
+        self.velocity.add(label, errors.velocity, errors.velocity_scale)
+        self.frames.add(label, errors.reference_frames, errors.reference_frames_scale)
+        self.time_variation.add(label, errors.time_variation, errors.time_variation_scale)
+        null = errors.null_space
+        self.rank_min = null.rank if self.rank_min is None else min(self.rank_min, null.rank)
+        if null.redundant:
+            self.redundant += 1
+            self.null_space.add(label, max(null.jn_error, null.idempotence_error), 1.0)
+
+    def summaries(self, reference: Reference, ncols: int) -> list[CheckSummary]:
+        ref = reference.value
+        rank_note = f"rank of J over the {ncols} supporting columns: min {self.rank_min}"
+        return [
+            CheckSummary(
+                "jacobian-velocity",
+                f"J q̇ against Pinocchio's frame velocity ({ref}) at random joint velocities",
+                True,
+                self.velocity.result(),
+            ),
+            CheckSummary(
+                "reference-frames",
+                "J_world = Ad(oMf) J_local and J_lwa = blockdiag(R, R) J_local",
+                True,
+                self.frames.result(),
+            ),
+            CheckSummary(
+                "time-variation",
+                f"dJ/dt ({ref}) against central differences of J along q̇",
+                True,
+                self.time_variation.result(),
+            ),
+            CheckSummary(
+                "null-space",
+                "N = I - J⁺J satisfies J N = 0 and N N = N (redundant configurations)",
+                self.redundant > 0,
+                self.null_space.result(),
+                note=rank_note
+                if self.redundant
+                else f"not redundant at any configuration; {rank_note}",
+            ),
+        ]
+
+
+def fd_check(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference,
+    configurations: Sequence[Configuration],
+    *,
+    eps: float = DEFAULT_EPS,
+    atol: float = DEFAULT_ATOL,
+    rtol: float = DEFAULT_RTOL,
+    seed: int = 0,
+    cross_parser: bool = False,
+    extra_checks: bool = True,
+    eps_sweep: bool = False,
+    analytic: AnalyticJacobian | None = None,
+) -> FdCheckResult:
+    """Compare ``frame``'s Jacobian with manifold central differences at every configuration.
+
+    Args:
+        robot: the loaded robot (its ``Data`` is reused).
+        frame: the frame to check.
+        reference: expression frame of the Jacobian (LOCAL, WORLD or LOCAL_WORLD_ALIGNED).
+        configurations: where to check (Pinocchio ``q`` vectors with labels).
+        eps: central-difference step along each tangent direction (rad or m).
+        atol: absolute tolerance (Jacobian units: m/rad, m/m, rad/rad...).
+        rtol: relative tolerance, times the configuration's ``max |J|``.
+        seed: seed of the random joint velocities of the identity checks.
+        cross_parser: also compare placements and FD Jacobians from yourdfpy.
+        extra_checks: run the identity checks (J q̇, reference frames, dJ/dt, null space).
+        eps_sweep: also sweep the step from 1e-1 to 1e-10.
+        analytic: the Jacobian under test (default: Pinocchio's).
+    """
+    jacobian_of = analytic or pinocchio_jacobian(robot, frame, reference)
+    kernel = FrameFiniteDifference(robot, frame)
+    columns = kernel.columns
+    others = np.setdiff1d(np.arange(robot.nv), columns)
+    accumulator = WorstCaseAccumulator(robot.nv)
+    zero_columns = ScalarWorstTracker(0.0, 0.0)
+    identities = _IdentityTrackers(atol, rtol) if extra_checks and robot.nv else None
+    evaluator = IdentityEvaluator(robot, frame, reference, columns) if identities else None
+    cross = CrossParserTracker(robot, frame, reference, eps, atol, rtol) if cross_parser else None
+    velocity_rng = np.random.default_rng(seed + VELOCITY_SEED_OFFSET)
+    records = []
+    for configuration in configurations:
+        q, label = configuration.q, configuration.label
+        jacobian = jacobian_of(q)
+        zero_columns.add(label, float(np.abs(jacobian[:, others]).max(initial=0.0)))
+        block = jacobian[:, columns]
+        comparison = compare_jacobian(block, kernel.block(q, reference, eps), atol=atol, rtol=rtol)
+        accumulator.add(label, comparison.stats, comparison.allowed, columns)
+        stats = comparison.stats
+        records.append(
+            ConfigurationSummary(
+                label=label,
+                max_abs=stats.max_abs,
+                max_linear=stats.max_linear,
+                max_angular=stats.max_angular,
+                worst_column=int(columns[stats.worst_column]) if columns.size else None,
+                allowed=comparison.allowed,
+                passed=comparison.passed,
+            )
+        )
+        if identities is not None and evaluator is not None:
+            velocity = velocity_rng.uniform(-1.0, 1.0, robot.nv)
+            identities.add(evaluator, label, q, velocity, eps)
+        if cross is not None:
+            cross.add(label, q, jacobian)
+    worst = accumulator.result()
+    checks = [
+        CheckSummary(
+            "support-columns-zero",
+            "analytic columns of joints that do not move the frame are exactly zero",
+            bool(others.size),
+            zero_columns.result(),
+            note=f"{others.size} of {robot.nv} columns do not move the frame",
+        )
+    ]
+    if identities is not None:
+        checks.extend(identities.summaries(reference, int(columns.size)))
+    return FdCheckResult(
+        frame=frame,
+        reference=reference,
+        eps=eps,
+        atol=atol,
+        rtol=rtol,
+        seed=seed,
+        column_labels=tuple(robot.velocity_labels()),
+        support_columns=tuple(int(c) for c in columns),
+        worst=worst,
+        worst_q=configurations[worst.worst_index].q if worst.worst_index is not None else None,
+        configurations=tuple(records),
+        checks=tuple(checks),
+        cross_parser=cross.result() if cross is not None else None,
+        eps_sweep=jacobian_fd_sweep(robot, frame, reference, configurations, analytic=analytic)
+        if eps_sweep and configurations
+        else None,
+        world_comparison=WORLD_COMPARISON if reference is Reference.WORLD else None,
+    )

@@ -1,0 +1,147 @@
+"""The ``--cross-parser`` part of ``jacob fd-check``: yourdfpy's placements and FD Jacobians.
+
+At each configuration: the frame placement from yourdfpy against Pinocchio's (position error
+in m, orientation error ``|log3(R_pinᵀ R_yourdfpy)|`` in rad, both judged against ``atol``),
+and the finite-difference Jacobian built from yourdfpy's forward kinematics against the
+analytic Jacobian (``atol + rtol max|J|``), on the columns yourdfpy models.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from jacobcli.kinematics.cross_parser import (
+    CrossChain,
+    CrossParserUnsupported,
+    SecondParserKinematics,
+)
+from jacobcli.kinematics.fd_kernel import fd_block_from_placements
+from jacobcli.kinematics.reference import Reference
+from jacobcli.kinematics.robot import FrameRef, Robot
+from jacobcli.numerics.finite_difference import (
+    ScalarWorst,
+    ScalarWorstTracker,
+    WorstCase,
+    WorstCaseAccumulator,
+    allowed_error,
+    error_stats,
+)
+
+
+@dataclass(frozen=True)
+class CrossParserSummary:
+    """What the second parser agreed with, over every configuration.
+
+    ``compared_columns`` are velocity indices; ``skipped`` lists what yourdfpy cannot model.
+    ``unsupported`` is set (and nothing compared) when the frame has no URDF link.
+    """
+
+    parser: str
+    frame_link: str | None
+    anchor_link: str | None
+    mimic_followed: bool
+    compared_columns: tuple[int, ...]
+    skipped: tuple[str, ...]
+    position: ScalarWorst | None
+    orientation: ScalarWorst | None
+    jacobian: WorstCase | None
+    unsupported: str | None = None
+
+    @property
+    def passed(self) -> bool:
+        """True when placements and FD Jacobians agreed everywhere (or nothing was compared)."""
+        parts = [self.position, self.orientation]
+        ok = all(p is None or p.passed for p in parts)
+        return ok and (self.jacobian is None or self.jacobian.failures == 0)
+
+
+class CrossParserTracker:
+    """Accumulate the cross-check over configurations (worst cases only)."""
+
+    def __init__(
+        self,
+        robot: Robot,
+        frame: FrameRef,
+        reference: Reference,
+        eps: float,
+        atol: float,
+        rtol: float,
+    ) -> None:
+        self.robot = robot
+        self.frame = frame
+        self.reference = reference
+        self.eps, self.atol, self.rtol = eps, atol, rtol
+        self.second = SecondParserKinematics(robot)
+        self.unsupported: str | None = None
+        self.chain: CrossChain | None
+        try:
+            self.chain = self.second.chain(frame)
+        except CrossParserUnsupported as error:
+            self.unsupported = error.message
+            self.chain = None
+        self.position = ScalarWorstTracker(atol, 0.0)
+        self.orientation = ScalarWorstTracker(atol, 0.0)
+        self.jacobian = WorstCaseAccumulator(robot.nv)
+
+    def _pin_placement(self, q: np.ndarray, frame_id: int) -> tuple[np.ndarray, np.ndarray]:
+        pin.forwardKinematics(self.robot.model, self.robot.data, q)
+        placement = pin.updateFramePlacement(self.robot.model, self.robot.data, frame_id)
+        return placement.translation.copy(), placement.rotation.copy()
+
+    def add(self, label: str, q: np.ndarray, jacobian: np.ndarray) -> None:
+        """Compare at ``q``; ``jacobian`` is the 6 x nv analytic Jacobian under test."""
+        chain = self.chain
+        if chain is None:
+            return
+        anchor = self._pin_placement(q, chain.anchor_frame_id)
+        p_pin, r_pin = self._pin_placement(q, self.frame.index)
+        p_second, r_second = self.second.placement(chain, q, anchor)
+        self.position.add(label, float(np.linalg.norm(p_second - p_pin)))
+        self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ r_second))))
+        if not chain.columns.size:
+            return
+        model = self.robot.model
+        fd = fd_block_from_placements(
+            lambda qq: self.second.placement(chain, qq, anchor),
+            lambda qq, v: pin.integrate(model, qq, v),
+            q,
+            chain.columns,
+            self.robot.nv,
+            self.reference,
+            self.eps,
+        )
+        block = jacobian[:, chain.columns]
+        stats = error_stats(block, fd)
+        allowed = allowed_error(self.atol, self.rtol, float(np.abs(block).max(initial=0.0)))
+        self.jacobian.add(label, stats, allowed, chain.columns)
+
+    def result(self) -> CrossParserSummary:
+        """Freeze the cross-check."""
+        chain = self.chain
+        if chain is None:
+            return CrossParserSummary(
+                parser="yourdfpy",
+                frame_link=None,
+                anchor_link=None,
+                mimic_followed=self.second.mimic_followed,
+                compared_columns=(),
+                skipped=(),
+                position=None,
+                orientation=None,
+                jacobian=None,
+                unsupported=self.unsupported,
+            )
+        return CrossParserSummary(
+            parser="yourdfpy",
+            frame_link=chain.frame_link,
+            anchor_link=chain.anchor_link,
+            mimic_followed=self.second.mimic_followed,
+            compared_columns=tuple(int(c) for c in chain.columns),
+            skipped=chain.skipped,
+            position=self.position.result(),
+            orientation=self.orientation.result(),
+            jacobian=self.jacobian.result() if chain.columns.size else None,
+        )

@@ -1,0 +1,183 @@
+"""A second opinion on forward kinematics: yourdfpy's parser and FK, in Pinocchio's joint order.
+
+yourdfpy reads the same validated URDF text (never a file, never meshes, never lxml's recover
+mode) and computes link placements with its own scene graph. Pinocchio configurations are
+mapped onto yourdfpy's actuated joints by name: revolute and prismatic joints take ``q[idx_q]``,
+continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. When Pinocchio honours mimic
+joints yourdfpy does too (it derives them from their targets); when Pinocchio treats them as
+independent, yourdfpy's mimic tags are dropped so both parsers model the same robot.
+
+yourdfpy models ``floating`` and ``planar`` joints as fixed and knows nothing of a root joint
+Pinocchio adds (``--root-joint``). Placements are therefore compared relative to an *anchor*
+link: the URDF root, or the child of the last such joint on the frame's chain. The anchor's
+world placement is taken from Pinocchio, and only the columns of joints between the anchor and
+the frame are compared; the others are reported as skipped.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from jacobcli.errors import JacobError
+
+if TYPE_CHECKING:
+    from jacobcli.kinematics.robot import FrameRef, Robot
+
+SECOND_PARSER_MOVES = frozenset({"revolute", "continuous", "prismatic"})
+"""URDF joint types yourdfpy moves; it treats ``floating`` and ``planar`` as fixed."""
+
+
+class CrossParserUnsupported(JacobError):
+    """The frame cannot be located in yourdfpy's model (e.g. an operational frame)."""
+
+
+@dataclass(frozen=True)
+class JointValueMap:
+    """How one yourdfpy actuated joint reads its value from a Pinocchio configuration."""
+
+    name: str
+    idx_q: int
+    continuous: bool
+
+
+@dataclass(frozen=True)
+class CrossChain:
+    """What the second parser compares for one frame.
+
+    ``frame_link`` is the URDF link coinciding with the frame; ``anchor_link`` the link the
+    placement is taken relative to (its world placement from Pinocchio, ``anchor_frame_id``);
+    ``columns`` the velocity indices compared; ``skipped`` says what was left out and why.
+    """
+
+    frame_link: str
+    anchor_link: str
+    anchor_frame_id: int
+    values: tuple[JointValueMap, ...]
+    columns: np.ndarray
+    skipped: tuple[str, ...]
+
+
+def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+    import yourdfpy
+
+    from jacobcli.loading.xml_strict import parse_strict
+
+    root = parse_strict(urdf_text.encode("utf-8"), file)
+    parsed = yourdfpy.URDF._parse_robot(xml_element=root)
+    if not keep_mimic:
+        for joint in parsed.joints:
+            joint.mimic = None
+    return yourdfpy.URDF(
+        robot=parsed,
+        build_scene_graph=True,
+        build_collision_scene_graph=False,
+        load_meshes=False,
+        load_collision_meshes=False,
+    )
+
+
+class SecondParserKinematics:
+    """yourdfpy's forward kinematics for the frames of a :class:`Robot`."""
+
+    def __init__(self, robot: Robot) -> None:
+        self.robot = robot
+        self.mimic_followed = robot.mimic_applied
+        self.urdf = _parse_second(
+            robot.description.urdf_text, robot.description.display_name, robot.mimic_applied
+        )
+        self._parent_joint = {joint.child: joint for joint in self.urdf.robot.joints}
+        self._joints = {joint.name: joint for joint in self.urdf.robot.joints}
+
+    def frame_link(self, frame: FrameRef) -> str:
+        """The URDF link whose placement equals ``frame`` (links and joint frames only)."""
+        if frame.kind == "link":
+            return frame.name
+        if frame.kind in ("joint", "fixed-joint") and frame.name in self._joints:
+            return str(self._joints[frame.name].child)
+        raise CrossParserUnsupported(
+            f"frame '{frame.name}' ({frame.kind}) has no URDF link for the second parser",
+            file=self.robot.description.display_name,
+        )
+
+    def chain(self, frame: FrameRef) -> CrossChain:
+        """Anchor, joint mapping and compared columns for ``frame``."""
+        link = self.frame_link(frame)
+        path = []  # joints from the frame's link up to the URDF root
+        current = link
+        while current in self._parent_joint:
+            joint = self._parent_joint[current]
+            path.append(joint)
+            current = joint.parent
+        anchor = current
+        skipped = []
+        if self.robot.root_joint != "fixed":
+            skipped.append(f"Pinocchio's root joint ({self.robot.root_joint}): not in the URDF")
+        for joint in reversed(path):  # root to frame: the last unmodelled joint wins
+            if joint.type != "fixed" and joint.type not in SECOND_PARSER_MOVES:
+                anchor = joint.child
+                skipped.append(f"{joint.name} ({joint.type}): yourdfpy models it as fixed")
+        below_anchor = []
+        for joint in path:
+            if joint.child == anchor:
+                break
+            below_anchor.append(joint)
+        names = self._needed_joint_names(below_anchor)
+        values = tuple(self._value_map(name) for name in names)
+        anchor_ref = self.robot.frame(anchor)
+        compared = np.setdiff1d(
+            self.robot.supporting_velocity_indices(frame),
+            self.robot.supporting_velocity_indices(anchor_ref),
+        )
+        return CrossChain(
+            frame_link=link,
+            anchor_link=anchor,
+            anchor_frame_id=anchor_ref.index,
+            values=values,
+            columns=compared.astype(int),
+            skipped=tuple(skipped),
+        )
+
+    def _needed_joint_names(self, joints: list[Any]) -> list[str]:
+        actuated = set(self.urdf.actuated_joint_names)
+        names: dict[str, None] = {}
+        for joint in joints:
+            if joint.mimic is not None and joint.mimic.joint in actuated:
+                names.setdefault(str(joint.mimic.joint), None)
+            elif joint.name in actuated and joint.type in SECOND_PARSER_MOVES:
+                names.setdefault(str(joint.name), None)
+        return list(names)
+
+    def _value_map(self, name: str) -> JointValueMap:
+        info = self.robot.joint(name)
+        return JointValueMap(name=name, idx_q=info.idx_q, continuous=info.kind == "continuous")
+
+    def joint_values(self, chain: CrossChain, q: np.ndarray) -> dict[str, float]:
+        """yourdfpy values (rad or m) of the chain's joints at the Pinocchio configuration q."""
+        return {
+            m.name: math.atan2(q[m.idx_q + 1], q[m.idx_q]) if m.continuous else float(q[m.idx_q])
+            for m in chain.values
+        }
+
+    def relative_placement(self, chain: CrossChain, q: np.ndarray) -> np.ndarray:
+        """yourdfpy's 4 x 4 transform anchor -> frame link at q."""
+        self.urdf.update_cfg(self.joint_values(chain, q))
+        return np.asarray(self.urdf.get_transform(chain.frame_link, chain.anchor_link), dtype=float)
+
+    def placement(
+        self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """World position and rotation of the frame: Pinocchio's anchor, yourdfpy's chain.
+
+        Args:
+            chain: from :meth:`chain`.
+            q: Pinocchio configuration.
+            anchor: world (position, rotation) of the anchor link, from Pinocchio at the base
+                configuration (perturbing the compared columns never moves it).
+        """
+        transform = self.relative_placement(chain, q)
+        anchor_p, anchor_r = anchor
+        return anchor_p + anchor_r @ transform[:3, 3], anchor_r @ transform[:3, :3]

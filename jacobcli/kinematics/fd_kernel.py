@@ -1,0 +1,177 @@
+"""Manifold central differences of a frame's placement: the finite-difference frame Jacobian.
+
+Column ``c`` of the reference Jacobian comes from the two configurations
+``q± = pin.integrate(q, ±eps e_c)`` (never ``q ± eps``). With the frame at ``(p0, R0)`` and at
+``(p±, R±)``:
+
+- ``v = R0ᵀ (p+ - p-) / (2 eps)`` is the frame origin's velocity in the frame's axes;
+- ``w = (log3(R0ᵀ R+) - log3(R0ᵀ R-)) / (2 eps)`` is the angular velocity in the frame's axes.
+
+Expressed in each reference frame (rows ``[v; w]``):
+
+- LOCAL: ``[v; w]``;
+- LOCAL_WORLD_ALIGNED: ``[R0 v; R0 w]`` (the origin's velocity in world axes);
+- WORLD: ``[R0 v + p0 × (R0 w); R0 w]``: the spatial twist at the world origin, whose linear part
+  is the velocity of the body point passing through the world origin,
+  ``v_O = v_p + ω × (0 - p0) = v_p + p0 × ω``.
+
+Only the frame's supporting columns are perturbed; the rest of the Jacobian is zero. The kernel
+reuses the robot's ``Data`` and recomputes only ``forwardKinematics`` and the one frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+
+from jacobcli.kinematics.reference import Reference
+from jacobcli.numerics.finite_difference import DEFAULT_EPS
+
+if TYPE_CHECKING:
+    from jacobcli.kinematics.robot import FrameRef, Robot
+
+WORLD_COMPARISON = (
+    "WORLD linear rows are compared after shifting the finite-difference origin velocity to "
+    "the world origin: v_world = v_p + p × ω (p: frame origin in world, ω: world-axes angular "
+    "velocity)"
+)
+
+PlacementFunction = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
+"""``q -> (p, R)``: a frame's world position (3,) and rotation (3, 3) at configuration ``q``."""
+
+
+def express_twists(
+    v_local: np.ndarray,
+    w_local: np.ndarray,
+    p0: np.ndarray,
+    r0: np.ndarray,
+    reference: Reference,
+) -> np.ndarray:
+    """Stack finite-difference columns into a 6 x k Jacobian block in ``reference``.
+
+    Args:
+        v_local: 3 x k frame-origin velocities in the frame's own axes (m per unit step).
+        w_local: 3 x k angular velocities in the frame's own axes (rad per unit step).
+        p0: frame origin in the world at the base configuration (m).
+        r0: frame rotation (world from frame) at the base configuration.
+        reference: the frame the block is expressed in.
+    """
+    out = np.empty((6, v_local.shape[1]))
+    if reference is Reference.LOCAL:
+        out[:3] = v_local
+        out[3:] = w_local
+        return out
+    np.matmul(r0, v_local, out=out[:3])
+    np.matmul(r0, w_local, out=out[3:])
+    if reference is Reference.WORLD:
+        out[:3] += np.cross(p0, out[3:], axisb=0, axisc=0)
+    return out
+
+
+class FrameFiniteDifference:
+    """Finite-difference Jacobian of one frame of one robot, with preallocated work space.
+
+    Args:
+        robot: the loaded robot (its ``model`` and reusable ``data``).
+        frame: the frame whose placement is differentiated.
+        columns: velocity indices to perturb (default: the frame's supporting joints).
+    """
+
+    def __init__(self, robot: Robot, frame: FrameRef, columns: Sequence[int] | None = None):
+        self.model = robot.model
+        self.data = robot.data
+        self.frame_id = frame.index
+        self.nv = robot.nv
+        chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
+        self.columns = np.asarray(chosen, dtype=int).reshape(-1)
+        self._step = np.zeros(self.nv)
+        self._dv = np.empty((3, self.columns.size))
+        self._dw = np.empty((3, self.columns.size))
+
+    def placement(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The frame's world position (m) and rotation at ``q`` (copies)."""
+        pin.forwardKinematics(self.model, self.data, q)
+        placement = pin.updateFramePlacement(self.model, self.data, self.frame_id)
+        return placement.translation.copy(), placement.rotation.copy()
+
+    def block(self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS) -> np.ndarray:
+        """6 x k finite-difference Jacobian of the perturbed columns only, in ``reference``."""
+        model, data, fid, step = self.model, self.data, self.frame_id, self._step
+        dv, dw = self._dv, self._dw
+        pin.forwardKinematics(model, data, q)
+        base = pin.updateFramePlacement(model, data, fid).copy()
+        for i, column in enumerate(self.columns):
+            # base.actInv(M) = (R0ᵀ R, R0ᵀ (p - p0)): relative rotation and local displacement.
+            step[column] = eps
+            pin.forwardKinematics(model, data, pin.integrate(model, q, step))
+            relative = base.actInv(pin.updateFramePlacement(model, data, fid))
+            dv[:, i] = relative.translation
+            dw[:, i] = pin.log3(relative.rotation)
+            step[column] = -eps
+            pin.forwardKinematics(model, data, pin.integrate(model, q, step))
+            relative = base.actInv(pin.updateFramePlacement(model, data, fid))
+            dv[:, i] -= relative.translation
+            dw[:, i] -= pin.log3(relative.rotation)
+            step[column] = 0.0
+        scale = 0.5 / eps
+        return express_twists(dv * scale, dw * scale, base.translation, base.rotation, reference)
+
+    def jacobian(self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS) -> np.ndarray:
+        """Full 6 x nv finite-difference Jacobian (zero outside the perturbed columns)."""
+        full = np.zeros((6, self.nv))
+        full[:, self.columns] = self.block(q, reference, eps)
+        return full
+
+
+def fd_block_from_placements(
+    placement_of: PlacementFunction,
+    integrate: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    q: np.ndarray,
+    columns: np.ndarray,
+    nv: int,
+    reference: Reference,
+    eps: float = DEFAULT_EPS,
+) -> np.ndarray:
+    """The same central differences with any forward kinematics (e.g. a second parser's).
+
+    Args:
+        placement_of: ``q -> (p, R)`` world placement of the frame.
+        integrate: ``(q, v) -> q'`` on the configuration manifold (``pin.integrate``).
+        q: base configuration (length nq).
+        columns: velocity indices to perturb.
+        nv: size of the tangent space.
+        reference: the frame the 6 x len(columns) result is expressed in.
+        eps: step along each tangent direction.
+    """
+    p0, r0 = placement_of(q)
+    dv = np.empty((3, columns.size))
+    dw = np.empty((3, columns.size))
+    step = np.zeros(nv)
+    for i, column in enumerate(columns):
+        step[column] = eps
+        p_plus, r_plus = placement_of(integrate(q, step))
+        step[column] = -eps
+        p_minus, r_minus = placement_of(integrate(q, step))
+        step[column] = 0.0
+        dv[:, i] = r0.T @ (p_plus - p_minus)
+        dw[:, i] = pin.log3(r0.T @ r_plus) - pin.log3(r0.T @ r_minus)
+    return express_twists(dv * (0.5 / eps), dw * (0.5 / eps), p0, r0, reference)
+
+
+def fd_jacobian(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference,
+    q: np.ndarray,
+    eps: float = DEFAULT_EPS,
+    columns: Sequence[int] | None = None,
+) -> np.ndarray:
+    """Finite-difference 6 x nv Jacobian of ``frame`` at ``q`` in ``reference``.
+
+    Only ``columns`` (default: the frame's supporting velocity indices) are perturbed; the
+    other columns are zero. For many configurations build one :class:`FrameFiniteDifference`.
+    """
+    return FrameFiniteDifference(robot, frame, columns).jacobian(q, reference, eps)
