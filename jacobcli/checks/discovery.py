@@ -1,0 +1,130 @@
+"""From files, globs and directories on the command line to the list of robot files to check.
+
+Robot files are ``*.urdf`` and the ``*.xacro`` files that are robots: a ``<robot>`` root with a
+``<link>`` or a macro call outside macro definitions (a macro library meant for inclusion is
+skipped, also when named explicitly, as pre-commit does). Directories are walked recursively,
+skipping hidden directories and ``build``/``install``/``log``/``node_modules``/virtualenvs.
+The order is the input order (directory and glob contents sorted); duplicates are dropped.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from lxml import etree
+
+from jacobcli.errors import UsageError
+
+SKIPPED_DIRECTORIES = frozenset({"build", "install", "log", "node_modules", "venv", "__pycache__"})
+_XACRO_DIRECTIVES = frozenset(
+    {"macro", "property", "arg", "include", "if", "unless", "element", "attribute"}
+)
+_MAX_SNIFF_BYTES = 32 * 1024 * 1024
+
+
+@dataclass(frozen=True)
+class Discovery:
+    """The robot files found, and the notes about what was skipped or matched nothing."""
+
+    files: tuple[str, ...]
+    notes: tuple[str, ...] = ()
+
+
+def is_robot_file(path: Path) -> bool:
+    """True for ``.urdf`` files and xacro files that describe a robot (not macro libraries).
+
+    A xacro file that does not parse counts as a robot, so its error gets reported.
+    """
+    name = path.name
+    if name.endswith(".urdf"):
+        return True
+    if not name.endswith(".xacro"):
+        return False
+    try:
+        if path.stat().st_size > _MAX_SNIFF_BYTES:
+            return True
+        parser = etree.XMLParser(
+            resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False
+        )
+        root = etree.parse(str(path), parser).getroot()
+    except (OSError, etree.XMLSyntaxError):
+        return True
+    return _declares_robot(root)
+
+
+def _declares_robot(root: etree._Element) -> bool:
+    if not isinstance(root.tag, str) or etree.QName(root).localname != "robot":
+        return False
+    stack = list(root)
+    while stack:
+        element = stack.pop()
+        if not isinstance(element.tag, str):
+            continue
+        qname = etree.QName(element)
+        if "xacro" in (qname.namespace or ""):
+            if qname.localname == "macro":
+                continue  # definitions are not the robot
+            if qname.localname not in _XACRO_DIRECTIVES:
+                return True  # a macro call
+        elif qname.localname == "link":
+            return True
+        stack.extend(element)
+    return False
+
+
+def discover(inputs: Sequence[str]) -> Discovery:
+    """Expand ``inputs`` (files, globs, directories, ``-``) into robot files, in order.
+
+    A path that does not exist (and is no glob) is a :class:`UsageError`.
+    """
+    found: dict[str, None] = {}
+    notes: list[str] = []
+    for item in inputs:
+        if item == "-":
+            found.setdefault("-", None)
+            continue
+        path = Path(item)
+        if path.is_dir():
+            matches = _walk(path)
+            if not matches:
+                notes.append(f"{item}: no URDF or robot xacro files in this directory")
+        elif path.exists():
+            matches = [item] if is_robot_file(path) or not _is_xacro(path) else []
+            if not matches:
+                notes.append(f"{item}: skipped (a xacro macro file, not a robot)")
+        elif glob.has_magic(item):
+            matches = [m for m in sorted(glob.glob(item, recursive=True)) if _candidate(Path(m))]
+            if not matches:
+                notes.append(f"{item}: the pattern matched no robot files")
+        else:
+            raise UsageError(f"no such file or directory: {item}")
+        for match in matches:
+            found.setdefault(match, None)
+    return Discovery(files=tuple(found), notes=tuple(notes))
+
+
+def _is_xacro(path: Path) -> bool:
+    return path.name.endswith(".xacro")
+
+
+def _candidate(path: Path) -> bool:
+    return path.is_file() and is_robot_file(path)
+
+
+def _walk(directory: Path) -> list[str]:
+    matches = []
+    for current, subdirectories, names in os.walk(directory):
+        subdirectories[:] = sorted(
+            d
+            for d in subdirectories
+            if not d.startswith(".") and d not in SKIPPED_DIRECTORIES and not d.endswith("venv")
+        )
+        for name in sorted(names):
+            candidate = Path(current) / name
+            if (name.endswith((".urdf", ".xacro"))) and _candidate(candidate):
+                matches.append(str(candidate))
+    return matches

@@ -1,0 +1,231 @@
+"""Checking one file: load it stage by stage and run every applicable rule.
+
+Stages: INPUT (read, expand xacro, strict parse; a :class:`~jacobcli.errors.JacobError` becomes
+``context.load_error``, which the input rules report), DESCRIPTION (the structure rules; an
+error-severity structure problem stops here, so an invalid tree never reaches Pinocchio) and
+MODEL (build the Pinocchio model, resolve the frames, run the model rules). The model is built
+before the input rules run, so a :class:`~jacobcli.errors.ModelBuildError` or an unknown
+``--frame`` is reported by them too. A rule that raises is reported as ``internal-error``
+naming the rule; the other rules still run.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field, fields, is_dataclass
+from enum import Enum
+from typing import Any
+
+from jacobcli.checks.model import CheckContext, Finding, Location, Rule, Severity, Stage
+from jacobcli.checks.report import FileResult, RuleRun, RunStatus
+from jacobcli.checks.selection import RuleSelection
+from jacobcli.errors import JacobError
+from jacobcli.loading.loader import LoadOptions
+
+INTERNAL_ERROR_NAME = "internal-error"
+Progress = Callable[[str], None]
+"""Told what is about to run (``"running rule J201 (jacobian-fd-mismatch)"``), to name a crash."""
+
+
+@dataclass(frozen=True)
+class FileRequest:
+    """One file to check: how to load it, which frames, and the settings rules see."""
+
+    load_options: LoadOptions
+    frames: tuple[str, ...] = ()
+    settings: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class CheckPlan:
+    """The candidate rules and the selection that filters them per file."""
+
+    rules: tuple[Rule, ...]
+    selection: RuleSelection = field(default_factory=RuleSelection)
+
+    def internal_rule(self) -> Rule:
+        """The rule internal errors are reported under (``J009 internal-error``)."""
+        return internal_error_rule(self.rules)
+
+
+def internal_error_rule(rules: Sequence[Rule] = ()) -> Rule:
+    """``internal-error`` from ``rules`` or the registry (a stand-in if neither has it)."""
+    for candidate in rules:
+        if candidate.name == INTERNAL_ERROR_NAME:
+            return candidate
+    from jacobcli.checks.registry import get_rule
+
+    return get_rule(INTERNAL_ERROR_NAME) or Rule(
+        id="J009",
+        name=INTERNAL_ERROR_NAME,
+        severity=Severity.ERROR,
+        stage=Stage.INPUT,
+        summary="jacob itself failed: a rule crashed, or a native library crashed.",
+        doc="jacob itself failed: a rule crashed, or a native library crashed.",
+        options={},
+        check=lambda context, options: (),
+    )
+
+
+def internal_finding(rule: Rule, file: str, message: str, **data: Any) -> Finding:
+    """An internal-error finding about ``file``."""
+    return rule.finding(message, Location(file=file), **data)
+
+
+def check_file(
+    request: FileRequest, plan: CheckPlan, *, progress: Progress | None = None
+) -> FileResult:
+    """Check one file with the rules of ``plan`` that apply to it."""
+    started = time.monotonic()
+    tell = progress or (lambda what: None)
+    location = request.load_options.location
+    rules = plan.selection.rules_for(plan.rules, location)
+    internal = plan.internal_rule()
+    context = CheckContext(
+        file=location, load_options=request.load_options, settings=request.settings
+    )
+    findings: list[Finding] = []
+    skip_reason = _load(context, request, internal, findings, tell)
+    display = context.description.display_name if context.description else location
+    runs: list[RuleRun] = []
+
+    input_rules = [r for r in rules if r.stage is Stage.INPUT]
+    before = len(findings)
+    _run_rules(input_rules, context, internal, display, findings, runs, tell)
+    if context.load_error is not None and len(findings) == before:
+        findings.append(
+            internal.finding(
+                " ".join(context.load_error.message.split()),
+                Location(file=context.load_error.file or display, line=context.load_error.line),
+                error_type=type(context.load_error).__name__,
+            )
+        )
+    later = {
+        Stage.DESCRIPTION: None if context.description else "the file did not load",
+        Stage.MODEL: None if context.robot else skip_reason,
+    }
+    for stage, reason in later.items():
+        stage_rules = [r for r in rules if r.stage is stage]
+        if reason is None:
+            _run_rules(stage_rules, context, internal, display, findings, runs, tell)
+        else:
+            runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, reason) for r in stage_rules)
+    return FileResult(
+        path=display,
+        findings=tuple(plan.selection.apply_severity(f) for f in findings),
+        runs=tuple(runs),
+        frames=tuple(frame.name for frame in context.frames),
+        sha256=context.description.sha256 if context.description else None,
+        seconds=time.monotonic() - started,
+    )
+
+
+def _load(
+    context: CheckContext,
+    request: FileRequest,
+    internal: Rule,
+    findings: list[Finding],
+    tell: Progress,
+) -> str | None:
+    """Load description, model and frames into ``context``; return why MODEL is skipped."""
+    from jacobcli.loading.loader import load_description, robot_from_description
+
+    options = request.load_options
+    try:
+        tell("reading and parsing the file")
+        context.description = load_description(options, raise_on_error=False)
+    except JacobError as error:
+        context.load_error = error
+        return "the file did not load"
+    except Exception as error:  # a bug in the loader: report it, check the other files
+        findings.append(_crash(internal, context.file, "loading the file", error))
+        return "the file did not load"
+    description = context.description
+    if any(getattr(p, "severity", None) == "error" for p in description.problems):
+        return "the description has structural errors"
+    try:
+        tell("building the Pinocchio model")
+        context.robot = robot_from_description(description, options)
+    except JacobError as error:
+        context.load_error = error
+        return "the Pinocchio model did not build"
+    except Exception as error:
+        findings.append(_crash(internal, description.display_name, "building the model", error))
+        return "the Pinocchio model did not build"
+    names = request.frames or tuple(context.robot.leaf_links())
+    frames = []
+    for name in names:
+        try:
+            frames.append(context.robot.frame(name))
+        except JacobError as error:
+            context.load_error = context.load_error or error
+    context.frames = tuple(frames)
+    return None
+
+
+def _run_rules(
+    rules: Sequence[Rule],
+    context: CheckContext,
+    internal: Rule,
+    display: str,
+    findings: list[Finding],
+    runs: list[RuleRun],
+    tell: Progress,
+) -> None:
+    from jacobcli.checks.rules_common import rule_options
+
+    for rule in rules:
+        tell(f"running rule {rule.id} ({rule.name})")
+        try:
+            produced = [_portable(f) for f in rule.check(context, rule_options(context, rule))]
+        except MemoryError:
+            raise  # the batch runner reports the memory budget by name
+        except Exception as error:
+            findings.append(
+                _crash(internal, display, f"running rule {rule.id} ({rule.name})", error)
+            )
+        else:
+            findings.extend(produced)
+        runs.append(RuleRun(rule.id, rule.name, RunStatus.RAN))
+
+
+def _crash(internal: Rule, file: str, what: str, error: Exception) -> Finding:
+    text = " ".join(str(error).split()) or "(no message)"
+    return internal.finding(
+        f"internal error while {what}: {type(error).__name__}: {text}",
+        Location(file=file),
+        while_running=what,
+        exception=type(error).__name__,
+    )
+
+
+def _portable(finding: Finding) -> Finding:
+    """``finding`` with its data reduced to plain Python (it crosses a pipe and becomes JSON)."""
+    if not isinstance(finding, Finding):
+        raise TypeError(f"a rule yielded {type(finding).__name__}, not a Finding")
+    data = {str(key): _plain(value) for key, value in dict(finding.data).items()}
+    return Finding(
+        rule_id=finding.rule_id,
+        rule_name=finding.rule_name,
+        severity=Severity(finding.severity),
+        message=str(finding.message),
+        location=finding.location,
+        data=data,
+    )
+
+
+def _plain(value: Any) -> Any:
+    if value is None or isinstance(value, bool | int | float | str):
+        return value  # NaN and infinity stay: the JSON writer nulls and lists them
+    if isinstance(value, Enum):
+        return _plain(value.value)
+    if hasattr(value, "tolist") and hasattr(value, "dtype"):
+        return _plain(value.tolist())
+    if is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in fields(value)}
+    if isinstance(value, Mapping):
+        return {str(key): _plain(item) for key, item in value.items()}
+    if isinstance(value, list | tuple | set | frozenset):
+        return [_plain(item) for item in value]
+    return str(value)

@@ -1,0 +1,129 @@
+"""Which rules run, on which files, at which severity.
+
+A rule is named by its id (``J201``), an id prefix (``J2``, ``J20``; ``J`` or ``ALL`` for
+every rule) or its kebab-case name (``jacobian-fd-mismatch``). ``select`` (empty: every rule)
+is applied first, then ``ignore``; per-file ignores remove rules for files matching a glob;
+severity overrides replace a rule's severity, the most specific key winning (id or name over a
+longer prefix over a shorter one).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fnmatch
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from pathlib import Path, PurePath
+
+from jacobcli.checks.model import Finding, Rule, Severity
+
+_ID = re.compile(r"^J\d{3}$")
+_PREFIX = re.compile(r"^J\d{0,2}$")
+
+
+class SelectorError(ValueError):
+    """A rule selector names no rule (the caller adds where it came from)."""
+
+
+def check_selector(key: str, rules: Sequence[Rule]) -> str:
+    """Return ``key`` normalised (ids upper-case), or raise :class:`SelectorError`."""
+    text = key.strip()
+    if text.upper() == "ALL" or _PREFIX.match(text.upper()):
+        return text.upper()
+    if _ID.match(text.upper()):
+        if any(rule.id == text.upper() for rule in rules):
+            return text.upper()
+        raise SelectorError(f"unknown rule id '{text}'")
+    if any(rule.name == text for rule in rules):
+        return text
+    raise SelectorError(
+        f"unknown rule '{text}' (expected an id like J201, a prefix like J2, or a name)"
+    )
+
+
+def matches(rule_id: str, rule_name: str, key: str) -> bool:
+    """True when selector ``key`` names the rule ``rule_id`` / ``rule_name``."""
+    upper = key.upper()
+    if upper in ("ALL", "J"):
+        return True
+    if _ID.match(upper):
+        return rule_id == upper
+    if _PREFIX.match(upper):
+        return rule_id.startswith(upper)
+    return rule_name == key
+
+
+def _specificity(key: str) -> int:
+    upper = key.upper()
+    if upper in ("ALL", "J"):
+        return 0
+    if _PREFIX.match(upper):
+        return len(upper)
+    return 10  # a full id or a name
+
+
+@dataclass(frozen=True)
+class RuleSelection:
+    """Selection, ignores, per-file ignores and severity overrides, already validated."""
+
+    select: tuple[str, ...] = ()
+    ignore: tuple[str, ...] = ()
+    severity: Mapping[str, Severity] = field(default_factory=dict)
+    per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    """(glob, selectors) pairs; globs are matched against the path relative to ``root``."""
+    root: str | None = None
+
+    def selected(self, rules: Iterable[Rule]) -> list[Rule]:
+        """The rules that run at all: selected, then not ignored."""
+        chosen = []
+        for rule in rules:
+            if self.select and not any(matches(rule.id, rule.name, key) for key in self.select):
+                continue
+            if any(matches(rule.id, rule.name, key) for key in self.ignore):
+                continue
+            chosen.append(rule)
+        return chosen
+
+    def ignored_for(self, path: str) -> tuple[str, ...]:
+        """The selectors per-file-ignored for ``path``."""
+        candidates = _path_forms(path, self.root)
+        ignored: list[str] = []
+        for pattern, keys in self.per_file_ignores:
+            if any(fnmatch.fnmatchcase(form, pattern) for form in candidates):
+                ignored.extend(keys)
+        return tuple(ignored)
+
+    def rules_for(self, rules: Iterable[Rule], path: str) -> list[Rule]:
+        """The selected rules that apply to ``path`` (per-file ignores removed)."""
+        ignored = self.ignored_for(path)
+        return [
+            r for r in self.selected(rules) if not any(matches(r.id, r.name, k) for k in ignored)
+        ]
+
+    def severity_of(self, rule_id: str, rule_name: str) -> Severity | None:
+        """The overriding severity for a rule, or None to keep the finding's own."""
+        best: tuple[int, Severity] | None = None
+        for key, level in self.severity.items():
+            if matches(rule_id, rule_name, key):
+                rank = _specificity(key)
+                if best is None or rank > best[0]:
+                    best = (rank, level)
+        return best[1] if best else None
+
+    def apply_severity(self, finding: Finding) -> Finding:
+        """``finding`` with its rule's severity override applied."""
+        level = self.severity_of(finding.rule_id, finding.rule_name)
+        if level is None or level == finding.severity:
+            return finding
+        return replace(finding, severity=level)
+
+
+def _path_forms(path: str, root: str | None) -> list[str]:
+    """``path`` as given, relative to ``root`` (when inside it), and its file name (posix)."""
+    pure = PurePath(path)
+    forms = [pure.as_posix(), pure.name]
+    if root is not None:
+        with contextlib.suppress(ValueError, OSError):
+            forms.append(Path(path).resolve().relative_to(Path(root).resolve()).as_posix())
+    return forms

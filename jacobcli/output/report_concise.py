@@ -1,0 +1,36 @@
+"""``--format concise``: one line per finding, ``path:line:col: J201 [error] message (name)``."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, TextIO
+
+from jacobcli.output.reporters import ReportStyle, summary_line
+from jacobcli.output.text import plain
+
+if TYPE_CHECKING:
+    from jacobcli.checks.model import Finding
+    from jacobcli.checks.report import CheckReport
+
+
+def one_line(text: object) -> str:
+    """``text`` without control characters, on one line."""
+    return " ".join(plain(text).split())
+
+
+def finding_line(finding: Finding) -> str:
+    """``path:line:1: J201 [error] message (name)``; ``path:`` alone when the line is unknown."""
+    where = one_line(finding.location.file)
+    if finding.location.line:
+        where += f":{finding.location.line}:1"
+    return (
+        f"{where}: {finding.rule_id} [{finding.severity.value}] "
+        f"{one_line(finding.message)} ({finding.rule_name})"
+    )
+
+
+def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
+    """Write every finding, then (unless quiet) the summary line."""
+    for finding in report.findings():
+        stream.write(finding_line(finding) + "\n")
+    if not style.quiet:
+        stream.write(summary_line(report) + "\n")

@@ -1,0 +1,59 @@
+"""``--format github``: GitHub Actions workflow commands, most severe first.
+
+GitHub shows at most 10 error and 10 warning annotations per step; the last line says how
+many more are only in the log. Values are escaped as the runner expects (``%``, CR and LF
+everywhere; ``:`` and ``,`` too inside properties).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, TextIO
+
+from jacobcli.checks.model import Severity
+from jacobcli.output.reporters import ReportStyle, summary_line
+from jacobcli.output.text import plain
+
+if TYPE_CHECKING:
+    from jacobcli.checks.model import Finding
+    from jacobcli.checks.report import CheckReport
+
+ANNOTATION_CAP = 10
+COMMANDS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "notice"}
+
+
+def escape_data(text: object) -> str:
+    """Escape a command's message (control characters other than CR/LF are stripped)."""
+    return plain(text).replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+
+
+def escape_property(text: object) -> str:
+    """Escape a property value (``file=``, ``title=``)."""
+    return escape_data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def annotation(finding: Finding) -> str:
+    """``::error file=...,line=...,title=J201 name::message``."""
+    properties = [f"file={escape_property(finding.location.file)}"]
+    if finding.location.line:
+        properties.append(f"line={finding.location.line}")
+    properties.append(f"title={escape_property(f'{finding.rule_id} {finding.rule_name}')}")
+    return f"::{COMMANDS[finding.severity]} {','.join(properties)}::{escape_data(finding.message)}"
+
+
+def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
+    """Write the annotations, the count of capped ones and the summary line."""
+    findings = sorted(report.findings(), key=lambda f: -f.severity.rank)
+    for finding in findings:
+        stream.write(annotation(finding) + "\n")
+    hidden = {
+        severity: max(0, sum(1 for f in findings if f.severity is severity) - ANNOTATION_CAP)
+        for severity in (Severity.ERROR, Severity.WARNING)
+    }
+    if any(hidden.values()):
+        stream.write(
+            f"jacob: GitHub shows {ANNOTATION_CAP} error and {ANNOTATION_CAP} warning annotations "
+            f"per step; {hidden[Severity.ERROR]} more errors and {hidden[Severity.WARNING]} more "
+            "warnings are only in this log.\n"
+        )
+    if not style.quiet:
+        stream.write(summary_line(report) + "\n")

@@ -1,0 +1,93 @@
+"""``--format junit``: JUnit XML for GitLab, Jenkins and ``colcon test-result``.
+
+One ``<testsuite>`` per file and one ``<testcase>`` per rule and subject, passing checks
+included. A case fails (``<failure>``) when a finding is at or above ``--fail-on``, so the
+failures are exactly what fails the run; findings below the threshold (warnings by default)
+are listed in the case's ``<system-out>``. ``internal-error`` findings are ``<error>``s;
+rules whose stage was not reached are ``<skipped>``.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from typing import TYPE_CHECKING, TextIO
+
+from jacobcli.checks.report import JUnitCase, junit_cases
+from jacobcli.output.reporters import ReportStyle
+from jacobcli.output.text import plain
+
+if TYPE_CHECKING:
+    from jacobcli.checks.model import Finding
+    from jacobcli.checks.report import CheckReport
+
+INTERNAL_ERROR = "internal-error"
+
+
+def _text(value: object) -> str:
+    """XML-safe text: control characters (illegal in XML 1.0) replaced."""
+    return plain(value)
+
+
+def _describe(finding: Finding) -> str:
+    line = f":{finding.location.line}" if finding.location.line else ""
+    return (
+        f"{finding.location.file}{line}: {finding.rule_id} [{finding.severity.value}] "
+        f"{finding.message} ({finding.rule_name})"
+    )
+
+
+def _case_element(case: JUnitCase) -> ET.Element:
+    element = ET.Element(
+        "testcase", {"classname": _text(case.classname), "name": _text(case.name), "time": "0"}
+    )
+    element.set("file", _text(case.classname))
+    if case.skipped is not None:
+        ET.SubElement(element, "skipped", {"message": _text(case.skipped)})
+    for finding in case.failures:
+        tag = "error" if finding.rule_name == INTERNAL_ERROR else "failure"
+        child = ET.SubElement(
+            element, tag, {"message": _text(finding.message), "type": finding.rule_id}
+        )
+        child.text = _text(_describe(finding))
+    if case.notes:
+        out = ET.SubElement(element, "system-out")
+        out.text = _text("\n".join(_describe(f) for f in case.notes))
+    return element
+
+
+def _counts(cases: list[JUnitCase]) -> dict[str, str]:
+    failures = sum(1 for c in cases if any(f.rule_name != INTERNAL_ERROR for f in c.failures))
+    errors = sum(
+        1
+        for c in cases
+        if any(f.rule_name == INTERNAL_ERROR for f in c.failures)
+        and not any(f.rule_name != INTERNAL_ERROR for f in c.failures)
+    )
+    skipped = sum(1 for c in cases if c.skipped is not None)
+    return {
+        "tests": str(len(cases)),
+        "failures": str(failures),
+        "errors": str(errors),
+        "skipped": str(skipped),
+    }
+
+
+def junit_document(report: CheckReport) -> ET.Element:
+    """The ``<testsuites>`` element of a report."""
+    cases = junit_cases(report)
+    root = ET.Element("testsuites", {"name": "jacob check", **_counts(cases)})
+    for result in report.files:
+        own = [c for c in cases if c.classname == result.path]
+        suite = ET.SubElement(root, "testsuite", {"name": _text(result.path), **_counts(own)})
+        suite.set("time", f"{result.seconds:.3f}")
+        suite.extend(_case_element(case) for case in own)
+    return root
+
+
+def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
+    """Write the JUnit XML document."""
+    root = junit_document(report)
+    ET.indent(root)
+    stream.write('<?xml version="1.0" encoding="utf-8"?>\n')
+    stream.write(ET.tostring(root, encoding="unicode"))
+    stream.write("\n")

@@ -1,0 +1,88 @@
+"""``--format sarif``: SARIF 2.1.0 for GitHub code scanning, rule metadata from the registry."""
+
+from __future__ import annotations
+
+from pathlib import PurePosixPath, PureWindowsPath
+from typing import TYPE_CHECKING, Any, TextIO
+
+from jacobcli import __version__
+from jacobcli.checks.model import Severity
+from jacobcli.output.jsonable import dumps_strict
+from jacobcli.output.reporters import ReportStyle
+
+if TYPE_CHECKING:
+    from jacobcli.checks.model import Finding, Rule
+    from jacobcli.checks.report import CheckReport
+
+SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
+LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
+
+
+def artifact_uri(path: str) -> str:
+    """A file path as a SARIF artifact URI (relative posix, or ``file://`` when absolute)."""
+    posix = path.replace("\\", "/") if PureWindowsPath(path).drive == "" else path
+    pure = PurePosixPath(posix)
+    if pure.is_absolute():
+        return pure.as_uri()
+    return "".join(ch if ch.isalnum() or ch in "/._-~" else f"%{ord(ch):02X}" for ch in posix)
+
+
+def _descriptor(rule: Rule) -> dict[str, Any]:
+    return {
+        "id": rule.id,
+        "name": rule.name,
+        "shortDescription": {"text": rule.summary},
+        "fullDescription": {"text": rule.doc},
+        "help": {"text": rule.doc},
+        "defaultConfiguration": {"level": LEVELS[rule.severity]},
+        "properties": {"stage": rule.stage.value},
+    }
+
+
+def _result(finding: Finding, index: dict[str, int]) -> dict[str, Any]:
+    physical: dict[str, Any] = {"artifactLocation": {"uri": artifact_uri(finding.location.file)}}
+    if finding.location.line:
+        physical["region"] = {"startLine": finding.location.line}
+    result: dict[str, Any] = {
+        "ruleId": finding.rule_id,
+        "level": LEVELS[finding.severity],
+        "message": {"text": finding.message},
+        "locations": [{"physicalLocation": physical}],
+        "properties": {"name": finding.rule_name, "data": dict(finding.data)},
+    }
+    if finding.rule_id in index:
+        result["ruleIndex"] = index[finding.rule_id]
+    if finding.location.name:
+        result["locations"][0]["logicalLocations"] = [
+            {"name": finding.location.name, "kind": finding.location.element or "element"}
+        ]
+    return result
+
+
+def sarif_document(report: CheckReport) -> dict[str, Any]:
+    """The SARIF log of a report."""
+    index = {rule.id: i for i, rule in enumerate(report.rules)}
+    return {
+        "$schema": SARIF_SCHEMA,
+        "version": "2.1.0",
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "jacob",
+                        "version": __version__,
+                        "informationUri": "https://github.com/jacob-urdf/jacob",
+                        "rules": [_descriptor(rule) for rule in report.rules],
+                    }
+                },
+                "results": [_result(f, index) for f in report.findings()],
+                "invocations": [{"executionSuccessful": True}],
+            }
+        ],
+    }
+
+
+def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
+    """Write the SARIF document."""
+    stream.write(dumps_strict(sarif_document(report)))
+    stream.write("\n")
