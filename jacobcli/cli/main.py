@@ -1,7 +1,8 @@
 """The ``jacob`` entry point: run the Typer app and map every failure to an exit code.
 
 Known errors print one line, ``jacob: error: <file>[:<line>]: <message>``, on stderr;
-``--debug`` or ``JACOB_DEBUG=1`` adds the traceback.
+``--debug`` or ``JACOB_DEBUG=1`` adds the traceback. Every command runs inside the time and
+memory budget of :mod:`jacobcli.cli.budget` (``--time-limit``, ``--memory-limit``).
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
     import typer
 
+    from jacobcli.cli import budget
     from jacobcli.cli.app import build_app
 
     click = _click_exceptions()
@@ -47,7 +49,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     debug = _debug(args)
     args = [a for a in args if a != "--debug"]
     try:
-        result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
+        args, limits = budget.split_budget_arguments(args)
+        with budget.enforced(limits):
+            result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
+    except getattr(click, "NoArgsIsHelpError", ()) as error:  # bare ``jacob``: the help text
+        sys.stderr.write(f"{error.format_message()}\n")
+        return int(ExitCode.INPUT_ERROR)
     except click.UsageError as error:
         if debug:
             traceback.print_exc()

@@ -19,7 +19,7 @@ def inspect_json(result: InspectResult) -> dict[str, Any]:
     """The ``result`` block of the JSON envelope."""
     document: dict[str, Any] = {"joints": to_jsonable(result.joints)}
     if result.tree is not None:
-        document["tree"] = to_jsonable(result.tree)
+        document["tree"] = tree_rows(result.tree)
     if result.frames is not None:
         document["frames"] = to_jsonable(result.frames)
     report = result.frame_report
@@ -35,6 +35,28 @@ def inspect_json(result: InspectResult) -> dict[str, Any]:
             for e in report.evaluations
         ]
     return to_jsonable(document)
+
+
+def tree_rows(node: TreeNode) -> list[dict[str, Any]]:
+    """The tree as a flat depth-first list of ``{link, parent_link, joint, joint_type, depth}``.
+
+    Flat, because a nested document as deep as a long chain overflows JSON encoders and parsers.
+    """
+    rows: list[dict[str, Any]] = []
+    stack: list[tuple[TreeNode, str | None, int]] = [(node, None, 0)]
+    while stack:
+        current, parent, depth = stack.pop()
+        rows.append(
+            {
+                "link": current.link,
+                "parent_link": parent,
+                "joint": current.joint,
+                "joint_type": current.joint_type,
+                "depth": depth,
+            }
+        )
+        stack.extend((child, current.link, depth + 1) for child in reversed(current.children))
+    return rows
 
 
 def _summary(result: InspectResult, path: str, sha256: str) -> Table:
