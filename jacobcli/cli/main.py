@@ -51,8 +51,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args, limits = budget.split_budget_arguments(args)
         with budget.enforced(limits):
-            args, limits = budget.split_budget_arguments(args)
-        with budget.enforced(limits):
             result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
     except getattr(click, "NoArgsIsHelpError", ()) as error:  # bare ``jacob``: the help text
         sys.stderr.write(f"{error.format_message()}\n")
