@@ -13,7 +13,16 @@ from typing import Any
 
 from jacobcli.checks.model import CheckFunction, Rule, Severity, Stage
 
-RULE_MODULES: tuple[str, ...] = ()
+RULE_MODULES: tuple[str, ...] = (
+    "rules_input",
+    "rules_structure",
+    "rules_structure_values",
+    "rules_assets",
+    "rules_limits",
+    "rules_dynamics",
+    "rules_kinematics",
+    "rules_rank",
+)
 """Modules under ``jacobcli.checks`` that define rules (imported by :func:`all_rules`)."""
 
 _RULES: dict[str, Rule] = {}
