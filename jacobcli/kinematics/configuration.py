@@ -97,33 +97,77 @@ def mid_range(robot: Robot) -> np.ndarray:
     return q
 
 
-def random_configuration(robot: Robot, rng: np.random.Generator) -> np.ndarray:
+@dataclass(frozen=True)
+class SamplingPlan:
+    """What :func:`random_configuration` draws for one robot, worked out once.
+
+    ``low``/``high`` bound the draws for unbounded coordinates in joint order; ``is_translation``
+    says which of them are written into q directly (``target`` is then a q index, else a v
+    index). Bounded scalar joints are drawn afterwards at ``bounded_q``.
+    """
+
+    neutral: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+    is_translation: np.ndarray
+    target: np.ndarray
+    bounded_q: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+
+
+def sampling_plan(robot: Robot) -> SamplingPlan:
+    """Precompute the draws of :func:`random_configuration` (reuse it for many samples)."""
+    low, high, is_translation, target = [], [], [], []
+    bounded_q, lower, upper = [], [], []
+    for joint in robot.joints:
+        if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
+            bounded_q.append(joint.idx_q)
+            lower.append(joint.lower[0])
+            upper.append(joint.upper[0])
+            continue
+        if joint.nv == 0 or (joint.nq == 1 and _bounded(joint)):
+            continue
+        for offset, label in enumerate(joint.velocity_labels):
+            translation = label.endswith((":vx", ":vy", ":vz")) or joint.kind == "prismatic"
+            half = UNBOUNDED_TRANSLATION_BOX if translation else math.pi
+            low.append(-half)
+            high.append(half)
+            is_translation.append(translation)
+            target.append((joint.idx_q if translation else joint.idx_v) + offset)
+    return SamplingPlan(
+        neutral=neutral(robot),
+        low=np.array(low, dtype=float),
+        high=np.array(high, dtype=float),
+        is_translation=np.array(is_translation, dtype=bool),
+        target=np.array(target, dtype=int),
+        bounded_q=np.array(bounded_q, dtype=int),
+        lower=np.array(lower, dtype=float),
+        upper=np.array(upper, dtype=float),
+    )
+
+
+def random_configuration(
+    robot: Robot, rng: np.random.Generator, plan: SamplingPlan | None = None
+) -> np.ndarray:
     """A random configuration inside the limits.
 
     Bounded scalar joints: uniform in [lower, upper]. Continuous joints: angle uniform in
     [-pi, pi]. Unbounded translations: uniform in the box of half-width
     ``UNBOUNDED_TRANSLATION_BOX``. Rotations of free-flyer, planar and spherical joints: the
     exponential of a tangent vector uniform in [-pi, pi]^k (quaternions stay normalised).
+    Pass a :func:`sampling_plan` when drawing many configurations (same draws, faster).
     """
+    plan = plan or sampling_plan(robot)
+    values = rng.uniform(plan.low, plan.high)
     v = np.zeros(robot.nv)
+    rotations = ~plan.is_translation
+    v[plan.target[rotations]] = values[rotations]
     # Translations are written into q directly: integrating a free-flyer or planar twist
     # couples them with the rotation and would leave the box.
-    translations: list[tuple[int, float]] = []
-    for joint in robot.joints:
-        if joint.nv == 0 or (joint.nq == 1 and _bounded(joint)):
-            continue
-        for offset, label in enumerate(joint.velocity_labels):
-            if label.endswith((":vx", ":vy", ":vz")) or joint.kind == "prismatic":
-                value = rng.uniform(-UNBOUNDED_TRANSLATION_BOX, UNBOUNDED_TRANSLATION_BOX)
-                translations.append((joint.idx_q + offset, value))
-            else:
-                v[joint.idx_v + offset] = rng.uniform(-math.pi, math.pi)
-    q = robot.integrate(neutral(robot), v)
-    for index, value in translations:
-        q[index] = value
-    for joint in robot.joints:
-        if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
-            q[joint.idx_q] = rng.uniform(joint.lower[0], joint.upper[0])
+    q = robot.integrate(plan.neutral, v)
+    q[plan.target[plan.is_translation]] = values[plan.is_translation]
+    q[plan.bounded_q] = rng.uniform(plan.lower, plan.upper)
     return q
 
 
@@ -260,14 +304,7 @@ def resolve_configurations(robot: Robot, request: ConfigurationRequest) -> Resol
             configurations.append(Configuration("mid", mid_range(robot)))
         elif keyword == "neutral":
             configurations.append(Configuration("neutral", neutral(robot)))
-    rng = np.random.default_rng(request.seed)
-    count = (
-        request.samples
-        if request.samples > 0
-        else (1 if request.keyword == "random" and not configurations else 0)
-    )
-    for i in range(count):
-        configurations.append(Configuration(f"random[{i}]", random_configuration(robot, rng)))
+    # Random samples are drawn inside the limits; only the explicit ones can violate them.
     warnings = []
     for configuration in configurations:
         outside = limit_violations(robot, configuration.q)
@@ -278,4 +315,13 @@ def resolve_configurations(robot: Robot, request: ConfigurationRequest) -> Resol
             if request.strict_limits:
                 raise ConfigurationError(message, file=robot.description.display_name)
             warnings.append(message)
+    rng = np.random.default_rng(request.seed)
+    count = (
+        request.samples
+        if request.samples > 0
+        else (1 if request.keyword == "random" and not configurations else 0)
+    )
+    plan = sampling_plan(robot) if count else None
+    for i in range(count):
+        configurations.append(Configuration(f"random[{i}]", random_configuration(robot, rng, plan)))
     return ResolvedConfigurations(tuple(configurations), tuple(warnings), request.seed)
