@@ -120,6 +120,7 @@ def test_missing_inertia_is_detected(tmp_path) -> None:
     robot = load(path)
     assert missing_inertia_links(robot) == ("link2",)
     assert missing_inertia_links(load(SAMPLES / "planar_2r.urdf")) == ()
+    assert missing_inertia_links(load(SAMPLES / "arm7.urdf")) == ()  # tcp: a marker frame
 
 
 def test_prismatic_columns_are_in_newtons() -> None:

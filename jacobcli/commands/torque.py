@@ -75,14 +75,25 @@ def gravity_torques(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 
 def missing_inertia_links(robot: Robot) -> tuple[str, ...]:
-    """Links with no ``<inertial>`` that move with some joint (their gravity is left out)."""
+    """Moving links with no ``<inertial>`` (their gravity is left out of ``g(q)``).
+
+    Leaf links on a fixed joint (TCP and tool marker frames) are not counted.
+    """
     moving = {
         str(f.name)
         for f in robot.model.frames
         if f.type == pin.FrameType.BODY and int(f.parentJoint) > 0
     }
+    description = robot.description
+    markers = {
+        j.child
+        for j in description.joints
+        if j.type == "fixed" and j.child in description.leaf_links
+    }
     return tuple(
-        link.name for link in robot.description.links if link.mass is None and link.name in moving
+        link.name
+        for link in description.links
+        if link.mass is None and link.name in moving and link.name not in markers
     )
 
 
