@@ -1,0 +1,264 @@
+"""``jacob compare``: check a Jacobian computed elsewhere; ``--export`` writes jacob's own."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+from jacobcli.cli import runtime
+from jacobcli.cli.options import CommonArgs, shared_options
+
+if TYPE_CHECKING:
+    from jacobcli.kinematics.robot import Robot
+    from jacobcli.loading.user_jacobians import UserJacobianSet
+
+COMPARE = "Compare"
+
+
+def _configuration_given(common: CommonArgs) -> bool:
+    return bool(
+        common.q is not None
+        or common.joints
+        or common.q_file is not None
+        or common.samples > 0
+        or common.config != "neutral"
+    )
+
+
+def _with_configurations(
+    robot: Robot, common: CommonArgs, jacobians: UserJacobianSet
+) -> tuple[UserJacobianSet, list[str]]:
+    """Fill in q from the command line for files without configurations (.npy)."""
+    from dataclasses import replace
+
+    from jacobcli.errors import UsageError
+
+    missing = [s for s in jacobians.samples if s.q_vector is None and s.q_joints is None]
+    if not missing:
+        if _configuration_given(common):
+            raise UsageError(
+                "the Jacobian file carries its own configurations: drop --q/--joint/--q-file/"
+                "--config/--samples"
+            )
+        return jacobians, []
+    if len(missing) != len(jacobians.samples):
+        raise UsageError("some samples in the file have a configuration and some do not")
+    resolved = runtime.configurations(robot, common)
+    configs = resolved.configurations
+    if len(configs) != len(jacobians.samples):
+        raise UsageError(
+            f"the file holds {len(jacobians.samples)} Jacobians but {len(configs)} "
+            "configurations were given (--q, --joint, --q-file, --config, --samples)"
+        )
+    samples = tuple(
+        replace(s, label=c.label, q_vector=tuple(float(v) for v in c.q))
+        for s, c in zip(jacobians.samples, configs, strict=True)
+    )
+    return replace(jacobians, samples=samples), list(resolved.warnings)
+
+
+def _export(
+    robot: Robot,
+    common: CommonArgs,
+    path: Path,
+    frame_name: str | None,
+    reference_text: str | None,
+    rows: str | None,
+    joint_order: str,
+) -> int:
+    from jacobcli.commands.compare import export_jacobians
+    from jacobcli.loading.user_jacobians import file_format, write_user_jacobians
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_compare import render_export
+
+    kind = file_format(path)
+    frame = robot.frame(frame_name) if frame_name else robot.default_frame()
+    reference = _reference(reference_text)
+    resolved = runtime.configurations(robot, common)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    exported = export_jacobians(
+        robot,
+        frame,
+        reference,
+        resolved.configurations,
+        rows=rows or "vw",
+        joint_order=joint_order,
+        joint_values=kind in ("json", "csv"),
+    )
+    write_user_jacobians(path, exported)
+    convention = f"{reference.value}, rows {exported.rows}, {joint_order} joint order"
+    if common.json:
+        runtime.emit_json(
+            make_envelope(
+                "compare",
+                result={"exported": str(path), "samples": len(exported.samples), "format": kind},
+                robot=robot,
+                frame=frame,
+                reference=reference,
+                configurations=resolved.configurations,
+                settings={"rows": exported.rows, "joint_order": joint_order},
+                warnings=warnings,
+            )
+        )
+    else:
+        render_export(
+            runtime.stdout_console(common), str(path), len(exported.samples), frame.name, convention
+        )
+    return 0
+
+
+def _normal(text: str) -> str:
+    key = text.strip().lower().replace("_", "-")
+    return "local-world-aligned" if key == "lwa" else key
+
+
+def _reference(text: str | None) -> Any:
+    from jacobcli.errors import UsageError
+    from jacobcli.kinematics.reference import Reference
+
+    try:
+        return Reference.parse(text) if text else Reference.LOCAL_WORLD_ALIGNED
+    except ValueError as error:
+        raise UsageError(str(error)) from error
+
+
+@shared_options(frame=False, configuration=True)
+def compare_command(
+    common: CommonArgs,
+    jacobian: Annotated[
+        Path | None,
+        typer.Option(
+            "--jacobian", help="Your Jacobians: .json, .csv, .npz or .npy.", rich_help_panel=COMPARE
+        ),
+    ] = None,
+    export: Annotated[
+        Path | None,
+        typer.Option(
+            "--export",
+            help="Write jacob's Jacobians (at --q/--samples/...) to this file instead.",
+            rich_help_panel=COMPARE,
+        ),
+    ] = None,
+    frame_name: Annotated[
+        str | None,
+        typer.Option(
+            "--frame",
+            "-f",
+            help="Frame (default: the file's, else the leaf link).",
+            rich_help_panel=COMPARE,
+        ),
+    ] = None,
+    reference_text: Annotated[
+        str | None,
+        typer.Option(
+            "--reference",
+            "-r",
+            help="local, world or local-world-aligned (default: the file's, else LWA).",
+            rich_help_panel=COMPARE,
+        ),
+    ] = None,
+    rows: Annotated[
+        str | None,
+        typer.Option(
+            "--rows",
+            help="Row order vw or wv (default: the file's, else vw).",
+            rich_help_panel=COMPARE,
+        ),
+    ] = None,
+    joint_order: Annotated[
+        str,
+        typer.Option(
+            "--joint-order", help="--export columns: pinocchio or urdf.", rich_help_panel=COMPARE
+        ),
+    ] = "pinocchio",
+    atol: Annotated[
+        float, typer.Option("--atol", help="Absolute tolerance.", rich_help_panel=COMPARE)
+    ] = 1e-6,
+    rtol: Annotated[
+        float, typer.Option("--rtol", help="Relative tolerance.", rich_help_panel=COMPARE)
+    ] = 1e-6,
+) -> int:
+    """Compare your Jacobians with jacob's and diagnose convention mistakes."""
+    from jacobcli.errors import UsageError
+
+    if (jacobian is None) == (export is None):
+        raise UsageError("pass exactly one of --jacobian FILE (compare) and --export FILE")
+    if atol < 0 or rtol < 0:
+        raise UsageError("--atol and --rtol must be non-negative")
+    robot = runtime.load_robot(common)
+    if export is not None:
+        return _export(robot, common, export, frame_name, reference_text, rows, joint_order)
+    assert jacobian is not None
+    return _compare(robot, common, jacobian, frame_name, reference_text, rows, atol, rtol)
+
+
+def _compare(
+    robot: Robot,
+    common: CommonArgs,
+    path: Path,
+    frame_name: str | None,
+    reference_text: str | None,
+    rows: str | None,
+    atol: float,
+    rtol: float,
+) -> int:
+    from jacobcli.commands.compare import compare_jacobians
+    from jacobcli.loading.user_jacobians import load_user_jacobians
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_compare import compare_json, render_compare
+
+    jacobians = load_user_jacobians(path)
+    warnings = list(robot.warnings)
+    for option, given, in_file in (
+        ("--frame", frame_name, jacobians.frame),
+        ("--reference", reference_text, jacobians.reference),
+        ("--rows", rows, jacobians.rows),
+    ):
+        if given and in_file and _normal(given) != _normal(in_file):
+            warnings.append(f"using {option} {given} (the file declares {in_file})")
+    name = frame_name or jacobians.frame
+    frame = robot.frame(name) if name else robot.default_frame()
+    if frame.note:
+        warnings.append(frame.note)
+    reference = _reference(reference_text or jacobians.reference)
+    jacobians, config_warnings = _with_configurations(robot, common, jacobians)
+    warnings += config_warnings
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    result = compare_jacobians(
+        robot,
+        frame,
+        reference,
+        jacobians,
+        atol,
+        rtol,
+        rows=rows or jacobians.rows,
+        degrees=common.degrees,
+    )
+    if common.json:
+        from jacobcli.kinematics.configuration import Configuration
+
+        runtime.emit_json(
+            make_envelope(
+                "compare",
+                result=compare_json(result),
+                robot=robot,
+                frame=frame,
+                reference=reference,
+                configurations=[Configuration(s.label, s.q) for s in result.samples],
+                settings={"atol": atol, "rtol": rtol, "rows": result.rows, "jacobian": str(path)},
+                warnings=warnings,
+            )
+        )
+    else:
+        render_compare(runtime.stdout_console(common), result)
+    return 0 if result.passed else 1
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``compare`` to the app."""
+    app.command(
+        "compare", help="Check a Jacobian computed elsewhere; diagnose its convention mistakes."
+    )(compare_command)
