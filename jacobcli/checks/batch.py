@@ -194,8 +194,8 @@ def _child_main(
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     if budget.memory:
-        _, hard = resource.getrlimit(resource.RLIMIT_AS)
-        limit = budget.memory if hard == resource.RLIM_INFINITY else min(budget.memory, hard)
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)  # never raise an existing limit
+        limit = budget.memory if soft == resource.RLIM_INFINITY else min(budget.memory, soft)
         resource.setrlimit(resource.RLIMIT_AS, (limit, hard))
     doing = ["starting"]
 

@@ -1,0 +1,259 @@
+"""The body of ``jacob check``: settings layers, targets, the batch run and the report.
+
+Imported by :mod:`jacobcli.cli.cmd_check` inside the command, never at ``jacob --help`` time.
+"""
+
+from __future__ import annotations
+
+import glob
+import os
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TextIO
+
+from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
+from jacobcli.checks.discovery import discover
+from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule
+from jacobcli.checks.model import Rule
+from jacobcli.checks.registry import all_rules
+from jacobcli.checks.report import CheckReport
+from jacobcli.checks.selection import RuleSelection
+from jacobcli.checks.settings import (
+    RobotEntry,
+    Settings,
+    environment_settings,
+    find_config,
+    load_config,
+    parse_severity,
+    parse_size,
+    resolve,
+    split_list,
+    validate_rule_keys,
+)
+from jacobcli.errors import UsageError
+from jacobcli.loading.loader import LoadOptions, parse_xacro_args
+from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
+from jacobcli.output.text import plain
+
+
+@dataclass(frozen=True)
+class CheckArgs:
+    """``jacob check``'s command line as parsed (None: not given)."""
+
+    inputs: tuple[str, ...] = ()
+    frames: tuple[str, ...] = ()
+    xacro: bool | None = None
+    xacro_args: tuple[str, ...] = ()
+    packages: tuple[str, ...] = ()
+    package_paths: tuple[str, ...] = ()
+    root_joint: str | None = None
+    mimic: bool | None = None
+    untrusted: bool = False
+    select: tuple[str, ...] = ()
+    ignore: tuple[str, ...] = ()
+    severity: tuple[str, ...] = ()
+    fail_on: str | None = None
+    exit_zero: bool = False
+    samples: int | None = None
+    seed: int | None = None
+    output_format: str | None = None
+    output: Path | None = None
+    color: str = "auto"
+    verbose: bool = False
+    quiet: bool = False
+    jobs: int | None = None
+    file_timeout: float | None = None
+    file_memory: str | None = None
+    config_file: Path | None = None
+    no_config: bool = False
+
+
+def command_line_settings(args: CheckArgs) -> Settings:
+    """The settings layer given on the command line."""
+    overrides = {}
+    for item in args.severity:
+        key, found, level = item.partition("=")
+        if not found:
+            raise UsageError(f"--severity expects RULE=LEVEL, got '{item}'")
+        try:
+            overrides[key.strip()] = parse_severity(level)
+        except ValueError as error:
+            raise UsageError(f"--severity {item}: {error}") from None
+    try:
+        fail_on = parse_severity(args.fail_on) if args.fail_on else None
+        memory = parse_size(args.file_memory) if args.file_memory else None
+    except ValueError as error:
+        raise UsageError(str(error)) from None
+    if args.jobs is not None and args.jobs < 1:
+        raise UsageError("--jobs must be 1 or more")
+    if args.samples is not None and args.samples < 0:
+        raise UsageError("--samples must be 0 or more")
+    return Settings(
+        select=split_list(args.select) or None,
+        ignore=split_list(args.ignore) or None,
+        severity=overrides or None,
+        fail_on=fail_on,
+        samples=args.samples,
+        seed=args.seed,
+        jobs=args.jobs,
+        file_timeout=args.file_timeout,
+        file_memory=memory,
+        output_format=args.output_format,
+    )
+
+
+def file_settings(args: CheckArgs) -> Settings:
+    """The configuration file's layer (empty with ``--no-config`` or when none is found)."""
+    if args.no_config:
+        return Settings()
+    if args.config_file is not None:
+        if not args.config_file.is_file():
+            raise UsageError(f"--config-file {args.config_file}: no such file")
+        return load_config(args.config_file)
+    first = next((i for i in args.inputs if i != "-" and not glob.has_magic(i)), None)
+    start = Path(first) if first and Path(first).exists() else Path.cwd()
+    found = find_config(start)
+    return load_config(found) if found else Settings()
+
+
+def resolved_settings(args: CheckArgs, rules: Sequence[Rule]) -> Settings:
+    """Command line > environment > file, every rule key checked against the registry."""
+    return resolve(
+        validate_rule_keys(command_line_settings(args), rules, "the command line"),
+        validate_rule_keys(environment_settings(os.environ), rules, "the environment"),
+        validate_rule_keys(file_settings(args), rules, "the configuration"),
+    )
+
+
+def targets(args: CheckArgs, settings: Settings) -> tuple[list[str], list[str]]:
+    """The files to check and notes about skipped inputs."""
+    if args.inputs:
+        found = discover(args.inputs)
+        return list(found.files), list(found.notes)
+    if not settings.robots:
+        raise UsageError(
+            "nothing to check: pass URDF/xacro files or directories, or list robots in "
+            "[tool.jacob] (pyproject.toml) or jacob.toml"
+        )
+    files: list[str] = []
+    notes: list[str] = []
+    for entry in settings.robots:
+        matches = (
+            sorted(glob.glob(entry.path, recursive=True))
+            if glob.has_magic(entry.path)
+            else [entry.path]
+        )
+        if not matches:
+            notes.append(f"{_shown(entry.path)}: the configured pattern matched no files")
+        files.extend(_shown(m) for m in matches if _shown(m) not in files)
+    return files, notes
+
+
+def _shown(path: str) -> str:
+    """``path`` relative to the working directory when it is inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return path
+
+
+def file_request(args: CheckArgs, settings: Settings, location: str) -> FileRequest:
+    """How to load and check one file: command line over its configured robot entry."""
+    entry = _entry_for(settings.robots, location) or RobotEntry(path=location)
+    untrusted = args.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
+    mimic = args.mimic if args.mimic is not None else entry.mimic
+    options = LoadOptions(
+        location=location,
+        xacro=args.xacro,
+        xacro_args={**entry.xacro_args, **parse_xacro_args(args.xacro_args)},
+        packages=tuple(args.packages) + entry.packages,
+        package_paths=args.package_paths,
+        root_joint=args.root_joint or entry.root_joint or "fixed",
+        mimic=True if mimic is None else mimic,
+        untrusted=untrusted,
+    )
+    return FileRequest(options, args.frames or entry.frames, settings.rule_settings())
+
+
+def _entry_for(robots: Sequence[RobotEntry], location: str) -> RobotEntry | None:
+    if location == "-":
+        return None
+    return next((entry for entry in robots if entry.matches(Path(location))), None)
+
+
+def run(args: CheckArgs) -> int:
+    """Run ``jacob check`` and return its exit code."""
+    if args.color not in ("auto", "always", "never"):
+        raise UsageError(f"--color must be auto, always or never, got '{args.color}'")
+    if args.root_joint is not None and args.root_joint not in ("fixed", "free-flyer", "planar"):
+        raise UsageError(
+            f"--root-joint must be fixed, free-flyer or planar, got '{args.root_joint}'"
+        )
+    rules = all_rules()
+    settings = resolved_settings(args, rules)
+    default_format = "table" if (args.output is None and sys.stdout.isatty()) else "concise"
+    name = settings.output_format or default_format
+    if name not in FORMATS:
+        raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
+    files, notes = targets(args, settings)
+    if not args.quiet:
+        for note in notes:
+            sys.stderr.write(f"jacob: warning: {note}\n")
+    selection = RuleSelection(
+        select=settings.select or (),
+        ignore=settings.ignore or (),
+        severity=settings.severity or {},
+        per_file_ignores=settings.per_file_ignores or (),
+        root=str(Path(settings.source).parent) if settings.source else None,
+    )
+    plan = CheckPlan(rules=tuple(rules), selection=selection)
+    requests = [file_request(args, settings, location) for location in files]
+    budget = Budget(
+        seconds=settings.file_timeout or DEFAULT_FILE_TIMEOUT,
+        memory=settings.file_memory or DEFAULT_FILE_MEMORY,
+    )
+    show_progress = len(requests) > 1 and sys.stderr.isatty() and not args.quiet
+    results = check_files(
+        requests,
+        plan,
+        jobs=settings.jobs or 1,
+        budget=budget,
+        done=_progress if show_progress else None,
+    )
+    if show_progress:
+        sys.stderr.write("\r\x1b[K")
+    taking_part = selection.selected(rules)
+    internal = internal_error_rule(rules)
+    if internal not in taking_part:
+        taking_part.append(internal)
+    report = CheckReport(
+        files=tuple(results),
+        rules=tuple(sorted(taking_part, key=lambda r: r.id)),
+        fail_on=settings.fail_on or parse_severity("error"),
+        exit_zero=args.exit_zero,
+        settings={**settings.used(), "file_timeout": budget.seconds, "file_memory": budget.memory},
+    )
+    style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
+    _write(report, name, style, args.output)
+    return int(report.exit_code())
+
+
+def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | None) -> None:
+    write = reporter(name)
+    if output is None:
+        write(report, sys.stdout, style)
+        sys.stdout.flush()
+        if name in MACHINE_FORMATS and not style.quiet:
+            sys.stderr.write(f"jacob: {summary_line(report)}\n")
+        return
+    with output.open("w", encoding="utf-8") as stream:
+        write(report, stream, style)
+    sys.stderr.write(f"jacob: {summary_line(report)} Report ({name}) written to {output}.\n")
+
+
+def _progress(done: int, total: int, path: str) -> None:
+    stream: TextIO = sys.stderr
+    stream.write(f"\r\x1b[Kjacob: checked {done}/{total} files ({plain(path)[-60:]})")
+    stream.flush()
