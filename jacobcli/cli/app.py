@@ -11,7 +11,16 @@ import typer
 
 from jacobcli import __version__
 
-COMMAND_MODULES = ("cmd_inspect", "cmd_svd", "cmd_ik_step", "cmd_torque", "cmd_fd_check")
+COMMAND_MODULES = (
+    "cmd_inspect",
+    "cmd_svd",
+    "cmd_ik_step",
+    "cmd_torque",
+    "cmd_fd_check",
+    "cmd_compare",
+    "cmd_check",
+    "cmd_rule",
+)
 
 
 def _version(value: bool) -> None:
