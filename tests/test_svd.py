@@ -9,7 +9,13 @@ import numpy as np
 import pytest
 from conftest import SAMPLES, erd, validate_output
 
-from jacobcli.commands.svd import generic_rank, svd_at, svd_report, svd_statistics
+from jacobcli.commands.svd import (
+    generic_rank,
+    structural_rank,
+    svd_at,
+    svd_report,
+    svd_statistics,
+)
 from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
@@ -165,3 +171,14 @@ def test_cli_min_sigma_gate(jacob, tmp_path) -> None:
     passing = jacob([*args[:-2], "--joint", "joint2=0.8", "--min-sigma", "0.01"])
     assert passing.code == 0 and "not singular" in passing.stdout
     assert jacob([*args, "--weights", "1,2,3"]).code == 2
+
+
+def test_structural_rank_names_coincident_joints_not_redundancy() -> None:
+    broken = load_robot(LoadOptions(location=str(SAMPLES / "broken" / "coincident_axes.urdf")))
+    found = structural_rank(broken, broken.default_frame())
+    assert (found.generic_rank, found.expected_rank, found.deficient) == (5, 6, True)
+    assert found.dependent_groups == (("joint2", "joint3"),)
+    arm7 = load_robot(LoadOptions(location=str(SAMPLES / "arm7.urdf")))
+    redundant = structural_rank(arm7, arm7.frame("tcp"))
+    assert (redundant.generic_rank, redundant.expected_rank, redundant.deficient) == (6, 6, False)
+    assert redundant.dependent_groups == () and len(redundant.supporting_joints) == 7

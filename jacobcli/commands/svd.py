@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from jacobcli.kinematics.configuration import Configuration, random_configuration
+from jacobcli.kinematics.configuration import Configuration, random_configuration, sampling_plan
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import (
@@ -21,6 +21,7 @@ from jacobcli.numerics.linalg import (
     DEFAULT_RANK_TOL,
     analyze,
     condition_number,
+    dependent_joints,
     manipulability,
 )
 from jacobcli.numerics.tasks import TaskSpec, make_task, task_matrix
@@ -109,16 +110,84 @@ def generic_rank(
     abs_tol: float = DEFAULT_ABS_TOL,
 ) -> int:
     """Highest numerical rank of the task Jacobian over ``samples`` seeded random configurations."""
-    task = task or make_task()
+    return _best_sample(
+        robot, frame, reference, task or make_task(), samples, seed, rank_tol, abs_tol
+    )[0]
+
+
+def _best_sample(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference,
+    task: TaskSpec,
+    samples: int,
+    seed: int,
+    rank_tol: float,
+    abs_tol: float,
+) -> tuple[int, np.ndarray | None]:
+    """The highest rank over the samples and the first configuration reaching it."""
     rng = np.random.default_rng(seed)
-    best = 0
+    plan = sampling_plan(robot)
+    best, best_q = 0, None
     for _ in range(samples):
-        q = random_configuration(robot, rng)
+        q = random_configuration(robot, rng, plan)
         rank = analyze(task_jacobian(robot, frame, reference, q, task), rank_tol, abs_tol).rank
-        best = max(best, rank)
+        if best_q is None or rank > best:
+            best, best_q = rank, q
         if best == min(task.size, robot.nv):
             break
-    return best
+    return best, best_q
+
+
+@dataclass(frozen=True)
+class StructuralRank:
+    """Whether a task is rank deficient everywhere, and which joints are to blame.
+
+    ``expected_rank`` is ``min(task rows, joints moving the frame)``; the task is
+    ``deficient`` when its generic rank is below that. ``dependent_groups`` (only when
+    deficient) are the joint groups whose columns combine to zero at a generic configuration
+    (see :func:`jacobcli.numerics.linalg.dependent_joints`), among the joints moving the frame.
+    Redundancy inside a lower-dimensional motion (a planar chain of 4+ joints) is reported
+    too: the Jacobian cannot tell it from coincident axes.
+    """
+
+    generic_rank: int
+    expected_rank: int
+    supporting_joints: tuple[str, ...]
+    deficient: bool
+    dependent_groups: tuple[tuple[str, ...], ...]
+    sample: np.ndarray | None
+
+
+def structural_rank(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference = Reference.LOCAL_WORLD_ALIGNED,
+    task: TaskSpec | None = None,
+    *,
+    samples: int = GENERIC_SAMPLES,
+    seed: int = 0,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+) -> StructuralRank:
+    """Generic rank against the expected one, naming dependent joints when deficient."""
+    task = task or make_task()
+    best, q = _best_sample(robot, frame, reference, task, samples, seed, rank_tol, abs_tol)
+    columns = robot.supporting_velocity_indices(frame)
+    labels = robot.velocity_labels()
+    expected = min(task.size, len(columns))
+    groups: list[list[str]] = []
+    if best < expected and q is not None:
+        jacobian = task_jacobian(robot, frame, reference, q, task)[:, columns]
+        groups = dependent_joints(jacobian, [labels[i] for i in columns], rank_tol, abs_tol)
+    return StructuralRank(
+        generic_rank=best,
+        expected_rank=expected,
+        supporting_joints=tuple(dict.fromkeys(labels[i] for i in columns)),
+        deficient=best < expected,
+        dependent_groups=tuple(tuple(g) for g in groups),
+        sample=q,
+    )
 
 
 def svd_at(
