@@ -203,16 +203,35 @@ def from_joint_values(robot: Robot, values: Mapping[str, float], degrees: bool) 
     return q
 
 
-def from_vector(robot: Robot, values: Sequence[float], degrees: bool) -> np.ndarray:
+_UNIT_BLOCKS = {
+    "free-flyer": slice(3, 7),
+    "planar": slice(2, 4),
+    "spherical": slice(0, 4),
+    "continuous": slice(0, 2),
+}
+"""Where each joint kind keeps its unit quaternion or (cos, sin) pair inside its q block."""
+
+
+def from_vector(
+    robot: Robot, values: Sequence[float], degrees: bool, *, source: str = "--q"
+) -> np.ndarray:
     """A raw Pinocchio configuration of length nq (quaternions are normalised)."""
     q = np.asarray(values, dtype=float).reshape(-1)
     if q.shape[0] != robot.nq:
         labels = ", ".join(robot.configuration_labels())
         raise ConfigurationError(
-            f"--q has {q.shape[0]} values but the model needs nq = {robot.nq} ({labels})"
+            f"{source} has {q.shape[0]} values but the model needs nq = {robot.nq} ({labels})"
         )
     if not np.all(np.isfinite(q)):
-        raise ConfigurationError("--q contains NaN or infinite values")
+        raise ConfigurationError(f"{source} contains NaN or infinite values")
+    for joint in robot.joints:
+        unit = _UNIT_BLOCKS.get(joint.kind)
+        if unit is None:
+            continue
+        block = q[joint.idx_q : joint.idx_q + joint.nq][unit]
+        if np.linalg.norm(block) < 1e-9:
+            what = "(cos, sin) pair" if len(block) == 2 else "quaternion"
+            raise ConfigurationError(f"{source}: the {what} of joint '{joint.name}' is zero")
     if degrees:
         for joint in robot.joints:
             if joint.nq == 1 and joint.is_angular:
@@ -230,23 +249,34 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
             array = np.load(path, allow_pickle=False)
         except (ValueError, OSError) as error:
             raise ConfigurationError(f"cannot read .npy: {error}", file=str(path)) from error
+        if array.ndim > 2 or array.dtype.kind not in "iuf":
+            raise ConfigurationError(
+                f"a .npy configuration file holds a 1-D or 2-D array of numbers, not "
+                f"{array.ndim}-D {array.dtype}",
+                file=str(path),
+            )
         rows = np.atleast_2d(array)
         return [
-            Configuration(f"{path.name}[{i}]", from_vector(robot, row, degrees))
-            for i, row in enumerate(rows)
+            Configuration(label, from_vector(robot, row, degrees, source=label))
+            for label, row in ((f"{path.name}[{i}]", row) for i, row in enumerate(rows))
         ]
     try:
         content: Any = json.loads(path.read_text(encoding="utf-8"))
     except (ValueError, OSError) as error:
         raise ConfigurationError(f"not valid JSON: {error}", file=str(path)) from error
-    items = content if isinstance(content, list) and _is_list_of_configs(content) else [content]
+    if isinstance(content, list) and content and all(_is_number(v) for v in content):
+        items: list[Any] = [content]  # a single vector
+    else:
+        items = content if isinstance(content, list) else [content]
+    if not items:
+        raise ConfigurationError("holds no configurations", file=str(path))
     configurations = []
     for i, item in enumerate(items):
         label = f"{path.name}[{i}]"
         if isinstance(item, Mapping):
             q = from_joint_values(robot, _float_mapping(item, path), degrees)
-        elif isinstance(item, list):
-            q = from_vector(robot, item, degrees)
+        elif isinstance(item, list) and all(_is_number(v) for v in item):
+            q = from_vector(robot, item, degrees, source=label)
         else:
             raise ConfigurationError(
                 f"entry {i} is neither a list of numbers nor a {{joint: value}} object",
@@ -256,14 +286,14 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
     return configurations
 
 
-def _is_list_of_configs(content: list[Any]) -> bool:
-    return bool(content) and all(isinstance(item, (list, Mapping)) for item in content)
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def _float_mapping(item: Mapping[str, Any], path: Path) -> dict[str, float]:
     values = {}
     for name, value in item.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if not _is_number(value):
             raise ConfigurationError(f"joint '{name}': value is not a number", file=str(path))
         values[str(name)] = float(value)
     return values
