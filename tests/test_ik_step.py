@@ -195,3 +195,25 @@ def test_cli_usage_errors(jacob) -> None:
     assert jacob([*base, "--twist", "1 0 0"]).code == 2
     ok = jacob([*base, "--twist", "0 0.1 0 0 0 0", "--task", "vx,vy", "--json"])
     assert ok.code == 0 and ok.json()["result"]["runs"][0]["converged"] is None
+
+
+def test_position_limits_are_reported_not_enforced() -> None:
+    robot = load_robot(LoadOptions(location=str(SAMPLES / "continuous_wheel.urdf")))
+    frame = robot.default_frame()
+    q = np.asarray(robot.integrate(np.array([1.0, 0, 0, 0, 0, 1.0, 0]), np.zeros(5)))
+    run = ik_run(
+        robot,
+        frame,
+        LWA,
+        q,
+        IkSettings(task=make_task("linear"), dt=0.5),
+        target=PoseTarget(translation=np.array([0.3, 0.2, 0.5])),
+        iterations=300,
+    )
+    assert run.converged
+    names = [text.split(" = ")[0] for text in run.outside_limits]
+    assert names and set(names) <= {"shoulder_joint", "elbow_joint", "wrist_joint"}
+    for joint in robot.joints:
+        if joint.name in names:
+            value = run.q_final[joint.idx_q]
+            assert not joint.lower[0] <= value <= joint.upper[0]

@@ -215,6 +215,10 @@ def ik_step_command(
                 + ", ".join(run.step.velocity_exceeded)
                 + " (--respect-velocity-limits scales the step)"
             )
+        if run.outside_limits:
+            warnings.append(
+                f"{run.label}: q_next is outside the limits: " + "; ".join(run.outside_limits)
+            )
         if run.converged is False and iterations > 1:
             warnings.append(f"{run.label}: did not converge in {run.iterations} iterations")
     runtime.warn(common, warnings, file=robot.description.display_name)

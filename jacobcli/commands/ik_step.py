@@ -18,7 +18,7 @@ import pinocchio as pin
 from jacobcli.commands.joint_columns import joint_columns
 from jacobcli.commands.svd import generic_rank
 from jacobcli.errors import UsageError
-from jacobcli.kinematics.configuration import mid_range
+from jacobcli.kinematics.configuration import limit_violations, mid_range
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.dls import (
@@ -31,7 +31,7 @@ from jacobcli.numerics.dls import (
     null_space_term,
     velocity_limit_scale,
 )
-from jacobcli.numerics.linalg import DEFAULT_ABS_TOL, DEFAULT_RANK_TOL
+from jacobcli.numerics.linalg import DEFAULT_ABS_TOL, DEFAULT_RANK_TOL, analyze
 from jacobcli.numerics.tasks import TaskSpec, task_matrix, task_vector
 
 NULLSPACE_TASKS = ("mid-range",)
@@ -96,7 +96,9 @@ class IkStep:
 class IkRun:
     """The first step at a configuration and, for a pose target, the loop's convergence trace.
 
-    ``trace`` holds the error norm at q_0, q_1, ... (the last at ``q_final``).
+    ``trace`` holds the error norm at q_0, q_1, ... (the last at ``q_final``);
+    ``outside_limits`` names the joints ``q_final`` puts outside their position limits (the
+    velocity-level step does not enforce them).
     """
 
     label: str
@@ -108,6 +110,7 @@ class IkRun:
     iterations: int
     converged: bool | None
     q_final: np.ndarray
+    outside_limits: tuple[str, ...]
 
 
 def rotation_from(rpy: Any = None, quaternion: Any = None) -> np.ndarray | None:
@@ -188,12 +191,11 @@ def ik_step(
         raise UsageError("ik-step needs a target: --twist, or --target-xyz/--target-rpy/--quat")
     jacobian = robot.frame_jacobian(q, frame, reference)
     weighted = task_matrix(jacobian, task)
-    probe = damped_solve(weighted, task_vector(xi, task), 0.0, settings.rank_tol, settings.abs_tol)
+    s = analyze(weighted, settings.rank_tol, settings.abs_tol).singular_values
     if generic is None:
         generic = generic_rank(
             robot, frame, reference, task, rank_tol=settings.rank_tol, abs_tol=settings.abs_tol
         )
-    s = probe.singular_values
     sigma_min = float(s[generic - 1]) if generic > 0 else 0.0
     damping = settings.damping
     if settings.adaptive:
@@ -280,7 +282,8 @@ def ik_run(
         robot, frame, reference, q, settings, twist=twist, desired=desired, generic=generic
     )
     if desired is None:
-        return IkRun(label, q, first, None, None, (), 1, None, first.q_next)
+        outside = tuple(limit_violations(robot, first.q_next))
+        return IkRun(label, q, first, None, None, (), 1, None, first.q_next, outside)
     trace = [float(first.error_norm or 0.0)]
     current, step, taken = q, first, 0
     while taken < iterations and trace[-1] >= tol:
@@ -302,4 +305,5 @@ def ik_run(
         iterations=taken,
         converged=trace[-1] < tol,
         q_final=current,
+        outside_limits=tuple(limit_violations(robot, current)),
     )

@@ -77,6 +77,7 @@ def ik_json(
                     "converged": run.converged,
                     "q_final": run.q_final,
                     "q_final_text": comma_list(run.q_final),
+                    "outside_limits": list(run.outside_limits),
                 }
                 for run in runs
             ],
