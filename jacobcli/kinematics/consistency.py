@@ -131,21 +131,25 @@ class IdentityEvaluator:
         self.frame_id = frame.index
         self.reference = reference
         self.columns = columns
+        self._pin_references = {ref: ref.to_pin() for ref in Reference}
 
     def _frame_jacobian(self, reference: Reference) -> np.ndarray:
-        jac = pin.getFrameJacobian(self.model, self.data, self.frame_id, reference.to_pin())
+        jac = pin.getFrameJacobian(
+            self.model, self.data, self.frame_id, self._pin_references[reference]
+        )
         return np.asarray(jac).reshape(6, self.nv)
 
     def jacobian_at(self, q: np.ndarray) -> np.ndarray:
         """Analytic 6 x nv Jacobian in the evaluator's reference at ``q``."""
         jac = pin.computeFrameJacobian(
-            self.model, self.data, q, self.frame_id, self.reference.to_pin()
+            self.model, self.data, q, self.frame_id, self._pin_references[self.reference]
         )
         return np.asarray(jac).reshape(6, self.nv)
 
     def evaluate(self, q: np.ndarray, velocity: np.ndarray, eps: float) -> IdentityErrors:
         """All four identities at ``q`` with joint velocity ``velocity`` (length nv)."""
         model, data, fid = self.model, self.data, self.frame_id
+        pin_reference = self._pin_references[self.reference]
         pin.computeJointJacobians(model, data, q)
         placement = pin.updateFramePlacement(model, data, fid)
         rotation, translation = placement.rotation.copy(), placement.translation.copy()
@@ -159,9 +163,9 @@ class IdentityEvaluator:
         )
         jacobian = jacobians[self.reference]
         pin.forwardKinematics(model, data, q, velocity)
-        twist = pin.getFrameVelocity(model, data, fid, self.reference.to_pin()).vector
+        twist = pin.getFrameVelocity(model, data, fid, pin_reference).vector
         pin.computeJointJacobiansTimeVariation(model, data, q, velocity)
-        dj = pin.getFrameJacobianTimeVariation(model, data, fid, self.reference.to_pin())
+        dj = pin.getFrameJacobianTimeVariation(model, data, fid, pin_reference)
         dj = np.asarray(dj).reshape(6, self.nv)
         dj_fd = (
             self.jacobian_at(pin.integrate(model, q, eps * velocity))

@@ -88,8 +88,9 @@ class FrameFiniteDifference:
         chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
         self.columns = np.asarray(chosen, dtype=int).reshape(-1)
         self._step = np.zeros(self.nv)
-        self._dv = np.empty((3, self.columns.size))
-        self._dw = np.empty((3, self.columns.size))
+        # One row per column: each perturbation writes a contiguous 3-vector.
+        self._dv = np.empty((self.columns.size, 3))
+        self._dw = np.empty((self.columns.size, 3))
 
     def placement(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The frame's world position (m) and rotation at ``q`` (copies)."""
@@ -108,16 +109,18 @@ class FrameFiniteDifference:
             step[column] = eps
             pin.forwardKinematics(model, data, pin.integrate(model, q, step))
             relative = base.actInv(pin.updateFramePlacement(model, data, fid))
-            dv[:, i] = relative.translation
-            dw[:, i] = pin.log3(relative.rotation)
+            dv[i] = relative.translation
+            dw[i] = pin.log3(relative.rotation)
             step[column] = -eps
             pin.forwardKinematics(model, data, pin.integrate(model, q, step))
             relative = base.actInv(pin.updateFramePlacement(model, data, fid))
-            dv[:, i] -= relative.translation
-            dw[:, i] -= pin.log3(relative.rotation)
+            dv[i] -= relative.translation
+            dw[i] -= pin.log3(relative.rotation)
             step[column] = 0.0
         scale = 0.5 / eps
-        return express_twists(dv * scale, dw * scale, base.translation, base.rotation, reference)
+        return express_twists(
+            dv.T * scale, dw.T * scale, base.translation, base.rotation, reference
+        )
 
     def jacobian(self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS) -> np.ndarray:
         """Full 6 x nv finite-difference Jacobian (zero outside the perturbed columns)."""

@@ -6,6 +6,7 @@ Pure numpy: nothing here knows about robots. Matrices are 6 x n with rows
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -25,6 +26,15 @@ ANGULAR_ROWS = slice(3, 6)
 def central_difference(plus: np.ndarray, minus: np.ndarray, eps: float) -> np.ndarray:
     """``(f(x + eps) - f(x - eps)) / (2 eps)``: truncation error O(eps^2)."""
     return (np.asarray(plus) - np.asarray(minus)) / (2.0 * eps)
+
+
+def _margin(error: float, allowed: float) -> float:
+    """``error / allowed`` (> 1 fails); NaN errors and any error over a zero threshold fail."""
+    if math.isnan(error):
+        return math.inf
+    if allowed > 0:
+        return error / allowed
+    return math.inf if error > 0 else 0.0
 
 
 def allowed_error(atol: float, rtol: float, scale: float) -> float:
@@ -112,8 +122,7 @@ class WorstCaseAccumulator:
             np.maximum.at(self._column_max, columns, stats.column_max)
         self._max_linear = max(self._max_linear, stats.max_linear)
         self._max_angular = max(self._max_angular, stats.max_angular)
-        margin = stats.max_abs / allowed if allowed > 0 else np.inf * (stats.max_abs > 0)
-        margin = float(np.nan_to_num(margin, nan=np.inf))
+        margin = _margin(stats.max_abs, allowed)
         if margin > 1.0:
             self._failures += 1
         if self._worst_label is None or margin > self._worst_margin:
@@ -211,8 +220,8 @@ class ScalarWorstTracker:
     def add(self, label: str, error: float, scale: float = 0.0) -> None:
         """Record one residual (NaN counts as a failure)."""
         allowed = allowed_error(self.atol, self.rtol, scale)
-        error = float(np.nan_to_num(error, nan=np.inf))
-        margin = error / allowed if allowed > 0 else (np.inf if error > 0 else 0.0)
+        error = math.inf if math.isnan(error) else float(error)
+        margin = _margin(error, allowed)
         self._count += 1
         if margin > 1.0:
             self._failures += 1

@@ -1,0 +1,113 @@
+"""The yourdfpy cross-check: joint mapping on several robots, and a file the parsers disagree on."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from conftest import SAMPLES, erd
+
+from jacobcli.commands.fd_check import fd_check
+from jacobcli.kinematics.configuration import ConfigurationRequest, resolve_configurations
+from jacobcli.kinematics.cross_parser import SecondParserKinematics
+from jacobcli.kinematics.reference import Reference
+from jacobcli.loading.loader import LoadOptions, load_robot
+
+# Pinocchio normalises a prismatic axis; yourdfpy moves q * axis as written (twice as far here).
+UNNORMALISED_PRISMATIC = """<?xml version="1.0"?>
+<robot name="axis_test">
+  <link name="base"/>
+  <link name="l1"/>
+  <link name="l2"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+  <joint name="j2" type="prismatic">
+    <parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/><axis xyz="0 0 2"/>
+    <limit lower="-0.5" upper="0.5" effort="1" velocity="1"/>
+  </joint>
+</robot>
+"""
+
+
+def load(path, **options):
+    return load_robot(LoadOptions(location=str(path), **options))
+
+
+def configs(robot, count=3):
+    return resolve_configurations(robot, ConfigurationRequest(samples=count, seed=2)).configurations
+
+
+def test_cross_parser_catches_an_unnormalised_prismatic_axis(tmp_path) -> None:
+    path = tmp_path / "axis.urdf"
+    path.write_text(UNNORMALISED_PRISMATIC)
+    robot = load(path)
+    frame = robot.frame("l2")
+    result = fd_check(
+        robot, frame, Reference.LOCAL_WORLD_ALIGNED, configs(robot), cross_parser=True
+    )
+    assert result.fd_passed  # Pinocchio agrees with itself...
+    cross = result.cross_parser
+    assert cross is not None and not cross.passed and not result.passed  # ...not with yourdfpy
+    assert cross.jacobian is not None
+    assert cross.jacobian.worst_column == 1  # the prismatic column
+    assert cross.jacobian.max_abs == pytest.approx(1.0, abs=1e-6)  # |2 z| - |z|
+    # placement: yourdfpy's offset is 2 q instead of q along z
+    worst_q = max(abs(c.q[1]) for c in configs(robot))
+    assert cross.position.max_error == pytest.approx(worst_q, rel=1e-9)
+    assert cross.orientation.max_error < 1e-12
+
+
+CASES = [
+    ("panda_description/urdf/panda.urdf", "panda_hand", {}, (), "panda_link0"),
+    ("panda_description/urdf/panda.urdf", "panda_rightfinger", {}, (), "panda_link0"),
+    ("panda_description/urdf/panda.urdf", "panda_rightfinger", {"mimic": False}, (), "panda_link0"),
+    ("ur_description/urdf/ur5_robot.urdf", "tool0", {"root_joint": "free-flyer"}, (0, 6), "world"),
+    (SAMPLES / "continuous_wheel.urdf", "tool", {}, (), "base_link"),
+    (SAMPLES / "floating_base.urdf", "left_foot", {}, (0, 6), "base"),
+    (SAMPLES / "mobile_base_planar.urdf", "tool", {}, (0, 3), "base"),
+    (SAMPLES / "gripper_mimic.urdf", "tcp", {}, (), "base_link"),
+]
+
+
+@pytest.mark.parametrize(("path", "frame", "options", "skipped_columns", "anchor"), CASES)
+def test_second_parser_agrees_on_real_robots(path, frame, options, skipped_columns, anchor) -> None:
+    robot = load(erd(path) if isinstance(path, str) else path, **options)
+    ref = robot.frame(frame)
+    result = fd_check(robot, ref, Reference.WORLD, configs(robot), cross_parser=True)
+    cross = result.cross_parser
+    assert cross is not None and cross.passed, cross
+    assert cross.anchor_link == anchor
+    assert cross.position.max_error < 1e-9 and cross.orientation.max_error < 1e-9
+    assert cross.jacobian is not None and cross.jacobian.max_abs < 1e-8
+    support = robot.supporting_velocity_indices(ref)
+    expected = [
+        c
+        for c in support
+        if not skipped_columns or not skipped_columns[0] <= c < skipped_columns[1]
+    ]
+    assert list(cross.compared_columns) == expected
+    assert bool(cross.skipped) == bool(skipped_columns)
+
+
+def test_mapping_continuous_angles_and_mimic(tmp_path) -> None:
+    robot = load(SAMPLES / "continuous_wheel.urdf")
+    second = SecondParserKinematics(robot)
+    chain = second.chain(robot.frame("tool"))
+    q = configs(robot, 1)[1].q
+    values = second.joint_values(chain, q)
+    for joint in robot.joints:
+        if joint.kind == "continuous":
+            angle = math.atan2(q[joint.idx_q + 1], q[joint.idx_q])
+            assert values[joint.name] == pytest.approx(angle)
+    panda = load(erd("panda_description/urdf/panda.urdf"))
+    finger = SecondParserKinematics(panda).chain(panda.frame("panda_rightfinger"))
+    names = [m.name for m in finger.values]
+    assert "panda_finger_joint1" in names and "panda_finger_joint2" not in names  # the target
+    independent = load(erd("panda_description/urdf/panda.urdf"), mimic=False)
+    second = SecondParserKinematics(independent)
+    assert not second.mimic_followed
+    assert "panda_finger_joint2" in [
+        m.name for m in second.chain(independent.frame("panda_rightfinger")).values
+    ]
