@@ -188,4 +188,14 @@ def test_explicit_configuration_and_memory_summary(planar) -> None:
     assert result.worst.worst_label == "bent" and result.eps_sweep is not None
     assert result.worst.column_max.shape == (2,)
     null = result.checks[-1]
-    assert not null.applicable and "not redundant" in (null.note or "")
+    assert not null.applicable and "not redundant anywhere" in (null.note or "")
+
+
+def test_identity_checks_can_be_limited_and_say_so(planar) -> None:
+    configs = samples(planar, 5)
+    result = fd_check(planar, planar.frame("tip"), Reference.LOCAL, configs, identity_limit=2)
+    velocity = next(c for c in result.checks if c.name == "jacobian-velocity")
+    assert velocity.worst.count == 2 and velocity.note == "at the first 2 of 6 configurations"
+    assert result.worst.count == 6
+    off = fd_check(planar, planar.frame("tip"), Reference.LOCAL, configs, extra_checks=False)
+    assert [c.name for c in off.checks] == ["support-columns-zero"]

@@ -42,6 +42,9 @@ from jacobcli.numerics.finite_difference import (
 
 DEFAULT_ATOL = 1e-6
 DEFAULT_RTOL = 1e-5
+IDENTITY_CHECK_LIMIT = 200
+"""The identity checks (a)-(d) run at the first this-many configurations (they test Pinocchio's
+algorithms, not the file, and cost ~2x the FD kernel); the FD comparison runs at all of them."""
 VELOCITY_SEED_OFFSET = 1
 """Joint velocities of checks (a) and (c) come from ``default_rng(seed + 1)``, uniform in ±1."""
 
@@ -172,11 +175,17 @@ class _IdentityTrackers:
         self.null_space = ScalarWorstTracker(atol, rtol)
         self.redundant = 0
         self.rank_min: int | None = None
+        self.count = 0
+
+    def wants_more(self, limit: int | None) -> bool:
+        """True while fewer than ``limit`` configurations were checked."""
+        return limit is None or self.count < limit
 
     def add(
         self, evaluator: IdentityEvaluator, label: str, q: np.ndarray, v: np.ndarray, eps: float
     ) -> None:
         errors = evaluator.evaluate(q, v, eps)
+        self.count += 1
         self.velocity.add(label, errors.velocity, errors.velocity_scale)
         self.frames.add(label, errors.reference_frames, errors.reference_frames_scale)
         self.time_variation.add(label, errors.time_variation, errors.time_variation_scale)
@@ -186,8 +195,11 @@ class _IdentityTrackers:
             self.redundant += 1
             self.null_space.add(label, max(null.jn_error, null.idempotence_error), 1.0)
 
-    def summaries(self, reference: Reference, ncols: int) -> list[CheckSummary]:
+    def summaries(self, reference: Reference, ncols: int, total: int) -> list[CheckSummary]:
         ref = reference.value
+        subset = (
+            None if self.count == total else f"at the first {self.count} of {total} configurations"
+        )
         rank_note = f"rank of J over the {ncols} supporting columns: min {self.rank_min}"
         return [
             CheckSummary(
@@ -195,27 +207,35 @@ class _IdentityTrackers:
                 f"J q̇ against Pinocchio's frame velocity ({ref}) at random joint velocities",
                 True,
                 self.velocity.result(),
+                note=subset,
             ),
             CheckSummary(
                 "reference-frames",
                 "J_world = Ad(oMf) J_local and J_lwa = blockdiag(R, R) J_local",
                 True,
                 self.frames.result(),
+                note=subset,
             ),
             CheckSummary(
                 "time-variation",
                 f"dJ/dt ({ref}) against central differences of J along q̇",
                 True,
                 self.time_variation.result(),
+                note=subset,
             ),
             CheckSummary(
                 "null-space",
                 "N = I - J⁺J satisfies J N = 0 and N N = N (redundant configurations)",
                 self.redundant > 0,
                 self.null_space.result(),
-                note=rank_note
-                if self.redundant
-                else f"not redundant at any configuration; {rank_note}",
+                note="; ".join(
+                    part
+                    for part in (
+                        rank_note if self.redundant else f"not redundant anywhere; {rank_note}",
+                        subset,
+                    )
+                    if part
+                ),
             ),
         ]
 
@@ -232,6 +252,7 @@ def fd_check(
     seed: int = 0,
     cross_parser: bool = False,
     extra_checks: bool = True,
+    identity_limit: int | None = IDENTITY_CHECK_LIMIT,
     eps_sweep: bool = False,
     analytic: AnalyticJacobian | None = None,
 ) -> FdCheckResult:
@@ -248,6 +269,7 @@ def fd_check(
         seed: seed of the random joint velocities of the identity checks.
         cross_parser: also compare placements and FD Jacobians from yourdfpy.
         extra_checks: run the identity checks (J q̇, reference frames, dJ/dt, null space).
+        identity_limit: run them at the first this-many configurations only (None: all).
         eps_sweep: also sweep the step from 1e-1 to 1e-10.
         analytic: the Jacobian under test (default: Pinocchio's).
     """
@@ -281,7 +303,11 @@ def fd_check(
                 passed=comparison.passed,
             )
         )
-        if identities is not None and evaluator is not None:
+        if (
+            identities is not None
+            and evaluator is not None
+            and identities.wants_more(identity_limit)
+        ):
             velocity = velocity_rng.uniform(-1.0, 1.0, robot.nv)
             identities.add(evaluator, label, q, velocity, eps)
         if cross is not None:
@@ -297,7 +323,7 @@ def fd_check(
         )
     ]
     if identities is not None:
-        checks.extend(identities.summaries(reference, int(columns.size)))
+        checks.extend(identities.summaries(reference, int(columns.size), len(configurations)))
     return FdCheckResult(
         frame=frame,
         reference=reference,
