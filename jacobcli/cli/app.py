@@ -18,6 +18,7 @@ COMMAND_MODULES = (
     "cmd_torque",
     "cmd_fd_check",
     "cmd_compare",
+    "cmd_diff",
     "cmd_check",
     "cmd_rule",
 )
