@@ -108,6 +108,8 @@ class _MeshChecker:
             return Severity.WARNING, "is a network URL; jacob never fetches it", {}
         if scheme not in {"", "package", "file"} and len(scheme) > 1:
             return Severity.WARNING, f"uses the unsupported scheme '{scheme}'", {}
+        if scheme == "package" and not urlparse(uri).netloc:
+            return Severity.WARNING, "names no package (package:/// has an empty name)", {}
         if scheme == "package" and self.untrusted:
             return Severity.INFO, "is not resolved with --untrusted (packages lie outside)", {}
         if scheme == "" and not Path(uri).is_absolute() and self.base_dir is None:

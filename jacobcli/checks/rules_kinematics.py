@@ -18,6 +18,7 @@ from jacobcli.checks.model import CheckContext, Finding, Rule, Severity, Stage
 from jacobcli.checks.registry import rule
 from jacobcli.checks.rules_common import (
     as_list,
+    file_location,
     frame_location,
     joint_location,
     owner_joint,
@@ -27,7 +28,7 @@ from jacobcli.checks.rules_common import (
 from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, FdCheckResult, fd_check
 from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.reference import Reference
-from jacobcli.kinematics.robot import FrameRef
+from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.finite_difference import DEFAULT_EPS, ScalarWorst, WorstCase
 
 FD_OPTIONS: Mapping[str, Any] = {
@@ -126,6 +127,7 @@ def _column_findings(
     columns = [c for c in np.argsort(-worst.column_max) if worst.column_max[c] > allowed]
     if worst.worst_column is not None and worst.worst_column not in columns:
         columns.insert(0, worst.worst_column)
+    q = _q_of(run, worst.worst_label)
     for column in columns:
         label = labels[int(column)]
         error = float(worst.column_max[column])
@@ -135,6 +137,9 @@ def _column_findings(
             f"{run.result.rtol:g} x max|J|); {worst.failures} of {worst.count} configurations "
             f"fail, worst at {worst.worst_label}"
         )
+        lost = _step_lost_in_rounding(robot, label, q, run.result.eps)
+        if lost is not None:
+            message += f"; {lost}"
         yield found.finding(
             message,
             joint_location(context, owner_joint(robot, label)),
@@ -145,9 +150,33 @@ def _column_findings(
             max_angular=worst.max_angular,
             failures=worst.failures,
             worst_configuration=worst.worst_label,
-            q=_q_of(run, worst.worst_label),
+            q=q,
+            step_lost_in_rounding=lost is not None,
             **_common_data(run),
         )
+
+
+def _step_lost_in_rounding(
+    robot: Robot, label: str, q: list[float] | None, eps: float
+) -> str | None:
+    """Why a finite difference of joint ``label`` is meaningless at ``q``, if it is.
+
+    A joint value so large that ``q ± eps`` rounds (float spacing above eps / 1000) comes from
+    absurd limits (e.g. a revolute joint limited to ±1e16 rad): the file's problem, not the
+    Jacobian's.
+    """
+    if q is None:
+        return None
+    joint = next((j for j in robot.joints if j.name == label and j.nq == 1), None)
+    if joint is None:
+        return None
+    value = q[joint.idx_q]
+    if np.spacing(abs(value)) <= eps * 1e-3:
+        return None
+    return (
+        f"at {value:.3g} {'rad' if joint.is_angular else 'm'} a step of {eps:g} is lost in "
+        f"rounding: its limits [{joint.lower[0]:g}, {joint.upper[0]:g}] are absurd (continuous?)"
+    )
 
 
 def _failing_allowed(run: FrameKinematics) -> float:
@@ -450,9 +479,34 @@ def jacobian_time_variation_mismatch(
     Why: ``dJ/dt q̇`` is the drift term of operational-space and acceleration-level control;
     a wrong one makes those controllers track the wrong acceleration.
 
+    Pinocchio 4.1 computes a wrong ``dJ/dt`` in every model with honoured mimic joints (even
+    for frames no mimic joint moves); such a model gets one information finding naming the
+    affected frames instead of errors, since the file is not at fault (``--no-mimic`` checks
+    it).
+
     Failing: a model where the time variation is inconsistent with the Jacobian (a library
     bug, or a joint model whose derivative is not smooth at the samples).
 
     Passing: a consistent model; every robot in the example-robot-data corpus passes.
     """
-    return _identity_findings("J206", "time-variation", "dJ/dt vs d(J)/dt", context, options)
+    robot = context.robot
+    findings = list(_identity_findings("J206", "time-variation", "dJ/dt", context, options))
+    if robot is None or not findings or not any(j.kind == "mimic" for j in robot.joints):
+        return iter(findings)
+    worst = max(findings, key=lambda f: f.data["error"])
+    message = (
+        f"dJ/dt differs from finite differences at {len(findings)} frame(s) (worst "
+        f"{worst.data['error']:.3g} at frame '{worst.data['frame']}'), but the model honours "
+        "mimic joints, where Pinocchio's computeJointJacobiansTimeVariation is wrong even for "
+        "frames no mimic joint moves: not a problem of this file (--no-mimic checks it)"
+    )
+    frames = [f.data["frame"] for f in findings]
+    summary = registered("J206").finding(
+        message,
+        file_location(context),
+        severity=Severity.INFO,
+        frames=frames,
+        error=worst.data["error"],
+        **{k: v for k, v in worst.data.items() if k not in ("frame", "error")},
+    )
+    return iter([summary])

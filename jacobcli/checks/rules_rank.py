@@ -107,7 +107,8 @@ def structural_rank_deficiency(
     the dimension of the twists the frame can ever have (6 for a spatial arm, 3 for a planar
     one, so a planar 2R arm with rank 2 or a planar 4R arm with rank 3 is not deficient).
     The finding names the joints that combine into zero motion at every configuration, from
-    the right null vectors (e.g. two joints with coincident axes).
+    the right null vectors (e.g. two joints with coincident axes), and points at the last of
+    them; frames sharing the same dependent joints get one finding (``data.frames``).
 
     Why: such a pair of joints duplicates one motion and loses another the designer meant to
     have; usually a copy-paste origin or axis. IK and rank checks on the frame are then
@@ -127,6 +128,7 @@ def structural_rank_deficiency(
         return
     found = registered("J301")
     samples, seed, rank_tol = _rank_options(options)
+    deficient: dict[str, list[tuple[FrameRef, FrameRank, list[list[str]]]]] = {}
     for frame in context.frames:
         facts = frame_rank(context, frame, samples, seed, rank_tol)
         if facts.generic >= facts.expected:
@@ -134,16 +136,21 @@ def structural_rank_deficiency(
         jacobian = robot.frame_jacobian(facts.generic_q, frame, REFERENCE)[:, facts.support]
         groups = dependent_joints(jacobian, facts.labels, rank_tol)
         shown = "; ".join(" + ".join(f"'{name}'" for name in group) for group in groups)
+        deficient.setdefault(shown, []).append((frame, facts, groups))
+    for shown, cases in deficient.items():
+        frame, facts, groups = cases[0]
+        others = f" (and {len(cases) - 1} other frame(s) below them)" if len(cases) > 1 else ""
         message = (
-            f"frame '{frame.name}': generic rank {facts.generic} < expected "
+            f"frame '{frame.name}'{others}: generic rank {facts.generic} < expected "
             f"{facts.expected} ({len(facts.support)} joint velocities); dependent joints: {shown}"
         )
-        first = owner_joint(robot, groups[-1][-1]) if groups else None
-        location = joint_location(context, first) if first else frame_location(context, frame.name)
+        last = owner_joint(robot, groups[-1][-1]) if groups else None
+        location = joint_location(context, last) if last else frame_location(context, frame.name)
         yield found.finding(
             message,
             location,
             frame=frame.name,
+            frames=[case[0].name for case in cases],
             generic_rank=facts.generic,
             expected_rank=facts.expected,
             dependent_joints=groups,
