@@ -1,0 +1,154 @@
+"""The CLI: version, help, option parsing, error lines and exit codes (in-process)."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from conftest import SAMPLES
+from typer.testing import CliRunner
+
+import jacobcli
+from jacobcli.cli.app import COMMAND_MODULES, build_app
+
+PLANAR = SAMPLES / "planar_2r.urdf"
+
+
+def registered_commands() -> list[tuple[str, str]]:
+    """(name, help) of every subcommand, read from the click group Typer builds."""
+    import typer
+
+    group = typer.main.get_command(build_app())
+    return [(name, command.help or "") for name, command in group.commands.items()]
+
+
+def test_version(jacob) -> None:
+    for flag in ("--version", "-V"):
+        run = jacob([flag])
+        assert run.code == 0
+        assert run.stdout == f"jacob {jacobcli.__version__}\n"
+
+
+@pytest.mark.parametrize("flag", ["--help", "-h"])
+def test_help_lists_every_subcommand_with_a_summary(jacob, flag) -> None:
+    run = jacob([flag])
+    assert run.code == 0
+    commands = registered_commands()
+    assert len(commands) >= len(COMMAND_MODULES) >= 1
+    for name, help_text in commands:
+        summary = help_text.strip().splitlines()[0]
+        assert summary, f"{name} has no help"
+        match = re.search(rf"^\s+{re.escape(name)}\s+(\S.*)$", run.stdout, re.MULTILINE)
+        assert match, f"{name} missing from --help"
+        assert summary.startswith(match.group(1).rstrip(".…")[:20])
+
+
+def test_bare_jacob_prints_help_and_exits_2(jacob) -> None:
+    run = jacob([])
+    assert run.code == 2
+    assert "Usage: jacob" in run.stderr and "jacob: error" not in run.stderr
+    assert "inspect" in run.stderr
+
+
+def test_inspect_help_shows_the_shared_options(jacob) -> None:
+    run = jacob(["inspect", "-h"])
+    assert run.code == 0
+    for option in (
+        "--urdf",
+        "--xacro-arg",
+        "--package",
+        "--package-path",
+        "--root-joint",
+        "--no-mimic",
+        "--frame",
+        "--reference",
+        "--q",
+        "--joint",
+        "--q-file",
+        "--config",
+        "--seed",
+        "--degrees",
+        "--strict-limits",
+        "--format",
+        "--json",
+        "--color",
+        "--tree",
+        "--frames",
+    ):
+        assert option in run.stdout, option
+
+
+def test_positional_and_urdf_option_are_the_same(jacob) -> None:
+    a = jacob(["inspect", PLANAR, "--json"])
+    b = jacob(["inspect", "--urdf", PLANAR, "--json"])
+    c = jacob(["inspect", PLANAR, "--format", "json"])
+    assert a.code == b.code == c.code == 0
+    assert a.json() == b.json() == c.json()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["inspect"], "no input: pass a URDF/xacro path, --urdf PATH, or - for stdin"),
+        (["inspect", PLANAR, "--urdf", SAMPLES / "arm7.urdf"], "two inputs given"),
+        (["inspect", PLANAR, "--format", "xml"], "--format must be table or json"),
+        (["inspect", PLANAR, "--color", "rainbow"], "--color must be auto, always or never"),
+        (["inspect", PLANAR, "-f", "tip", "--reference", "body"], "unknown reference frame"),
+        (["inspect", PLANAR, "--no-such-option"], "No such option: --no-such-option"),
+        (["no-such-command"], "No such command"),
+        (["inspect", PLANAR, "--seed", "x"], "Invalid value for '--seed'"),
+    ],
+)
+def test_usage_errors_are_one_line_exit_2(jacob, args, message) -> None:
+    run = jacob(args)
+    assert run.code == 2
+    assert run.stdout == ""
+    (line,) = run.stderr.splitlines()
+    assert line.startswith("jacob: error: ")
+    assert message in line
+
+
+def test_internal_error_is_exit_3_and_debug_shows_the_traceback(jacob, monkeypatch) -> None:
+    import jacobcli.commands.inspect as inspect_module
+
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError("boom")
+
+    monkeypatch.setattr(inspect_module, "inspect_robot", broken)
+    run = jacob(["inspect", PLANAR])
+    assert run.code == 3
+    assert run.stderr == (
+        "jacob: error: internal error: ZeroDivisionError: boom "
+        "(run with --debug for the traceback)\n"
+    )
+    debug = jacob(["inspect", PLANAR, "--debug"])
+    assert debug.code == 3 and "Traceback" in debug.stderr and "ZeroDivisionError" in debug.stderr
+    monkeypatch.setenv("JACOB_DEBUG", "1")
+    assert "Traceback" in jacob(["inspect", PLANAR]).stderr
+    monkeypatch.setenv("JACOB_DEBUG", "0")
+    assert "Traceback" not in jacob(["inspect", PLANAR]).stderr
+
+
+def test_known_errors_have_no_traceback_unless_debug(jacob) -> None:
+    plain = jacob(["inspect", SAMPLES / "absent.urdf"])
+    assert plain.code == 2 and "Traceback" not in plain.stderr
+    debug = jacob(["--debug", "inspect", SAMPLES / "absent.urdf"])
+    assert debug.code == 2 and "Traceback" in debug.stderr
+    assert debug.stderr.rstrip().endswith("no such file")
+
+
+def test_error_lines_strip_control_characters(jacob, tmp_path) -> None:
+    run = jacob(["inspect", PLANAR, "--frame", "ti\x1b[31mp"])
+    assert run.code == 2
+    assert "\x1b" not in run.stderr
+    assert "did you mean: tip" in run.stderr
+
+
+def test_cli_runner_on_build_app() -> None:
+    runner = CliRunner()
+    app = build_app()
+    result = runner.invoke(app, ["inspect", str(PLANAR), "--frame", "tip", "--json"])
+    assert result.exit_code == 0, result.output
+    assert '"nv": 2' in result.stdout
+    helped = runner.invoke(app, ["--help"])
+    assert helped.exit_code == 0 and "inspect" in helped.stdout
