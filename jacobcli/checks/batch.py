@@ -9,6 +9,7 @@ reported in input order whatever ``jobs`` is.
 
 from __future__ import annotations
 
+import faulthandler
 import multiprocessing
 import os
 import resource
@@ -192,6 +193,7 @@ def _child_main(
 ) -> None:
     """Run in the forked child: limit resources, check, send the result back."""
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    faulthandler.disable()  # a crash is reported as a finding, not a traceback on stderr
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
     if budget.memory:
         soft, hard = resource.getrlimit(resource.RLIMIT_AS)  # never raise an existing limit

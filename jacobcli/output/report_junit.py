@@ -37,9 +37,7 @@ def _describe(finding: Finding) -> str:
 
 
 def _case_element(case: JUnitCase) -> ET.Element:
-    element = ET.Element(
-        "testcase", {"classname": _text(case.classname), "name": _text(case.name), "time": "0"}
-    )
+    element = ET.Element("testcase", {"classname": _text(case.classname), "name": _text(case.name)})
     element.set("file", _text(case.classname))
     if case.skipped is not None:
         ET.SubElement(element, "skipped", {"message": _text(case.skipped)})
@@ -79,7 +77,6 @@ def junit_document(report: CheckReport) -> ET.Element:
     for result in report.files:
         own = [c for c in cases if c.classname == result.path]
         suite = ET.SubElement(root, "testsuite", {"name": _text(result.path), **_counts(own)})
-        suite.set("time", f"{result.seconds:.3f}")
         suite.extend(_case_element(case) for case in own)
     return root
 

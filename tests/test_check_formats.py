@@ -1,0 +1,189 @@
+"""``jacob check`` report formats: golden files, parsed-back JUnit/SARIF/JSON, escaping.
+
+Regenerate the golden files with ``JACOB_UPDATE_GOLDEN=1 .venv/bin/pytest tests/test_check_formats.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import jsonschema
+import pytest
+
+from check_fakes import install_fake_rules
+from jacobcli import __version__
+from jacobcli.checks.model import Finding, Location, Severity
+from jacobcli.checks.registry import all_rules
+from jacobcli.checks.rules_table import END, START, markdown_table
+from jacobcli.cli.main import main
+from jacobcli.output.report_github import annotation, escape_data, escape_property
+
+ROOT = Path(__file__).resolve().parent.parent
+GOLDEN = ROOT / "tests" / "golden" / "check"
+SCHEMA = json.loads((ROOT / "jacobcli" / "schema" / "jacob-output.schema.json").read_text())
+FILES = [
+    "sample_urdfs/planar_2r.urdf",
+    "sample_urdfs/broken/malformed.urdf",
+    "sample_urdfs/broken/zero_axis.urdf",
+]
+UPDATE = bool(os.environ.get("JACOB_UPDATE_GOLDEN"))  # read before the fixture clears JACOB_*
+ARGS = [*FILES, "-f", "link2", "-f", "tip", "--no-config", "--seed", "7"]
+
+
+@pytest.fixture
+def fake(monkeypatch: pytest.MonkeyPatch) -> None:
+    install_fake_rules(monkeypatch)
+    monkeypatch.chdir(ROOT)
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    code = main(["check", *args])
+    captured = capsys.readouterr()
+    return code, captured.out.replace(__version__, "<version>"), captured.err
+
+
+@pytest.mark.parametrize(
+    ("name", "extra"),
+    [
+        ("concise", ["--format", "concise"]),
+        ("table", ["--format", "table", "--color", "never"]),
+        ("json", ["--format", "json"]),
+        ("junit", ["--format", "junit"]),
+        ("github", ["--format", "github"]),
+        ("sarif", ["--format", "sarif"]),
+        ("concise_fail_on_warning", ["--fail-on", "warning", "--select", "J1"]),
+        ("concise_exit_zero", ["--exit-zero", "--severity", "J112=error", "-q"]),
+    ],
+)
+def test_golden(
+    fake: None, capsys: pytest.CaptureFixture[str], name: str, extra: list[str]
+) -> None:
+    code, out, _ = run(capsys, *ARGS, *extra)
+    golden = GOLDEN / f"{name}.txt"
+    actual = f"exit {code}\n{out}"
+    if UPDATE:
+        golden.write_text(actual, encoding="utf-8")
+    assert actual == golden.read_text(encoding="utf-8")
+
+
+def test_exit_codes(fake: None, capsys: pytest.CaptureFixture[str]) -> None:
+    assert run(capsys, *ARGS)[0] == 1
+    assert run(capsys, "sample_urdfs/planar_2r.urdf", "--no-config")[0] == 0  # a warning only
+    assert run(capsys, "sample_urdfs/planar_2r.urdf", "--fail-on", "warning", "--no-config")[0] == 1
+    assert run(capsys, *ARGS, "--exit-zero")[0] == 0
+    code, _, err = run(capsys, *ARGS, "--select", "J777")
+    assert code == 2 and "unknown rule id 'J777'" in err
+
+
+def test_concise_is_the_default_off_a_terminal(
+    fake: None, capsys: pytest.CaptureFixture[str]
+) -> None:
+    _, out, _ = run(capsys, *ARGS)
+    assert out.splitlines()[0] == (
+        "sample_urdfs/planar_2r.urdf:52:1: J112 [warning] joint2 is bad\ufffd[31m name: 50%, "
+        '"q" <&> second line (fake-joint-two)'
+    )
+
+
+def test_json_validates_against_the_schema(fake: None, capsys: pytest.CaptureFixture[str]) -> None:
+    _, out, err = run(capsys, *ARGS, "--format", "json")
+    document = json.loads(out)
+    jsonschema.validate(document, SCHEMA)
+    result = document["result"]
+    assert document["command"] == "check"
+    assert result["summary"]["errors"] == 2 and result["summary"]["exit_code"] == 1
+    planar = result["files"][0]
+    assert planar["frames"] == ["link2", "tip"]
+    fd = next(f for f in planar["findings"] if f["id"] == "J201")
+    assert fd["data"]["seed"] == 7 and fd["data"]["error"] is None  # NaN written as null
+    assert document["non_finite"]
+    assert document["settings"]["seed"] == 7
+    assert "Found 2 errors" in err  # the summary goes to stderr, never into the document
+    result["files"][0]["findings"][0]["severity"] = "fatal"
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(document, SCHEMA)  # the check_result definition applies
+    result["files"][0]["findings"][0]["severity"] = "warning"
+    quiet = json.loads(run(capsys, *ARGS, "--format", "json", "-q")[1])
+    assert quiet["result"] == result
+
+
+def test_junit_parses_and_counts(fake: None, capsys: pytest.CaptureFixture[str]) -> None:
+    _, out, _ = run(capsys, *ARGS, "--format", "junit")
+    root = ET.fromstring(out.encode())
+    cases = root.findall(".//testcase")
+    assert int(root.get("tests")) == len(cases)
+    failed = [c for c in cases if c.find("failure") is not None]
+    assert int(root.get("failures")) == len(failed) == 2
+    assert {c.get("name") for c in failed} == {
+        "J201 fake-frame-check [link2]",
+        "J001 fake-load-error",
+    }
+    passing = [c for c in cases if len(c) == 0]
+    assert passing, "passing checks are test cases too"
+    warning = next(c for c in cases if c.get("name") == "J112 fake-joint-two [joint2]")
+    assert warning.find("failure") is None and "joint2 is bad" in warning.find("system-out").text
+    assert "\x1b" not in out
+    assert int(root.get("skipped")) == len(root.findall(".//skipped")) > 0
+
+
+def test_sarif_parses_with_rule_metadata(fake: None, capsys: pytest.CaptureFixture[str]) -> None:
+    _, out, _ = run(capsys, *ARGS, "--format", "sarif")
+    log = json.loads(out)
+    assert log["version"] == "2.1.0"
+    (sarif_run,) = log["runs"]
+    rules = sarif_run["tool"]["driver"]["rules"]
+    assert [r["id"] for r in rules] == ["J001", "J009", "J112", "J201"]
+    for result in sarif_run["results"]:
+        assert rules[result["ruleIndex"]]["id"] == result["ruleId"]
+        assert result["level"] in ("error", "warning", "note")
+    levels = sorted(r["level"] for r in sarif_run["results"])
+    assert levels == ["error", "error", "warning", "warning"]
+    uris = {
+        r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
+        for r in sarif_run["results"]
+    }
+    assert "sample_urdfs/broken/malformed.urdf" in uris
+
+
+def test_output_file_keeps_a_summary_on_stderr(
+    fake: None, capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    target = tmp_path / "report.xml"
+    code, out, err = run(capsys, *ARGS, "--format", "junit", "-o", str(target))
+    assert code == 1 and out == ""
+    assert "Found 2 errors" in err and str(target) in err
+    ET.parse(target)
+
+
+def test_github_escaping_and_order() -> None:
+    assert escape_data("50%\r\nnext") == "50%25%0D%0Anext"
+    assert escape_property("a:b,c%") == "a%3Ab%2Cc%25"
+    finding = Finding(
+        "J112", "non-unit-axis", Severity.WARNING, "x\x1b[2J", Location("dir,a:b.urdf", 3)
+    )
+    assert annotation(finding) == (
+        "::warning file=dir%2Ca%3Ab.urdf,line=3,title=J112 non-unit-axis::x\ufffd[2J"
+    )
+
+
+def test_github_counts_what_the_annotation_cap_hides(
+    fake: None, capsys: pytest.CaptureFixture[str]
+) -> None:
+    files = ["sample_urdfs/planar_2r.urdf"] * 1 + ["sample_urdfs/broken/malformed.urdf"]
+    _, out, _ = run(capsys, *files, "--format", "github", "--no-config")
+    assert "more errors" not in out  # under the cap
+    lines = out.splitlines()
+    assert lines[0].startswith("::error ") and lines[1].startswith("::warning ")
+
+
+def test_readme_rules_table_matches_the_registry() -> None:
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    assert START in readme and END in readme
+    table = readme.split(START, 1)[1].split(END, 1)[0].strip()
+    assert table == markdown_table(all_rules()), (
+        "README rules table is stale: run .venv/bin/python -m jacobcli.checks.rules_table "
+        "--write README.md"
+    )
