@@ -1,0 +1,259 @@
+"""Machine and human output: the JSON envelope and schema, strict JSON, colour, escaping."""
+
+from __future__ import annotations
+
+import io
+import json
+import math
+import re
+
+import jsonschema
+import numpy as np
+import pytest
+from conftest import SAMPLES, validate_output
+
+from jacobcli.output.console import make_console
+from jacobcli.output.jsonable import dumps_strict, labelled_matrix, to_jsonable
+from jacobcli.output.text import plain, safe
+
+PLANAR = SAMPLES / "planar_2r.urdf"
+ENVELOPE_KEYS = {
+    "schema_version",
+    "tool",
+    "command",
+    "input",
+    "model",
+    "frame",
+    "reference",
+    "row_order",
+    "q",
+    "warnings",
+    "settings",
+    "result",
+}
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        [PLANAR, "--frame", "tip"],
+        [PLANAR],
+        [PLANAR, "--tree", "--frames"],
+        [SAMPLES / "continuous_wheel.urdf", "--frame", "tool", "--samples", "2", "-r", "world"],
+        [SAMPLES / "floating_base.urdf", "--frame", "left_foot", "--config", "random"],
+        [SAMPLES / "gripper_mimic.urdf", "--frame", "tcp", "--joint", "left_finger_joint=0.5"],
+        [SAMPLES / "xacro_arm" / "urdf" / "arm.urdf.xacro", "--xacro-arg", "fore_len:=0.4"],
+    ],
+    ids=["frame", "summary", "tree", "continuous", "floating", "mimic-warning", "xacro"],
+)
+def test_json_validates_against_the_schema(jacob, output_schema, args) -> None:
+    run = jacob(["inspect", *args, "--json"])
+    assert run.code == 0, run.stderr
+    doc = run.json()
+    validate_output(doc, output_schema)
+    assert set(doc) >= ENVELOPE_KEYS
+    assert doc["schema_version"] == 1 and doc["command"] == "inspect"
+    assert doc["tool"]["name"] == "jacob"
+    assert doc["row_order"] == ["vx", "vy", "vz", "wx", "wy", "wz"]
+    assert "NaN" not in run.stdout and "Infinity" not in run.stdout
+    model = doc["model"]
+    assert len(model["velocity_labels"]) == model["nv"]
+    assert len(model["configuration_labels"]) == model["nq"]
+    for evaluation in doc["result"].get("evaluations", []):
+        jac = evaluation["jacobian"]
+        jsonschema.validate(jac, {**output_schema["$defs"]["matrix"], "$defs": {}})
+        assert jac["rows"] == doc["row_order"]
+        assert jac["cols"] == model["velocity_labels"]
+        assert np.array(jac["data"]).shape == (6, model["nv"])
+        assert len(evaluation["q"]) == model["nq"]
+
+
+def test_schema_rejects_broken_documents(jacob, output_schema) -> None:
+    doc = jacob(["inspect", PLANAR, "--frame", "tip", "--json"]).json()
+    for key, value in [
+        ("schema_version", 2),
+        ("row_order", ["wx", "wy", "wz", "vx", "vy", "vz"]),
+        ("reference", "body"),
+        ("q", [0.0, "x"]),
+    ]:
+        with pytest.raises(jsonschema.ValidationError):
+            validate_output({**doc, key: value}, output_schema)
+    missing = dict(doc)
+    del missing["model"]
+    with pytest.raises(jsonschema.ValidationError):
+        validate_output(missing, output_schema)
+
+
+def test_warnings_go_to_stderr_and_into_the_document(jacob) -> None:
+    run = jacob(["inspect", PLANAR, "--frame", "tip", "--q", "4,0", "--json"])
+    assert run.code == 0
+    json.loads(run.stdout)  # stdout is exactly one JSON document
+    assert run.stderr.count("jacob: warning:") == 1
+    (warning,) = run.json()["warnings"]
+    assert "joint1 = 4 outside" in warning
+
+
+def test_errors_never_reach_stdout_in_json_mode(jacob) -> None:
+    run = jacob(["inspect", PLANAR, "--frame", "nope", "--json"])
+    assert run.code == 2 and run.stdout == ""
+
+
+def test_continuous_columns_follow_nv(jacob) -> None:
+    doc = jacob(["inspect", SAMPLES / "continuous_wheel.urdf", "-f", "tool", "--json"]).json()
+    jac = doc["result"]["evaluations"][0]["jacobian"]
+    assert (doc["model"]["nq"], doc["model"]["nv"]) == (7, 5)
+    assert jac["cols"] == [
+        "turntable_joint",
+        "shoulder_joint",
+        "elbow_joint",
+        "wrist_joint",
+        "spindle_joint",
+    ]
+    assert doc["model"]["configuration_labels"][:2] == [
+        "turntable_joint:cos",
+        "turntable_joint:sin",
+    ]
+
+
+# ----- strict JSON --------------------------------------------------------------------------
+
+
+def test_non_finite_values_become_null_and_are_listed() -> None:
+    document = {
+        "a": math.nan,
+        "b": [1.0, math.inf, np.float64(-np.inf)],
+        "c": {"m": np.array([[1.0, np.nan], [2.0, 3.0]])},
+        "d": np.float32(2.5),
+        "e": np.int64(3),
+        "f": np.bool_(True),
+    }
+    text = dumps_strict(document)
+    parsed = json.loads(text)
+    assert parsed["a"] is None and parsed["b"] == [1.0, None, None]
+    assert parsed["c"]["m"] == [[1.0, None], [2.0, 3.0]]
+    assert (parsed["d"], parsed["e"], parsed["f"]) == (2.5, 3, True)
+    assert parsed["non_finite"] == ["$.a", "$.b[1]", "$.b[2]", "$.c.m[0][1]"]
+    assert "NaN" not in text and "Infinity" not in text
+
+
+def test_finite_documents_have_no_non_finite_key() -> None:
+    assert "non_finite" not in json.loads(dumps_strict({"x": [1.0, 2.0]}))
+
+
+def test_to_jsonable_refuses_unknown_types() -> None:
+    with pytest.raises(TypeError, match=r"at \$\.x"):
+        to_jsonable({"x": object()})
+
+
+def test_labelled_matrix_is_row_major() -> None:
+    matrix = np.arange(6.0).reshape(2, 3)
+    block = to_jsonable(labelled_matrix(matrix, ["r0", "r1"], ["a", "b", "c"]))
+    assert block == {"rows": ["r0", "r1"], "cols": ["a", "b", "c"], "data": [[0, 1, 2], [3, 4, 5]]}
+
+
+# ----- colour ----------------------------------------------------------------------------
+
+
+def _ansi(console_color: str) -> bool:
+    stream = io.StringIO()
+    console = make_console(console_color, file=stream)
+    console.print("[red]x[/red]")
+    return "\x1b[31m" in stream.getvalue()
+
+
+@pytest.mark.parametrize(
+    ("env", "color", "ansi"),
+    [
+        ({}, "auto", False),  # not a terminal
+        ({}, "always", True),
+        ({}, "never", False),
+        ({"FORCE_COLOR": "1"}, "auto", True),
+        ({"FORCE_COLOR": "1"}, "never", False),
+        ({"NO_COLOR": "1", "FORCE_COLOR": "1"}, "auto", False),
+    ],
+)
+def test_color_choices(clean_env, env, color, ansi) -> None:
+    for name, value in env.items():
+        clean_env.setenv(name, value)
+    assert _ansi(color) is ansi
+
+
+def test_no_color_removes_colour_even_when_forced_to_a_terminal(clean_env) -> None:
+    clean_env.setenv("NO_COLOR", "1")
+    clean_env.setenv("FORCE_COLOR", "1")
+    stream = io.StringIO()
+    console = make_console("auto", file=stream)
+    console.print("[red]x[/red]")
+    assert "\x1b[31" not in stream.getvalue()
+    always = io.StringIO()
+    make_console("always", file=always).print("[red]x[/red]")
+    assert "\x1b[31" in always.getvalue()  # --color always wins over NO_COLOR
+
+
+def test_piped_table_output_has_no_ansi(jacob) -> None:
+    run = jacob(["inspect", PLANAR, "--frame", "tip", "--tree", "--frames"])
+    assert run.code == 0 and "\x1b" not in run.stdout
+    forced = jacob(["inspect", PLANAR, "--color", "always"])
+    assert "\x1b[" in forced.stdout
+
+
+# ----- names from files are data, not markup -------------------------------------------------
+
+HOSTILE = ["[/]", "[link=https://evil.invalid]click[/link]", "[bold]x[/bold]", "a\\[b]"]
+
+
+def hostile_urdf(tmp_path):
+    base, link, tip = HOSTILE[0], HOSTILE[1], HOSTILE[3]
+    path = tmp_path / "hostile.urdf"
+    path.write_text(
+        f'<robot name="{HOSTILE[2]}">'
+        f'<link name="{base}"/><link name="{link}"/><link name="{tip}"/>'
+        f'<joint name="{HOSTILE[2]}" type="revolute"><parent link="{base}"/>'
+        f'<child link="{link}"/><axis xyz="0 0 1"/>'
+        '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        f'<joint name="[j]" type="fixed"><parent link="{link}"/><child link="{tip}"/></joint>'
+        "</robot>"
+    )
+    return path
+
+
+@pytest.mark.parametrize("color", ["never", "always"])
+def test_markup_in_names_prints_literally(jacob, tmp_path, color) -> None:
+    path = hostile_urdf(tmp_path)
+    run = jacob(["inspect", path, "--tree", "--frames", "--frame", HOSTILE[1], "--color", color])
+    assert run.code == 0, run.stderr
+    visible = run.stdout
+    if color == "always":
+        assert "\x1b]8;" not in visible  # no OSC 8 hyperlink
+        visible = re.sub(r"\x1b\[[0-9;]*m", "", visible)
+    for name in HOSTILE:
+        assert name in visible, name
+    assert "[j]" in visible
+
+
+def test_json_keeps_names_verbatim(jacob, tmp_path) -> None:
+    path = hostile_urdf(tmp_path)
+    doc = jacob(["inspect", path, "--frame", HOSTILE[1], "--json"]).json()
+    assert doc["model"]["name"] == HOSTILE[2]
+    assert doc["frame"]["name"] == HOSTILE[1]
+
+
+def test_plain_and_safe() -> None:
+    assert plain("a\x1b[31mb\x9bc\u202ed") == "a\ufffd[31mb\ufffdc\ufffdd"
+    assert plain("tab\tand\nnewline") == "tab\tand\nnewline"
+    from rich.text import Text
+
+    for name in HOSTILE:
+        assert Text.from_markup(safe(name)).plain == name
+
+
+def test_escape_characters_in_a_file_name_are_stripped(jacob, tmp_path) -> None:
+    path = tmp_path / "evil\x1b]8;;x.invalid\x07name\x1b[2J.urdf"
+    path.write_bytes(PLANAR.read_bytes())
+    table = jacob(["inspect", path, "--color", "always", "--frame", "tip", "--q", "9,0"])
+    assert table.code == 0
+    assert "\x1b]" not in table.stdout and "\x1b[2J" not in table.stdout
+    assert "\x1b" not in table.stderr and "\x07" not in table.stderr
+    assert "jacob: warning:" in table.stderr
+    missing = jacob(["inspect", tmp_path / "gone\x1b[2J.urdf"])
+    assert missing.code == 2 and "\x1b" not in missing.stderr
