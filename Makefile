@@ -12,7 +12,7 @@ install:
 	$(BIN)/python -m pip install -e ".[test]"
 
 demo:
-	$(BIN)/jacob inspect $(SAMPLE) --frame tcp
+	$(BIN)/jacob check $(SAMPLE)
 
 test:
 	$(BIN)/python -m pytest -q

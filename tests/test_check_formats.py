@@ -1,6 +1,6 @@
 """``jacob check`` report formats: golden files, parsed-back JUnit/SARIF/JSON, escaping.
 
-Regenerate the golden files with ``JACOB_UPDATE_GOLDEN=1 .venv/bin/pytest tests/test_check_formats.py``.
+Regenerate the golden files: ``JACOB_UPDATE_GOLDEN=1 .venv/bin/pytest tests/test_check_formats.py``.
 """
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ from pathlib import Path
 
 import jsonschema
 import pytest
-
 from check_fakes import install_fake_rules
+
 from jacobcli import __version__
 from jacobcli.checks.model import Finding, Location, Severity
 from jacobcli.checks.registry import all_rules
