@@ -204,9 +204,10 @@ def compare_jacobians(
         raise UsageError(f"row order must be vw or wv, got '{rows}'")
     if not samples:
         raise InputError("no samples to compare")
-    joint_lists = {s.joints for s in samples}
+    joint_lists = {s.joints for s in samples if s.joints is not None}
     if len(joint_lists) > 1:
-        raise InputError("every sample must list the same 'joints'")
+        raise InputError("every sample must list the same 'joints' (or none)")
+    joints = next(iter(joint_lists), None)
     qs = [sample_configuration(robot, s, degrees) for s in samples]
     bank = ReferenceBank(robot, tuple(qs))
     declared = Declared(
@@ -214,7 +215,7 @@ def compare_jacobians(
         frame_name=frame_ref.name,
         reference=ref,
         rows=rows,
-        columns_for=_column_rule(robot, frame_ref, samples[0].joints),
+        columns_for=_column_rule(robot, frame_ref, joints),
     )
     facts = robot_facts(robot)
     diagnoser = Diagnoser([s.jacobian for s in samples], bank, declared, facts, atol, rtol)
