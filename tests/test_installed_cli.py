@@ -1,0 +1,77 @@
+"""The installed ``jacob`` executable and ``python -m jacobcli``, run as real subprocesses."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from conftest import SAMPLES
+
+import jacobcli
+
+PLANAR = SAMPLES / "planar_2r.urdf"
+
+
+def jacob_executable() -> Path:
+    found = shutil.which("jacob")
+    beside = Path(sys.executable).with_name("jacob")
+    for candidate in (beside, Path(found) if found else None):
+        if candidate is not None and candidate.exists():
+            return candidate
+    pytest.skip("the jacob console script is not installed")
+
+
+def clean_environ() -> dict[str, str]:
+    drop = ("NO_COLOR", "FORCE_COLOR", "ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH")
+    return {k: v for k, v in os.environ.items() if k not in drop and not k.startswith("JACOB_")}
+
+
+def run(command: list[str], stdin: bytes | None = None) -> subprocess.CompletedProcess[bytes]:
+    return subprocess.run(
+        command, input=stdin, capture_output=True, env=clean_environ(), timeout=60, check=False
+    )
+
+
+def test_console_script_version_and_inspect() -> None:
+    exe = str(jacob_executable())
+    version = run([exe, "--version"])
+    assert version.returncode == 0
+    assert version.stdout.decode() == f"jacob {jacobcli.__version__}\n"
+    result = run([exe, "inspect", str(PLANAR), "--frame", "tip", "--q", "0.3,0.4", "--json"])
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == b""
+    doc = json.loads(result.stdout)
+    assert doc["model"]["nv"] == 2 and doc["frame"]["name"] == "tip"
+
+
+def test_console_script_table_is_plain_when_piped_and_reads_stdin() -> None:
+    exe = str(jacob_executable())
+    result = run([exe, "inspect", "-", "--frame", "tip", "--tree"], stdin=PLANAR.read_bytes())
+    assert result.returncode == 0, result.stderr
+    assert b"\x1b" not in result.stdout
+    assert b"<stdin>" in result.stdout and b"Jacobian (local-world-aligned)" in result.stdout
+
+
+def test_console_script_error_exit_codes() -> None:
+    exe = str(jacob_executable())
+    malformed = run([exe, "inspect", str(SAMPLES / "broken" / "malformed.urdf")])
+    assert malformed.returncode == 2
+    lines = malformed.stderr.decode().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("jacob: error: ") and ":27: " in lines[0]
+    assert malformed.stdout == b""
+    usage = run([exe, "inspect", str(PLANAR), "--bogus"])
+    assert usage.returncode == 2 and b"Traceback" not in usage.stderr
+
+
+def test_python_dash_m() -> None:
+    version = run([sys.executable, "-m", "jacobcli", "--version"])
+    assert version.returncode == 0
+    assert version.stdout.decode().strip() == f"jacob {jacobcli.__version__}"
+    missing = run([sys.executable, "-m", "jacobcli", "inspect", "absent.urdf"])
+    assert missing.returncode == 2
+    assert missing.stderr.decode() == "jacob: error: absent.urdf: no such file\n"
