@@ -1,0 +1,155 @@
+"""jacob diff: identical files, a 1 cm joint-origin change, renames, gates, git:REV:path."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+from conftest import SAMPLES, validate_output
+
+from jacobcli.commands.diff import diff_robots
+from jacobcli.loading.loader import LoadOptions, load_robot
+
+ARM7 = SAMPLES / "arm7.urdf"
+TEXT = ARM7.read_text()
+JOINT1_ORIGIN = '<origin xyz="0 0 0.15" rpy="0 0 0"/>'
+UPSTREAM = {"base_link"}
+
+
+@pytest.fixture(scope="module")
+def old_robot():
+    return load_robot(LoadOptions(str(ARM7)))
+
+
+def _write(tmp_path, text, name="new.urdf"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def _moved(tmp_path):
+    assert TEXT.count(JOINT1_ORIGIN) == 1
+    return _write(tmp_path, TEXT.replace(JOINT1_ORIGIN, '<origin xyz="0.01 0 0.15" rpy="0 0 0"/>'))
+
+
+def test_identical_files_report_no_change(old_robot):
+    result = diff_robots(old_robot, old_robot, old_label="a", new_label="a", samples=5)
+    assert result.identical and result.structure.identical
+    assert all(f.max_position == 0 and f.max_jacobian == 0 for f in result.frames)
+    assert max(f.max_rotation for f in result.frames) < 1e-12
+
+
+def test_one_centimetre_origin_change_is_exact_downstream(tmp_path, old_robot):
+    new = load_robot(LoadOptions(str(_moved(tmp_path))))
+    result = diff_robots(old_robot, new, old_label="old", new_label="new", samples=8, seed=4)
+    (change,) = result.structure.changes
+    assert (change.name, change.field) == ("joint1", "origin_xyz")
+    assert change.new == (0.01, 0.0, 0.15) and change.line is not None
+    by_name = {f.frame: f for f in result.frames}
+    for name, frame in by_name.items():
+        if name in UPSTREAM:
+            assert frame.max_position == 0 and frame.max_jacobian == 0
+        else:
+            # joint1 sits on the fixed base: every downstream frame is translated by exactly 1 cm.
+            assert frame.max_position == pytest.approx(0.01, abs=1e-12)
+            assert frame.max_rotation < 1e-12
+    # A pure translation of the whole moving chain leaves LWA Jacobians unchanged.
+    assert max(f.max_jacobian for f in result.frames) < 1e-12
+    assert max(f.max_singular_value for f in result.frames) < 1e-12
+
+
+def test_rename_is_paired(tmp_path, old_robot):
+    renamed = TEXT.replace('"joint3"', '"elbow_roll"').replace('"link3"', '"upper3"')
+    new = load_robot(LoadOptions(str(_write(tmp_path, renamed))))
+    result = diff_robots(old_robot, new, old_label="old", new_label="new", samples=3)
+    s = result.structure
+    assert [(r.old, r.new) for r in s.renamed_joints] == [("joint3", "elbow_roll")]
+    assert [(r.old, r.new) for r in s.renamed_links] == [("link3", "upper3")]
+    assert s.added_joints == s.removed_joints == () and s.changes == ()
+    assert not any(f.changed for f in result.frames)
+    assert {"elbow_roll", "upper3"} <= {f.frame for f in result.frames}
+
+
+def test_removed_joint_and_changed_limits_and_mass(tmp_path, old_robot):
+    start = TEXT.index('  <joint name="tcp_joint"')
+    text = TEXT[:start] + "</robot>\n"
+    text = text.replace(
+        'lower="-2.0" upper="2.0" effort="150"', 'lower="-1.5" upper="2.0" effort="120"'
+    )
+    text = text.replace('<mass value="4"/>', '<mass value="4.5"/>')
+    new = load_robot(LoadOptions(str(_write(tmp_path, text))))
+    s = diff_robots(old_robot, new, old_label="o", new_label="n", samples=1).structure
+    assert s.removed_joints == ("tcp_joint",) and s.removed_links == ("tcp",)
+    fields = {(c.name, c.field): (c.old, c.new) for c in s.changes}
+    assert fields[("joint2", "lower")] == (-2.0, -1.5)
+    assert fields[("joint2", "effort")] == (150.0, 120.0)
+    assert fields[("base_link", "mass")] == (4.0, 4.5)
+
+
+def test_cli_gates_and_json(jacob, tmp_path, output_schema):
+    moved = _moved(tmp_path)
+    ok = jacob(["diff", ARM7, moved, "--samples", "3", "--max-pose-change", "0.02"])
+    assert ok.code == 0 and "moves" in ok.stdout and "1 cm" in ok.stdout
+    failed = jacob(["diff", ARM7, moved, "--samples", "3", "--max-pose-change", "0.005", "--json"])
+    assert failed.code == 1
+    document = failed.json()
+    validate_output(document, output_schema)
+    violations = document["result"]["gate_violations"]
+    assert {v["frame"] for v in violations} >= {"tcp", "flange"}
+    assert all(v["value"] == pytest.approx(0.01) for v in violations)
+    github = jacob(
+        ["diff", ARM7, moved, "--samples", "2", "--max-pose-change", "0.005", "--format", "github"]
+    )
+    assert github.code == 1 and "::error file=" in github.stdout
+    same = jacob(
+        ["diff", ARM7, ARM7, "--samples", "2", "--max-pose-change", "0", "--format", "concise"]
+    )
+    assert same.code == 0 and "no kinematic or structural change" in same.stdout
+
+
+@pytest.mark.skipif(shutil.which("git") is None, reason="git not installed")
+def test_git_revision_input(jacob, tmp_path, monkeypatch):
+    repo = tmp_path / "repo"
+    (repo / "robots").mkdir(parents=True)
+    target = repo / "robots" / "arm.urdf"
+    target.write_text(TEXT)
+
+    def git(*args: str) -> None:
+        subprocess.run(["git", *args], cwd=repo, check=True, capture_output=True)
+
+    git("init", "-q")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "add", "robots/arm.urdf")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "one")
+    target.write_text(TEXT.replace(JOINT1_ORIGIN, '<origin xyz="0 0.03 0.15" rpy="0 0 0"/>'))
+    monkeypatch.chdir(repo / "robots")
+    run = jacob(["diff", "git:HEAD:robots/arm.urdf", "arm.urdf", "--json", "--samples", "2"])
+    assert run.code == 0, run.stderr
+    result = run.json()["result"]
+    assert result["old"] == "git:HEAD:robots/arm.urdf"
+    tcp = next(f for f in result["frames"] if f["frame"] == "tcp")
+    assert tcp["max_position"] == pytest.approx(0.03, abs=1e-12)
+    bad = jacob(["diff", "git:--output=x:arm.urdf", "arm.urdf"])
+    assert bad.code == 2
+    missing = jacob(["diff", "git:HEAD:robots/none.urdf", "arm.urdf"])
+    assert missing.code == 2 and "git show failed" in missing.stderr
+
+
+def test_new_joint_sits_at_neutral(tmp_path, old_robot):
+    """Splitting tcp_joint with a new revolute joint: at neutral the tcp does not move."""
+    text = TEXT.replace(
+        '<joint name="tcp_joint" type="fixed">\n    <parent link="flange"/>',
+        '<joint name="tool_spin" type="revolute">\n    <parent link="flange"/>\n'
+        '    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>',
+    )
+    new = load_robot(LoadOptions(str(_write(tmp_path, text))))
+    result = diff_robots(old_robot, new, old_label="o", new_label="n", samples=4)
+    tcp = next(f for f in result.frames if f.frame == "tcp")
+    assert result.structure.removed_joints == ("tcp_joint",)
+    assert result.structure.added_joints == ("tool_spin",)
+    assert result.frames_only_old == ("tcp_joint",) and result.frames_only_new == ("tool_spin",)
+    assert tcp.max_position < 1e-12
+    # The new column is the flange z axis in world axes (a unit vector, no linear part).
+    assert 1 / np.sqrt(3) - 1e-9 <= tcp.max_jacobian <= 1 + 1e-9
+    assert np.isfinite(tcp.manipulability_new[0])
