@@ -5,11 +5,13 @@ Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer a
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
+from typer.core import TyperGroup
 
 from jacobcli import __version__
+from jacobcli.cli import plain_params
 
 COMMAND_MODULES = (
     "cmd_inspect",
@@ -24,6 +26,28 @@ COMMAND_MODULES = (
 )
 
 
+class JacobGroup(TyperGroup):
+    """The root command group; its commands' simple options are coerced without pydantic.
+
+    The help options are made per context, so they are converted when first asked for.
+    """
+
+    def __init__(self, **attrs: Any) -> None:
+        super().__init__(**attrs)
+        plain_params.install([self])
+
+    def get_help_option(self, ctx: Any) -> Any:
+        """The group's ``--help``, with plain coercion."""
+        return plain_params.install_parameter(super().get_help_option(ctx))
+
+    def resolve_command(self, ctx: Any, args: list[str]) -> Any:
+        """The subcommand, its ``--help`` given plain coercion."""
+        name, command, rest = super().resolve_command(ctx, args)
+        if command is not None:
+            plain_params.install_parameter(command.get_help_option(ctx))
+        return name, command, rest
+
+
 def _version(value: bool) -> None:
     if value:
         typer.echo(f"jacob {__version__}")
@@ -36,6 +60,7 @@ def build_app() -> typer.Typer:
 
     app = typer.Typer(
         name="jacob",
+        cls=JacobGroup,
         help="URDF Jacobian inspector and checker: frame Jacobians you can trust, and a CI gate.",
         context_settings={"help_option_names": ["-h", "--help"]},
         no_args_is_help=True,

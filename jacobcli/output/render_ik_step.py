@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
-
-from rich.console import Console
-from rich.table import Table
+from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.ik_step import IkRun, IkStep
 from jacobcli.commands.joint_columns import JointColumns
@@ -16,6 +13,10 @@ from jacobcli.numerics.tasks import TaskSpec
 from jacobcli.output.jsonable import to_jsonable
 from jacobcli.output.tables import key_value_table, number, vector
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.table import Table
 
 
 def comma_list(values: Any) -> str:
@@ -86,6 +87,8 @@ def ik_json(
 
 
 def _joint_table(step: IkStep, columns: JointColumns) -> Table:
+    from rich.table import Table
+
     table = Table(title="Joint velocities", header_style="bold")
     for name in ("joint", "qdot", "unit", "limit", "over limit"):
         table.add_column(name, justify="left" if name in ("joint", "unit") else "right")
@@ -102,6 +105,8 @@ def _joint_table(step: IkStep, columns: JointColumns) -> Table:
 
 
 def _twist_table(step: IkStep, task: TaskSpec) -> Table:
+    from rich.table import Table
+
     table = Table(title="Task twist", header_style="bold")
     for name in ("row", "desired", "achieved J qdot", "error"):
         table.add_column(name, justify="left" if name == "row" else "right")
@@ -116,6 +121,8 @@ def _twist_table(step: IkStep, task: TaskSpec) -> Table:
 
 
 def _gains_table(step: IkStep) -> Table:
+    from rich.table import Table
+
     table = Table(title="Per-direction gains", header_style="bold")
     for name in ("direction", "sigma", "DLS sigma/(sigma^2+lambda^2)", "pinv 1/sigma"):
         table.add_column(name, justify="right")

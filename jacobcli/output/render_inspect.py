@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
-from typing import Any
-
-from rich.console import Console
-from rich.table import Table
-from rich.tree import Tree
+from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.inspect import FrameReport, InspectResult, TreeNode
 from jacobcli.kinematics.reference import ROW_LABELS
 from jacobcli.output.jsonable import labelled_matrix, to_jsonable
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.table import Table
+    from rich.tree import Tree
 
 
 def inspect_json(result: InspectResult) -> dict[str, Any]:
@@ -88,6 +89,8 @@ def _summary(result: InspectResult, path: str, sha256: str) -> Table:
 
 
 def _joint_table(result: InspectResult) -> Table:
+    from rich.table import Table
+
     table = Table(title="Joints", header_style="bold")
     for column in (
         "joint",
@@ -129,6 +132,8 @@ def _joint_table(result: InspectResult) -> Table:
 
 
 def _tree(node: TreeNode) -> Tree:
+    from rich.tree import Tree
+
     root = Tree(f"[bold]{safe(node.link)}[/bold]")
     stack: list[tuple[Tree, TreeNode]] = [(root, node)]
     while stack:
@@ -142,6 +147,8 @@ def _tree(node: TreeNode) -> Tree:
 
 
 def _frames_table(result: InspectResult) -> Table:
+    from rich.table import Table
+
     table = Table(title="Frames", header_style="bold")
     for column in ("index", "frame", "type", "parent joint"):
         table.add_column(column)

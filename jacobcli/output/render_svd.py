@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Any
-
-from rich.console import Console
-from rich.table import Table
+from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.svd import SvdEvaluation, SvdReport
 from jacobcli.output.jsonable import labelled_matrix, to_jsonable
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.table import Table
 
 
 def _sigma_labels(count: int) -> list[str]:
@@ -96,6 +97,8 @@ def _evaluation(console: Console, report: SvdReport, e: SvdEvaluation) -> None:
 
 
 def _overview(report: SvdReport) -> Table:
+    from rich.table import Table
+
     table = Table(title="Configurations", header_style="bold")
     for name in ("configuration", "rank", "sigma_min", "condition", "manipulability", ""):
         table.add_column(name, justify="left" if name in ("configuration", "") else "right")

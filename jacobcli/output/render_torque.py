@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Any
-
-from rich.console import Console
-from rich.table import Table
+from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.torque import TorqueEvaluation, TorqueReport
 from jacobcli.output.jsonable import to_jsonable
 from jacobcli.output.tables import number, vector
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.table import Table
 
 
 def _evaluation_json(report: TorqueReport, e: TorqueEvaluation) -> dict[str, Any]:
@@ -50,6 +51,8 @@ def torque_json(report: TorqueReport) -> dict[str, Any]:
 
 
 def _table(report: TorqueReport, e: TorqueEvaluation) -> Table:
+    from rich.table import Table
+
     c = report.columns
     table = Table(title=f"Joint torques at {safe(e.label)}", header_style="bold")
     headers = ["joint", "J^T w"] + (["g(q)", "total"] if e.gravity is not None else [])
@@ -82,6 +85,8 @@ def render_torque(console: Console, report: TorqueReport) -> None:
         console.print(f"\n[bold]Configuration[/bold] {safe(e.label)}: q = {vector(e.q)}")
         console.print(_table(report, e))
     if report.worst is not None:
+        from rich.table import Table
+
         table = Table(title="Worst case over the configurations", header_style="bold")
         for name in ("joint", "max |tau|", "unit", "limit", "ratio", "at"):
             table.add_column(name, justify="left" if name in ("joint", "unit", "at") else "right")

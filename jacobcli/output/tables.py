@@ -1,14 +1,17 @@
-"""Small rich building blocks shared by the table renderers."""
+"""Small rich building blocks shared by the table renderers (rich loads only to build a table)."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
-from rich.table import Table
 
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.table import Table
 
 
 def number(value: float | None, digits: int = 6) -> str:
@@ -36,6 +39,8 @@ def matrix_table(
     digits: int = 5,
 ) -> Table:
     """A labelled matrix as a rich table (first column: row labels)."""
+    from rich.table import Table
+
     table = Table(
         title=safe(title) if title else None,
         show_lines=False,
@@ -52,6 +57,8 @@ def matrix_table(
 
 def key_value_table(pairs: Sequence[tuple[str, str]], *, title: str | None = None) -> Table:
     """Two-column table of already-safe values, keys escaped."""
+    from rich.table import Table
+
     table = Table(title=safe(title) if title else None, show_header=False, box=None, pad_edge=False)
     table.add_column(style="bold")
     table.add_column()

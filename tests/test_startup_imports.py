@@ -1,0 +1,132 @@
+"""Start-up hygiene: which modules a jacob process imports (never how long it takes).
+
+``--help``, ``--version`` and usage errors must not load Pinocchio, yourdfpy or numpy; a
+Pinocchio-only command must not load yourdfpy, pydantic (Typer's coercion, see
+:mod:`jacobcli.cli.plain_params`) or, with ``--json``, rich.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from jacobcli.cli import plain_params
+
+SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs"
+HEAVY = ("pinocchio", "yourdfpy", "numpy", "trimesh", "scipy", "pydantic", "rich", "lxml")
+
+_PROBE = """
+import json, sys
+from jacobcli.cli.main import main
+code = main(sys.argv[1:])
+sys.stdout.flush()
+sys.stderr.write("\\nMODULES " + json.dumps(sorted({m.split('.')[0] for m in sys.modules})) + "\\n")
+sys.stderr.write("CODE " + str(code) + "\\n")
+"""
+
+
+def _run(*args: str) -> tuple[int, set[str]]:
+    """Run jacob in a fresh interpreter; its exit code and the top-level modules it imported."""
+    done = subprocess.run(
+        [sys.executable, "-c", _PROBE, *args], capture_output=True, text=True, timeout=120
+    )
+    lines = done.stderr.splitlines()
+    modules = next(line for line in lines if line.startswith("MODULES "))
+    code = next(line for line in lines if line.startswith("CODE "))
+    return int(code.split()[1]), set(json.loads(modules.split(" ", 1)[1]))
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("--help",),
+        ("--version",),
+        ("inspect", "--help"),
+        ("fd-check", "--help"),
+        ("check", "--help"),
+        ("inspect", "--no-such-option"),
+        ("no-such-command",),
+    ],
+)
+def test_help_version_and_usage_errors_import_nothing_heavy(args: tuple[str, ...]) -> None:
+    code, modules = _run(*args)
+    assert code in (0, 2)
+    assert "typer" in modules  # the probe did run jacob
+    assert not modules & set(HEAVY), sorted(modules & set(HEAVY))
+
+
+def test_pinocchio_command_with_json_imports_neither_yourdfpy_nor_pydantic_nor_rich() -> None:
+    code, modules = _run(
+        "inspect", str(SAMPLES / "arm7.urdf"), "--frame", "tcp", "--samples", "2", "--json"
+    )
+    assert code == 0
+    assert "pinocchio" in modules
+    assert not modules & {"yourdfpy", "trimesh", "scipy", "pydantic", "rich"}
+
+
+def test_table_output_still_uses_rich() -> None:
+    code, modules = _run("inspect", str(SAMPLES / "arm7.urdf"))
+    assert code == 0
+    assert "rich" in modules
+    assert "pydantic" not in modules
+
+
+@pytest.mark.skipif(plain_params.RuntimeParam is None, reason="Typer without pydantic coercion")
+@pytest.mark.parametrize(
+    ("annotation", "texts"),
+    [
+        (int, ["0", "12", "-3", "+5", "007", "1_000", " 5", "5.0", "1e3", "0x10", "", "٣"]),
+        (
+            float,
+            ["1", "1.5", "-1e-6", ".5", "5.", "+.5e-3", "1E5", "1e400", "inf", "nan", "1_0", "x"],
+        ),
+        (str, ["", "panda_hand", "a b", "-"]),
+    ],
+)
+def test_plain_coercion_agrees_with_typers_pydantic_coercion(
+    annotation: type, texts: list[str]
+) -> None:
+    from pydantic import TypeAdapter, ValidationError
+    from typer.models import OptionInfo
+
+    convert = plain_params.converter_for(annotation, OptionInfo())
+    assert convert is not None
+    adapter = TypeAdapter(annotation)
+    handled = 0
+    for text in texts:
+        converted = convert(text)
+        if converted is plain_params._UNHANDLED:
+            continue  # Typer's own coercer decides (and words the error)
+        handled += 1
+        try:
+            expected = adapter.validate_python(text)
+        except ValidationError:
+            pytest.fail(f"plain coercion accepted {text!r} as {converted!r}; pydantic refuses it")
+        assert type(converted) is type(expected)
+        assert converted == expected or (converted != converted and expected != expected)
+    assert handled >= 3
+
+
+def test_parameters_with_checks_keep_typers_coercer() -> None:
+    from typer.models import OptionInfo
+
+    assert plain_params.converter_for(int, OptionInfo(min=0)) is None
+    assert plain_params.converter_for(Path, OptionInfo(exists=True)) is None
+    assert plain_params.converter_for(tuple[int, int], OptionInfo()) is None
+    assert plain_params.converter_for(list[int], OptionInfo()) is not None
+
+
+def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
+    done = subprocess.run(
+        [sys.executable, "-m", "jacobcli", "inspect", str(SAMPLES / "arm7.urdf"), "-n", "abc"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 2
+    assert "Invalid value for '--samples' / '-n'" in done.stderr
+    assert "valid integer" in done.stderr
