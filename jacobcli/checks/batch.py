@@ -43,9 +43,11 @@ def preload() -> None:
     """Import what every check needs once, in the parent, before forking."""
     import numpy  # noqa: F401
     import pinocchio  # noqa: F401
+    import yourdfpy  # noqa: F401  (the cross-parser rules; it brings trimesh and scipy)
 
     from jacobcli.checks import registry
     from jacobcli.kinematics import robot  # noqa: F401
+    from jacobcli.loading import pinocchio_build  # noqa: F401
 
     registry.all_rules()
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
@@ -164,7 +164,7 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
         text = get(name)
         if text is not None:
             values[key] = split_list(text)
-    converters = {
+    converters: dict[str, tuple[str, Callable[[str], Any]]] = {
         "FAIL_ON": ("fail_on", parse_severity),
         "SAMPLES": ("samples", _non_negative_int),
         "SEED": ("seed", _int),
