@@ -18,7 +18,8 @@ from jacobcli.checks.rules_common import rule_options
 from jacobcli.errors import JacobError
 from jacobcli.loading.loader import LoadOptions, load_description, robot_from_description
 
-RULE_SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs" / "rules"
+SAMPLES_ROOT = Path(__file__).resolve().parents[1] / "sample_urdfs"
+RULE_SAMPLES = SAMPLES_ROOT / "rules"
 DEFECT_MARK = "<!-- defect -->"
 _EXPECT = re.compile(r"expect: (J\d{3}) (error|warning|info)")
 
