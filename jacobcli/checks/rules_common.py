@@ -106,11 +106,6 @@ def sample_configurations(
     return labelled
 
 
-def velocity_owners(robot: Robot) -> list[str]:
-    """For each velocity index, the name of the joint owning it (Jacobian column labels)."""
-    return robot.velocity_labels()
-
-
 def owner_joint(robot: Robot, label: str) -> str:
     """The joint name of a velocity label (``base:wz`` -> ``base``; ``elbow`` -> ``elbow``)."""
     names = {joint.name for joint in robot.joints}
