@@ -245,7 +245,8 @@ def test_random_is_seeded_and_explicit_configurations_come_first(planar) -> None
 def test_random_configurations_are_valid(file, root) -> None:
     robot = load_robot(LoadOptions(str(SAMPLES / file), root_joint=root))
     rng = np.random.default_rng(2024)
-    seen_cos = []
+    seen_cos: list[float] = []
+    translations: list[float] = []
     for _ in range(200):
         q = random_configuration(robot, rng)
         assert q.shape == (robot.nq,) and np.all(np.isfinite(q))
@@ -254,9 +255,11 @@ def test_random_configurations_are_valid(file, root) -> None:
             if joint.kind == "free-flyer":
                 assert np.all(np.abs(block[:3]) <= UNBOUNDED_TRANSLATION_BOX)
                 assert np.linalg.norm(block[3:]) == pytest.approx(1.0, abs=1e-12)
+                translations.extend(block[:3])
             elif joint.kind == "planar":
                 assert np.all(np.abs(block[:2]) <= UNBOUNDED_TRANSLATION_BOX)
                 assert np.linalg.norm(block[2:]) == pytest.approx(1.0, abs=1e-12)
+                translations.extend(block[:2])
             elif joint.kind == "continuous":
                 assert np.linalg.norm(block) == pytest.approx(1.0, abs=1e-12)
                 seen_cos.append(block[0])
@@ -264,6 +267,9 @@ def test_random_configurations_are_valid(file, root) -> None:
                 assert joint.lower[0] <= block[0] <= joint.upper[0]
     if seen_cos:  # the angle covers [-pi, pi], so cos reaches both ends
         assert min(seen_cos) < -0.95 and max(seen_cos) > 0.95
+    if translations:  # and the translations fill the box
+        box = UNBOUNDED_TRANSLATION_BOX
+        assert min(translations) < -0.9 * box and max(translations) > 0.9 * box
 
 
 def test_random_never_uses_pinocchio_random_configuration(monkeypatch, wheel) -> None:

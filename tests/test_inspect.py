@@ -17,7 +17,14 @@ from jacobcli.loading.loader import LoadOptions, load_robot
 
 PLANAR = SAMPLES / "planar_2r.urdf"
 L1, L2 = 1.0, 0.5
-CONFIGS = [(0.0, 0.0), (0.3, -0.7), (1.2, 0.4), (-2.5, 2.9), (math.pi / 2, -math.pi / 2)]
+CONFIGS = [
+    (0.0, 0.0),
+    (0.3, -0.7),
+    (1.2, 0.4),
+    (-2.5, 2.9),
+    (math.pi / 2, -math.pi / 2),
+    (2.5, 1.5),
+]
 
 
 def rz(angle: float) -> np.ndarray:
