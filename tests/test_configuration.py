@@ -339,3 +339,23 @@ def test_cli_q_file_and_samples(jacob, tmp_path) -> None:
         "random[1]",
     ]
     assert run.json()["q"] == [0.1, 0.2]
+
+
+def test_random_samples_stay_within_a_turn_of_zero_for_huge_limits(tmp_path) -> None:
+    """Limits of +-1e16 rad mean "unbounded": samples stay in [-pi, pi] (FD steps survive)."""
+    urdf = tmp_path / "rotor.urdf"
+    urdf.write_text(
+        '<robot name="rotor"><link name="base"/><link name="rotor"/><link name="slider"/>'
+        '<joint name="spin" type="revolute"><parent link="base"/><child link="rotor"/>'
+        '<axis xyz="0 0 1"/><limit lower="-1e16" upper="1e16" effort="1" velocity="1"/></joint>'
+        '<joint name="offset" type="revolute"><parent link="rotor"/><child link="slider"/>'
+        '<axis xyz="0 1 0"/><limit lower="10" upper="30" effort="1" velocity="1"/></joint>'
+        "</robot>"
+    )
+    robot = load_robot(LoadOptions(str(urdf)))
+    rng = np.random.default_rng(3)
+    draws = np.array([random_configuration(robot, rng) for _ in range(200)])
+    assert np.all(np.abs(draws[:, 0]) <= math.pi)
+    assert draws[:, 0].min() < -2.5 and draws[:, 0].max() > 2.5
+    # A range beyond one turn that excludes zero: a one-turn window at its low end.
+    assert np.all((draws[:, 1] >= 10) & (draws[:, 1] <= 10 + 2 * math.pi))

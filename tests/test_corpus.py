@@ -79,7 +79,9 @@ def test_jacobian_mismatches_are_named_problems_of_their_file(
                 assert "lost in rounding" in finding.message, finding.message
             if finding.rule_id == "J206":
                 assert finding.severity is Severity.INFO, finding.message
-    assert by_rule["J201"] == by_rule["J202"] == {"iris_description/robots/iris.urdf"}
+    # No file of the corpus has a wrong Jacobian. (iris' rotors, limited to +-1e16 rad, used to
+    # show FD steps lost in rounding until random samples were kept within a turn of zero.)
+    assert not by_rule["J201"] and not by_rule["J202"]
     assert not by_rule["J203"] and not by_rule["J204"] and not by_rule["J205"]
 
 

@@ -122,9 +122,10 @@ def sampling_plan(robot: Robot) -> SamplingPlan:
     bounded_q, lower, upper = [], [], []
     for joint in robot.joints:
         if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
+            low_q, high_q = _sampling_window(joint)
             bounded_q.append(joint.idx_q)
-            lower.append(joint.lower[0])
-            upper.append(joint.upper[0])
+            lower.append(low_q)
+            upper.append(high_q)
             continue
         if joint.nv == 0 or (joint.nq == 1 and _bounded(joint)):
             continue
@@ -147,12 +148,30 @@ def sampling_plan(robot: Robot) -> SamplingPlan:
     )
 
 
+def _sampling_window(joint: JointInfo) -> tuple[float, float]:
+    """The part of a scalar joint's range that random samples are drawn from.
+
+    Ranges wider than one turn (or, for prismatic joints, wider than the unbounded box) are
+    cut to a window of that width around the value closest to zero: limits such as
+    +-1e16 rad stand for "unbounded", and angles that large lose every digit of a
+    finite-difference step.
+    """
+    lower, upper = joint.lower[0], joint.upper[0]
+    half = UNBOUNDED_TRANSLATION_BOX if joint.kind == "prismatic" else math.pi
+    if upper - lower <= 2 * half:
+        return lower, upper
+    centre = min(max(0.0, lower + half), upper - half)
+    return centre - half, centre + half
+
+
 def random_configuration(
     robot: Robot, rng: np.random.Generator, plan: SamplingPlan | None = None
 ) -> np.ndarray:
     """A random configuration inside the limits.
 
-    Bounded scalar joints: uniform in [lower, upper]. Continuous joints: angle uniform in
+    Bounded scalar joints: uniform in [lower, upper] (ranges wider than a turn, or than the
+    unbounded box for prismatic joints, are cut to that width around zero). Continuous joints:
+    angle uniform in
     [-pi, pi]. Unbounded translations: uniform in the box of half-width
     ``UNBOUNDED_TRANSLATION_BOX``. Rotations of free-flyer, planar and spherical joints: the
     exponential of a tangent vector uniform in [-pi, pi]^k (quaternions stay normalised).
