@@ -97,6 +97,8 @@ def test_positional_and_urdf_option_are_the_same(jacob) -> None:
         (["inspect", PLANAR, "--no-such-option"], "No such option: --no-such-option"),
         (["no-such-command"], "No such command"),
         (["inspect", PLANAR, "--seed", "x"], "Invalid value for '--seed'"),
+        (["inspect", PLANAR, "-f", "tip", "-c", "random", "--seed", "-1"], "'--seed'"),
+        (["inspect", PLANAR, "-f", "tip", "--samples", "-2"], "'--samples'"),
     ],
 )
 def test_usage_errors_are_one_line_exit_2(jacob, args, message) -> None:

@@ -315,7 +315,7 @@ def test_cli_bad_configurations_exit_2(jacob, args, message) -> None:
     assert run.code == 2
     assert run.stdout == ""
     (line,) = run.stderr.splitlines()
-    assert line.startswith("jacob: error: ") and message in line
+    assert line.startswith(f"jacob: error: {PLANAR}: ") and message in line
     assert "Traceback" not in run.stderr
 
 

@@ -294,6 +294,7 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
                 typer.Option(
                     "--samples",
                     "-n",
+                    min=0,
                     help="Add N seeded random configurations inside the limits.",
                     rich_help_panel=CONFIG,
                 ),
@@ -305,7 +306,7 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
             Annotated[
                 int,
                 typer.Option(
-                    "--seed", help="Seed for random configurations.", rich_help_panel=CONFIG
+                    "--seed", min=0, help="Seed for random configurations.", rich_help_panel=CONFIG
                 ),
             ],
             0,

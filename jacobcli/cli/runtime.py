@@ -39,12 +39,18 @@ def resolve_frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:
 def configurations(
     robot: Robot, common: CommonArgs, *, default_samples: int = 0
 ) -> ResolvedConfigurations:
-    """The configurations the shared options ask for."""
+    """The configurations the shared options ask for (errors name the robot file)."""
+    from jacobcli.errors import ConfigurationError
     from jacobcli.kinematics.configuration import resolve_configurations
 
-    return resolve_configurations(
-        robot, common.configuration_request(default_samples=default_samples)
-    )
+    try:
+        return resolve_configurations(
+            robot, common.configuration_request(default_samples=default_samples)
+        )
+    except ConfigurationError as error:
+        if error.file is None:
+            error.file = robot.description.display_name
+        raise
 
 
 def stdout_console(common: CommonArgs) -> Console:
