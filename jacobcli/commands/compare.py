@@ -9,7 +9,7 @@ a sample fails :mod:`jacobcli.commands.compare_diagnosis` finds the convention t
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,7 +118,10 @@ def columns_from_names(robot: Robot, names: Sequence[str]) -> list[int]:
     return indices
 
 
-def _column_rule(robot: Robot, frame: FrameRef, joints: tuple[str, ...] | None):  # type: ignore[no-untyped-def]
+def _column_rule(
+    robot: Robot, frame: FrameRef, joints: tuple[str, ...] | None
+) -> Callable[[int], list[int] | None]:
+    """For n user columns: the named ones, all nv, or the joints moving the frame (else None)."""
     named = columns_from_names(robot, joints) if joints is not None else None
     supporting = [int(i) for i in robot.supporting_velocity_indices(frame)]
 

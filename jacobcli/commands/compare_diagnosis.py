@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from jacobcli.commands.compare_bank import ReferenceBank
+from jacobcli.commands.compare_words import describe
 from jacobcli.kinematics.reference import Reference
 
 DEGREE = math.pi / 180.0
@@ -326,8 +327,6 @@ class Diagnoser:
 
     def explain(self, scored: Scored) -> Explanation:
         """Describe a scored hypothesis in words, with its residual."""
-        from jacobcli.commands.compare_words import describe
-
         error = float(np.max(np.abs(scored.user - scored.predicted)))
         scale = max(float(np.max(np.abs(scored.predicted))), 1e-12)
         h = scored.hypothesis
