@@ -11,6 +11,8 @@ from typer.testing import CliRunner
 import jacobcli
 from jacobcli.cli.app import COMMAND_MODULES, build_app
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 PLANAR = SAMPLES / "planar_2r.urdf"
 
 

@@ -21,6 +21,8 @@ from jacobcli.kinematics.configuration import (
 )
 from jacobcli.loading.loader import LoadOptions, load_robot
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 PLANAR = SAMPLES / "planar_2r.urdf"
 WHEEL = SAMPLES / "continuous_wheel.urdf"
 

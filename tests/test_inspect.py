@@ -15,6 +15,8 @@ from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 PLANAR = SAMPLES / "planar_2r.urdf"
 L1, L2 = 1.0, 0.5
 CONFIGS = [

@@ -16,6 +16,8 @@ from jacobcli.output.console import make_console
 from jacobcli.output.jsonable import dumps_strict, labelled_matrix, to_jsonable
 from jacobcli.output.text import plain, safe
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 PLANAR = SAMPLES / "planar_2r.urdf"
 ENVELOPE_KEYS = {
     "schema_version",

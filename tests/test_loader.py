@@ -25,6 +25,8 @@ from jacobcli.loading.limits import InputLimits
 from jacobcli.loading.loader import LoadOptions, load_description, load_robot, parse_xacro_args
 from jacobcli.loading.pinocchio_build import build_model
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 XACRO_PKG = SAMPLES / "xacro_arm"
 XACRO = XACRO_PKG / "urdf" / "arm.urdf.xacro"
 EXPANDED = XACRO_PKG / "urdf" / "arm_expanded.urdf"
@@ -318,3 +320,18 @@ def test_invalid_mimic_target_is_an_input_error_for_inspect() -> None:
     (line,) = run.stderr.splitlines()
     assert "J116 mimic-missing-target" in line and "Left_index_q2" in line
     assert f"{path}:" in line  # file and line number
+
+
+def test_pinocchio_diagnostics_do_not_leak_to_stderr(capfd) -> None:
+    text = erd("alex_description/urdf/alex_psyonic_hands.urdf").read_text()
+    build_model(text, root_joint="fixed", mimic=True, file="alex")
+    captured = capfd.readouterr()
+    assert captured.err == "" and captured.out == ""
+
+
+def test_mimic_treatment_in_the_table(clean_env) -> None:
+    honoured = run_jacob(["inspect", SAMPLES / "gripper_mimic.urdf"]).stdout
+    assert "right_finger_joint = 1 * left_finger_joint + 0 (honoured)" in honoured
+    assert "mimic of left_finger_joint" in honoured
+    independent = run_jacob(["inspect", SAMPLES / "gripper_mimic.urdf", "--no-mimic"]).stdout
+    assert "(treated as independent joints)" in independent

@@ -13,7 +13,7 @@ from lxml import etree
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
 
-pytestmark = requires_erd
+pytestmark = [requires_erd, pytest.mark.usefixtures("clean_env")]
 
 # URDF joint type -> (nq, nv) in Pinocchio's layout.
 DIMS = {

@@ -14,6 +14,8 @@ from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import Robot, suggest_names
 from jacobcli.loading.loader import LoadOptions, load_robot
 
+pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
+
 LINK = '<link name="{}"/>'
 
 
