@@ -75,3 +75,26 @@ def test_python_dash_m() -> None:
     missing = run([sys.executable, "-m", "jacobcli", "inspect", "absent.urdf"])
     assert missing.returncode == 2
     assert missing.stderr.decode() == "jacob: error: absent.urdf: no such file\n"
+
+
+@pytest.mark.parametrize("fmt", ["table", "json"])
+def test_closed_pipe_ends_quietly_with_exit_0(tmp_path, fmt) -> None:
+    """``jacob ... | head``: rich and Typer would turn EPIPE into exit 1 ("problems found")."""
+    links = "".join(f'<link name="leaf_{i}"/>' for i in range(3000))
+    joints = "".join(
+        f'<joint name="j{i}" type="fixed"><parent link="base"/><child link="leaf_{i}"/></joint>'
+        for i in range(3000)
+    )
+    path = tmp_path / "star.urdf"
+    path.write_text(f'<robot name="star"><link name="base"/>{links}{joints}</robot>')
+    command = [str(jacob_executable()), "inspect", str(path), "--frames", "--format", fmt]
+    with subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=clean_environ()
+    ) as process:
+        assert process.stdout is not None and process.stderr is not None
+        assert process.stdout.read(64)
+        process.stdout.close()
+        stderr = process.stderr.read()
+        code = process.wait(timeout=60)
+    assert code == 0, stderr
+    assert b"Traceback" not in stderr and b"Exception ignored" not in stderr

@@ -36,6 +36,17 @@ def _error_line(text: str) -> None:
     sys.stderr.flush()
 
 
+def _silence_stdout() -> None:
+    """Point descriptor 1 at /dev/null so the final flush cannot fail on a closed pipe."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # not a real file (tests capture it)
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
     import typer
@@ -71,8 +82,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except click.ClickException as error:
         _error_line(error.format_message())
         return int(error.exit_code)
-    except BrokenPipeError:
-        return int(ExitCode.OK)
+    except SystemExit as error:
+        # Typer (and rich) turn a closed pipe (``jacob ... | head``) into exit 1, which would
+        # read as "a check found problems": the reader went away, so stop quietly instead.
+        if isinstance(error.__context__, BrokenPipeError):
+            _silence_stdout()
+            return int(ExitCode.OK)
+        raise
     except Exception as error:  # a bug: say so in one line, never a bare traceback
         if debug:
             traceback.print_exc()
