@@ -16,6 +16,7 @@ the frame are compared; the others are reported as skipped.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -61,7 +62,13 @@ class CrossChain:
     skipped: tuple[str, ...]
 
 
-def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+@functools.lru_cache(maxsize=2)
+def _kinematic_tree(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+    """yourdfpy's parse of the validated text, visuals and collisions dropped.
+
+    Cached: ``jacob check`` builds one second parser per frame of the same robot. yourdfpy never
+    modifies the parsed tree, so the instances built from it share it safely.
+    """
     import yourdfpy
 
     from jacobcli.loading.xml_strict import parse_strict
@@ -71,8 +78,19 @@ def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
     if not keep_mimic:
         for joint in parsed.joints:
             joint.mimic = None
+    # Only the kinematic tree is used: without visuals the scene graph builds no primitive
+    # meshes (most of yourdfpy's construction time).
+    for link in parsed.links:
+        link.visuals = []
+        link.collisions = []
+    return parsed
+
+
+def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+    import yourdfpy
+
     return yourdfpy.URDF(
-        robot=parsed,
+        robot=_kinematic_tree(urdf_text, file, keep_mimic),
         build_scene_graph=True,
         build_collision_scene_graph=False,
         load_meshes=False,
