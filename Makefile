@@ -31,5 +31,9 @@ format:
 typecheck:
 	$(BIN)/mypy jacobcli
 
+# Timings against their anchors, measured side by side (see README, Performance); never fails.
+bench:
+	$(BIN)/python bench/run.py
+
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache

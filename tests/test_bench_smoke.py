@@ -1,0 +1,29 @@
+"""The benchmark suite still runs (quick mode: one repetition, a few configurations).
+
+Nothing here asserts a time: CI machines are noisy. It checks the tables come out.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+BENCH = Path(__file__).resolve().parents[1] / "bench" / "run.py"
+
+
+def test_bench_runs_in_quick_mode() -> None:
+    done = subprocess.run(
+        [sys.executable, str(BENCH), "--quick"], capture_output=True, text=True, timeout=600
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    for title in (
+        "Start-up and whole commands",
+        "Finite-difference check, per configuration",
+        "Batch --q-file",
+        "jacob check over example-robot-data",
+    ):
+        assert title in done.stdout
+    assert "import pinocchio" in done.stdout
+    assert "jacob fd-check tiago dual" in done.stdout
+    assert "MiB" in done.stdout
