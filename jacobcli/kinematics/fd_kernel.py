@@ -16,13 +16,15 @@ Expressed in each reference frame (rows ``[v; w]``):
   ``v_O = v_p + ω × (0 - p0) = v_p + p0 × ω``.
 
 Only the frame's supporting columns are perturbed; the rest of the Jacobian is zero. The kernel
-reuses the robot's ``Data`` and recomputes only ``forwardKinematics`` and the one frame.
+reuses one ``Data`` and recomputes only ``forwardKinematics`` and the one frame; when few joints
+move the frame, over the model reduced to them (:func:`supporting_chain`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pinocchio as pin
@@ -71,6 +73,70 @@ def express_twists(
     return out
 
 
+@dataclass(frozen=True)
+class SupportingChain:
+    """The model reduced to the joints that move one frame, for cheaper forward kinematics.
+
+    ``q_index`` picks the reduced configuration out of the full one; ``columns`` are the
+    reduced velocity indices of the full model's perturbed columns, in the same order.
+    """
+
+    model: Any
+    frame_id: int
+    q_index: np.ndarray
+    columns: np.ndarray
+
+
+def supporting_chain(model: Any, frame_id: int, columns: np.ndarray) -> SupportingChain | None:
+    """The reduced model when it pays and is exact, else None (use the full model).
+
+    Pays: the perturbed columns are at most half of ``nv`` (every perturbation then runs
+    forward kinematics over the chain only: Tiago dual's arm, 8 of 101 joints). Exact: no
+    mimic joint (Pinocchio's reduction does not keep their coupling) and the reduced frame
+    placement equals the full one, to the bit, at two configurations.
+    """
+    if columns.size == 0 or 2 * columns.size > model.nv:
+        return None
+    if any("Mimic" in joint.shortname() for joint in model.joints):
+        return None
+    frame = model.frames[frame_id]
+    kept = set(model.supports[frame.parentJoint]) - {0}
+    locked = [j for j in range(1, model.njoints) if j not in kept]
+    try:
+        reduced = pin.buildReducedModel(model, locked, pin.neutral(model))
+        reduced_frame = reduced.getFrameId(frame.name, frame.type)
+    except (RuntimeError, ValueError, IndexError):
+        return None
+    q_index, v_of = [], {}
+    for j in range(1, reduced.njoints):
+        original = model.joints[model.getJointId(reduced.names[j])]
+        q_index.extend(range(original.idx_q, original.idx_q + original.nq))
+        for offset in range(original.nv):
+            v_of[original.idx_v + offset] = reduced.joints[j].idx_v + offset
+    if any(int(c) not in v_of for c in columns):
+        return None
+    chain = SupportingChain(
+        reduced,
+        reduced_frame,
+        np.array(q_index, dtype=int),
+        np.array([v_of[int(c)] for c in columns]),
+    )
+    return chain if _same_placements(model, frame_id, chain) else None
+
+
+def _same_placements(model: Any, frame_id: int, chain: SupportingChain) -> bool:
+    full_data, reduced_data = model.createData(), chain.model.createData()
+    neutral = pin.neutral(model)
+    for q in (neutral, pin.integrate(model, neutral, np.full(model.nv, 0.3))):
+        pin.forwardKinematics(model, full_data, q)
+        pin.forwardKinematics(chain.model, reduced_data, q[chain.q_index])
+        full = pin.updateFramePlacement(model, full_data, frame_id)
+        reduced = pin.updateFramePlacement(chain.model, reduced_data, chain.frame_id)
+        if not np.allclose(full.homogeneous, reduced.homogeneous, rtol=0.0, atol=1e-12):
+            return False
+    return True
+
+
 class FrameFiniteDifference:
     """Finite-difference Jacobian of one frame of one robot, with preallocated work space.
 
@@ -81,19 +147,25 @@ class FrameFiniteDifference:
     """
 
     def __init__(self, robot: Robot, frame: FrameRef, columns: Sequence[int] | None = None):
-        self.model = robot.model
-        self.data = robot.data
-        self.frame_id = frame.index
-        self.nv = robot.nv
         chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
         self.columns = np.asarray(chosen, dtype=int).reshape(-1)
-        self._step = np.zeros(self.nv)
+        self.nv = robot.nv
+        chain = supporting_chain(robot.model, frame.index, self.columns)
+        if chain is None:
+            self.model, self.data, self.frame_id = robot.model, robot.data, frame.index
+            self._q_index: np.ndarray | None = None
+            self._steps = self.columns
+        else:
+            self.model, self._q_index, self._steps = chain.model, chain.q_index, chain.columns
+            self.data, self.frame_id = chain.model.createData(), chain.frame_id
+        self._step = np.zeros(self.model.nv)
         # One row per column: each perturbation writes a contiguous 3-vector.
         self._dv = np.empty((self.columns.size, 3))
         self._dw = np.empty((self.columns.size, 3))
 
     def placement(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The frame's world position (m) and rotation at ``q`` (copies)."""
+        q = q if self._q_index is None else q[self._q_index]
         pin.forwardKinematics(self.model, self.data, q)
         placement = pin.updateFramePlacement(self.model, self.data, self.frame_id)
         return placement.translation.copy(), placement.rotation.copy()
@@ -102,9 +174,10 @@ class FrameFiniteDifference:
         """6 x k finite-difference Jacobian of the perturbed columns only, in ``reference``."""
         model, data, fid, step = self.model, self.data, self.frame_id, self._step
         dv, dw = self._dv, self._dw
+        q = q if self._q_index is None else q[self._q_index]
         pin.forwardKinematics(model, data, q)
         base = pin.updateFramePlacement(model, data, fid).copy()
-        for i, column in enumerate(self.columns):
+        for i, column in enumerate(self._steps):
             # base.actInv(M) = (R0ᵀ R, R0ᵀ (p - p0)): relative rotation and local displacement.
             step[column] = eps
             pin.forwardKinematics(model, data, pin.integrate(model, q, step))
