@@ -99,8 +99,11 @@ def test_positional_and_urdf_option_are_the_same(jacob) -> None:
         (["inspect", PLANAR, "--no-such-option"], "No such option: --no-such-option"),
         (["no-such-command"], "No such command"),
         (["inspect", PLANAR, "--seed", "x"], "Invalid value for '--seed'"),
-        (["inspect", PLANAR, "-f", "tip", "-c", "random", "--seed", "-1"], "'--seed'"),
-        (["inspect", PLANAR, "-f", "tip", "--samples", "-2"], "'--samples'"),
+        (
+            ["inspect", PLANAR, "-f", "tip", "-c", "random", "--seed", "-1"],
+            "--seed must be >= 0, got -1",
+        ),
+        (["inspect", PLANAR, "-f", "tip", "--samples", "-2"], "--samples must be >= 0, got -2"),
     ],
 )
 def test_usage_errors_are_one_line_exit_2(jacob, args, message) -> None:

@@ -259,3 +259,9 @@ def test_escape_characters_in_a_file_name_are_stripped(jacob, tmp_path) -> None:
     assert "jacob: warning:" in table.stderr
     missing = jacob(["inspect", tmp_path / "gone\x1b[2J.urdf"])
     assert missing.code == 2 and "\x1b" not in missing.stderr
+
+
+def test_json_never_contains_ansi_even_with_color_always(jacob) -> None:
+    run = jacob(["inspect", PLANAR, "--frame", "tip", "--json", "--color", "always", "--tree"])
+    assert run.code == 0 and "\x1b" not in run.stdout
+    json.loads(run.stdout)

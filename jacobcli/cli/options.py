@@ -294,7 +294,6 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
                 typer.Option(
                     "--samples",
                     "-n",
-                    min=0,
                     help="Add N seeded random configurations inside the limits.",
                     rich_help_panel=CONFIG,
                 ),
@@ -306,7 +305,7 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
             Annotated[
                 int,
                 typer.Option(
-                    "--seed", min=0, help="Seed for random configurations.", rich_help_panel=CONFIG
+                    "--seed", help="Seed for random configurations.", rich_help_panel=CONFIG
                 ),
             ],
             0,
@@ -402,6 +401,9 @@ def _common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
     fmt = "json" if values.get("json_flag") else values.get("format", "table")
     if fmt not in ("table", "json"):
         raise UsageError(f"--format must be table or json, got '{fmt}'")
+    for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
+        if values.get(name, 0) < 0:
+            raise UsageError(f"--{name} must be >= 0, got {values[name]}")
     color = values.get("color", "auto")
     if color not in ("auto", "always", "never"):
         raise UsageError(f"--color must be auto, always or never, got '{color}'")
