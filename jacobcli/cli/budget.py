@@ -59,11 +59,12 @@ class Budget:
     memory_mib: int = DEFAULT_MEMORY_LIMIT_MIB
 
     def time_exceeded(self) -> ResourceLimitError:
-        """The error raised when the wall-clock budget runs out."""
+        """The error raised when the wall-clock budget runs out (naming the noted input)."""
         return ResourceLimitError(
             "time_limit",
             f"jacob ran longer than {self.time_seconds:g} s; raise it with {TIME_OPTION} "
             f"SECONDS or {TIME_ENV} (0 disables it)",
+            file=_noted_input.get("location"),
         )
 
     def memory_exceeded(self) -> ResourceLimitError:
@@ -72,7 +73,17 @@ class Budget:
             "memory_limit",
             f"jacob needed more than {self.memory_mib} MiB of memory; raise it with "
             f"{MEMORY_OPTION} MiB or {MEMORY_ENV} (0 disables it)",
+            file=_noted_input.get("location"),
         )
+
+
+_noted_input: dict[str, str] = {}
+"""The input of the running command, for budget errors (cleared by :func:`enforced`)."""
+
+
+def note_input(location: str) -> None:
+    """Record the robot file the command works on, so a budget error can name it."""
+    _noted_input["location"] = location
 
 
 def split_budget_arguments(
@@ -139,6 +150,7 @@ def enforced(budget: Budget) -> Iterator[None]:
         ResourceLimitError: ``time_limit`` when the alarm fires, ``memory_limit`` when the body
             raises ``MemoryError`` (or cannot map a shared library).
     """
+    _noted_input.clear()
     with _memory_limit(budget.memory_mib), _alarm(budget):
         try:
             yield

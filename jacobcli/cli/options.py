@@ -17,6 +17,7 @@ from typing import Annotated, Any
 
 import typer
 
+from jacobcli.cli import budget
 from jacobcli.errors import UsageError
 
 INPUT = "Input"
@@ -66,6 +67,7 @@ class CommonArgs:
 
         if not self.location:
             raise UsageError("no input: pass a URDF/xacro path, --urdf PATH, or - for stdin")
+        budget.note_input("<stdin>" if self.location == "-" else self.location)
         untrusted = self.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
         return LoadOptions(
             location=self.location,

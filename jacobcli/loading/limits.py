@@ -26,6 +26,9 @@ class InputLimits:
         max_joints: ``<joint>`` elements directly under ``<robot>``.
         max_tree_depth: Joints on the longest root-to-leaf path of the kinematic tree (kept far
             below the few thousand levels at which Pinocchio's recursive parser overflows).
+        max_degrees_of_freedom: Velocity dimension ``nv`` of the built model. Pinocchio's
+            ``Data`` grows with the cube of nv (about 0.6 GB at nv = 200, 1.8 GB at 300 and
+            8 GB at 500), so the cap is checked before any ``Data`` is allocated.
     """
 
     max_bytes: int = 32 * MIB
@@ -36,6 +39,7 @@ class InputLimits:
     max_links: int = 10_000
     max_joints: int = 10_000
     max_tree_depth: int = 1_000
+    max_degrees_of_freedom: int = 200
 
     def __post_init__(self) -> None:
         for field in fields(self):

@@ -9,9 +9,9 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
-from jacobcli.errors import UrdfStructureError, UsageError
+from jacobcli.errors import ResourceLimitError, UrdfStructureError, UsageError
 from jacobcli.loading.description import Description, read_joints, read_links, tree_roots_and_leaves
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.source import SourceBytes, read_source
@@ -137,6 +137,7 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         mimic=options.mimic,
         file=description.display_name,
     )
+    _check_degrees_of_freedom(built.model, description, options.limits)
     inertial = [
         f"line {p.line}: {p.message} [{p.rule_id} {p.rule_name}]; kinematics are unaffected"
         for p in description.problems
@@ -150,6 +151,18 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         root_joint=options.root_joint,
         warnings=inertial + list(built.warnings),
     )
+
+
+def _check_degrees_of_freedom(model: Any, description: Description, limits: InputLimits) -> None:
+    """Refuse a model whose ``Data`` would not fit in memory (it grows with nv cubed)."""
+    nv = max(int(model.nv), int(getattr(model, "nvExtended", 0)))
+    if nv > limits.max_degrees_of_freedom:
+        raise ResourceLimitError(
+            "max_degrees_of_freedom",
+            f"the model has {nv} degrees of freedom, more than {limits.max_degrees_of_freedom} "
+            "(Pinocchio's workspace grows with their cube)",
+            file=description.display_name,
+        )
 
 
 def load_robot(options: LoadOptions) -> Robot:

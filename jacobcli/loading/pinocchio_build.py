@@ -54,6 +54,21 @@ def _first_parser_error(lines: list[str]) -> str | None:
     return lines[0] if lines else None
 
 
+def _exception_summary(error: Exception) -> str:
+    """One line from a Pinocchio exception without its C++ file and function signature.
+
+    Pinocchio's own checks raise ``From file: ...hxx / in function: ... / at line: N /
+    message: ... / hint: ...``; only the message and the hint are for the user.
+    """
+    text = str(error)
+    if "\nmessage:" not in text:
+        return text.splitlines()[0] if text.strip() else type(error).__name__
+    tail = text.split("\nmessage:", 1)[1]
+    message, _, hint = tail.partition("\nhint:")
+    summary = " ".join(message.split())
+    return f"{summary} ({' '.join(hint.split())})" if hint.strip() else summary
+
+
 def _root_joint_model(kind: str) -> Any:
     import pinocchio as pin
 
@@ -102,6 +117,6 @@ def _build(urdf_text: str, root_joint: str, mimic: bool, file: str) -> Any:
         else:
             failure = None
     if failure is not None:
-        detail = _first_parser_error(lines) or str(failure).splitlines()[0]
+        detail = _first_parser_error(lines) or _exception_summary(failure)
         raise ModelBuildError(f"Pinocchio could not build the model: {detail}", file=file)
     return model
