@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- J201 jacobian-fd-mismatch, failing sample: wrist limits +-1e16 rad: finite differences are lost in rounding.
+<!-- J201 jacobian-fd-mismatch, failing sample: wrist limits [1e15, 1e16] rad (every sample is beyond 1e15 rad): finite differences are lost in rounding.
      expect: J201 error -->
 <robot name="rule_sample">
   <link name="base_link"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="2.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
@@ -24,7 +24,7 @@
     <child link="hand"/>
     <origin xyz="0 0 0.3" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-1e16" upper="1e16" effort="50" velocity="2"/>
+    <limit lower="1e15" upper="1e16" effort="50" velocity="2"/>
   </joint>
   <link name="hand"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
 </robot>
