@@ -520,7 +520,7 @@ def _size_cases() -> Iterator[Case]:
     yield urdf("star-201-dof", star(201, "revolute"), message="max_degrees_of_freedom")
     yield Case(name="chain-200-dof", files={"robot.urdf": chain(200)}, exit_code=0, names=("l200",))
     yield Case(
-        name="star-9000-fixed", files={"robot.urdf": star(9_000)}, exit_code=0, names=("s8999",)
+        name="star-9000-fixed", files={"robot.urdf": star(9_000)}, exit_code=0, names=("star",)
     )
     yield urdf(
         "time-budget",
