@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import json
 import shutil
 from pathlib import Path
 
@@ -312,14 +313,21 @@ def test_unhonourable_mimic_falls_back_with_a_warning() -> None:
     assert build_model(text, root_joint="fixed", mimic=False, file="alex").warnings == ()
 
 
-def test_invalid_mimic_target_is_an_input_error_for_inspect() -> None:
-    """The strict validator rejects the same file first (J116), so inspect exits 2 naming it."""
+def test_invalid_mimic_target_falls_back_to_independent_joints_for_inspect() -> None:
+    """The validator's J116 is not fatal for inspect: jacob warns and loads independent joints."""
     path = erd("alex_description/urdf/alex_psyonic_hands.urdf")
-    run = run_jacob(["inspect", path])
-    assert run.code == 2
+    root = etree.fromstring(path.read_bytes())
+    moving = [
+        j for j in root.findall("joint") if j.get("type") in ("revolute", "continuous", "prismatic")
+    ]
+    run = run_jacob(["inspect", path, "--json"])
+    assert run.code == 0, run.stderr
     (line,) = run.stderr.splitlines()
-    assert "J116 mimic-missing-target" in line and "Left_index_q2" in line
-    assert f"{path}:" in line  # file and line number
+    assert line.startswith(f"jacob: warning: {path}: mimic joints cannot be honoured: line 1037:")
+    assert "J116 mimic-missing-target" in line and "(and 7 more)" in line and "independent" in line
+    model = json.loads(run.stdout)["model"]
+    assert model["mimic_applied"] is False and model["nv"] == len(moving)
+    assert all(not entry["honoured"] for entry in model["mimic_joints"])
 
 
 def test_pinocchio_diagnostics_do_not_leak_to_stderr(capfd) -> None:

@@ -26,6 +26,13 @@ NON_KINEMATIC_RULES = frozenset({"J121", "J122"})
 model intact, so loading warns about them instead of refusing the file (``jacob check`` still
 reports them as errors). Tiago's antennas, for one, have indefinite inertia tensors."""
 
+MIMIC_RULES = frozenset({"J116", "J117", "J118", "J119"})
+"""Mimic defects (missing or fixed target, self-mimic, mimic cycle): Pinocchio cannot honour
+such mimics, so loading builds the model with every joint independent and says so, instead of
+refusing the file (``jacob check`` still reports them as errors)."""
+
+NON_BLOCKING_RULES = NON_KINEMATIC_RULES | MIMIC_RULES
+
 
 @dataclass(frozen=True)
 class LoadOptions:
@@ -96,7 +103,7 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     name = source.display_name
     root = parse_strict(data, name, options.limits)
     report = validate_structure(root, name, options.limits)
-    blocking = [p for p in report.errors if p.rule_id not in NON_KINEMATIC_RULES]
+    blocking = [p for p in report.errors if p.rule_id not in NON_BLOCKING_RULES]
     if blocking and raise_on_error:
         first = blocking[0]
         more = len(blocking) - 1
@@ -131,12 +138,23 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
     from jacobcli.kinematics.robot import Robot
     from jacobcli.loading.pinocchio_build import build_model
 
+    broken_mimics = [
+        p for p in description.problems if p.severity == "error" and p.rule_id in MIMIC_RULES
+    ]
     built = build_model(
         description.urdf_text,
         root_joint=options.root_joint,
-        mimic=options.mimic,
+        mimic=options.mimic and not broken_mimics,
         file=description.display_name,
     )
+    mimic_warnings = []
+    if options.mimic and broken_mimics:
+        first = broken_mimics[0]
+        more = f" (and {len(broken_mimics) - 1} more)" if len(broken_mimics) > 1 else ""
+        mimic_warnings.append(
+            f"mimic joints cannot be honoured: line {first.line}: {first.message} "
+            f"[{first.rule_id} {first.rule_name}]{more}; treating them as independent joints"
+        )
     _check_degrees_of_freedom(built.model, description, options.limits)
     inertial = [
         f"line {p.line}: {p.message} [{p.rule_id} {p.rule_name}]; kinematics are unaffected"
@@ -149,7 +167,7 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         mimic_requested=options.mimic,
         mimic_applied=built.mimic_applied,
         root_joint=options.root_joint,
-        warnings=inertial + list(built.warnings),
+        warnings=inertial + mimic_warnings + list(built.warnings),
     )
 
 
