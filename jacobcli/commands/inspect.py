@@ -60,8 +60,10 @@ def kinematic_tree(robot: Robot) -> TreeNode:
     """The URDF tree from the root link, built iteratively (deep chains are fine)."""
     description = robot.description
     by_parent: dict[str, list[tuple[str, str, str]]] = {}
-    for joint in description.joints:
-        by_parent.setdefault(joint.parent, []).append((joint.name, joint.type, joint.child))
+    for urdf_joint in description.joints:
+        by_parent.setdefault(urdf_joint.parent, []).append(
+            (urdf_joint.name, urdf_joint.type, urdf_joint.child)
+        )
     # Post-order without recursion: children are finished before their parent.
     order: list[tuple[str, str | None, str | None]] = []
     stack: list[tuple[str, str | None, str | None]] = [(description.root_link, None, None)]
