@@ -1,10 +1,14 @@
 """The Typer application: global options and the list of subcommands.
 
-Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer at import time.
+Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer at import time,
+and is imported and built only when used: ``jacob inspect`` builds one command, not nine
+(``jacob --help`` still lists them all).
 """
 
 from __future__ import annotations
 
+import importlib
+from collections.abc import Iterator, Mapping, MutableMapping
 from typing import Annotated, Any
 
 import typer
@@ -13,17 +17,62 @@ from typer.core import TyperGroup
 from jacobcli import __version__
 from jacobcli.cli import plain_params
 
-COMMAND_MODULES = (
-    "cmd_inspect",
-    "cmd_svd",
-    "cmd_ik_step",
-    "cmd_torque",
-    "cmd_fd_check",
-    "cmd_compare",
-    "cmd_diff",
-    "cmd_check",
-    "cmd_rule",
-)
+COMMANDS = {
+    "inspect": "cmd_inspect",
+    "svd": "cmd_svd",
+    "ik-step": "cmd_ik_step",
+    "torque": "cmd_torque",
+    "fd-check": "cmd_fd_check",
+    "compare": "cmd_compare",
+    "diff": "cmd_diff",
+    "check": "cmd_check",
+    "rule": "cmd_rule",
+}
+"""Subcommand name -> the ``jacobcli.cli`` module whose ``register(app)`` adds it."""
+COMMAND_MODULES = tuple(COMMANDS.values())
+
+
+def build_command(name: str) -> Any:
+    """Import ``name``'s module and build its click command (simple options coerced plainly)."""
+    single = typer.Typer(
+        add_completion=False, pretty_exceptions_enable=False, rich_markup_mode=None
+    )
+    importlib.import_module(f"jacobcli.cli.{COMMANDS[name]}").register(single)
+    command = typer.main.get_command(single)
+    if command.name != name:
+        raise RuntimeError(f"{COMMANDS[name]} registers '{command.name}', not '{name}'")
+    plain_params.install([command])
+    return command
+
+
+class LazyCommands(MutableMapping[str, Any]):
+    """The group's subcommands by name, each built on first access."""
+
+    def __init__(self, names: Mapping[str, str], built: Mapping[str, Any]) -> None:
+        self._names = list(names)
+        self._built = dict(built)
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in self._built:
+            if name not in self._names:
+                raise KeyError(name)
+            self._built[name] = build_command(name)
+        return self._built[name]
+
+    def __setitem__(self, name: str, command: Any) -> None:
+        if name not in self._names:
+            self._names.append(name)
+        self._built[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        self._names.remove(name)
+        self._built.pop(name, None)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(list(self._names))
+
+    def __len__(self) -> int:
+        return len(self._names)
 
 
 class JacobGroup(TyperGroup):
@@ -35,6 +84,7 @@ class JacobGroup(TyperGroup):
     def __init__(self, **attrs: Any) -> None:
         super().__init__(**attrs)
         plain_params.install([self])
+        self.commands = LazyCommands(COMMANDS, self.commands)
 
     def get_help_option(self, ctx: Any) -> Any:
         """The group's ``--help``, with plain coercion."""
@@ -55,9 +105,7 @@ def _version(value: bool) -> None:
 
 
 def build_app() -> typer.Typer:
-    """Create the app and register every subcommand."""
-    import importlib
-
+    """Create the app; its group builds each subcommand when it is first looked up."""
     app = typer.Typer(
         name="jacob",
         cls=JacobGroup,
@@ -84,7 +132,4 @@ def build_app() -> typer.Typer:
     ) -> None:
         """URDF Jacobian inspector and checker built on Pinocchio."""
 
-    for name in COMMAND_MODULES:
-        module = importlib.import_module(f"jacobcli.cli.{name}")
-        module.register(app)
     return app
