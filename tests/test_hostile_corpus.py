@@ -42,10 +42,15 @@ import os, sys
 _LOG = os.environ["JACOB_TEST_AUDIT_LOG"]
 _EVENTS = {"socket.connect", "socket.getaddrinfo", "socket.gethostbyname", "socket.sendto",
            "socket.sendmsg", "urllib.Request", "http.client.connect"}
+_OPENS = os.environ.get("JACOB_TEST_OPEN_LOG")
+_OPENS_FD = os.open(_OPENS, os.O_WRONLY | os.O_APPEND | os.O_CREAT) if _OPENS else None
 def _hook(event, args):
     if event in _EVENTS:
         with open(_LOG, "a", encoding="utf-8") as log:
             log.write(f"{event} {args!r}\\n")
+    elif _OPENS_FD is not None and event in ("open", "os.listdir", "os.scandir"):
+        if isinstance(args[0], str):  # os.write is not audited: no recursion
+            os.write(_OPENS_FD, (os.path.abspath(args[0]) + "\\n").encode())
 sys.addaudithook(_hook)
 """
 
@@ -106,6 +111,7 @@ def run_jacob(sandbox: Sandbox, case: Case, command: list[str], entry: Path) -> 
     home.mkdir(parents=True)
     log = sandbox.audit_log.with_name(f"{home.name}.log")
     env = {
+        **({"JACOB_TEST_OPEN_LOG": str(log.with_suffix(".opens"))} if case.log_opens else {}),
         "PATH": os.environ.get("PATH", "/usr/bin:/bin"),
         "HOME": str(home),
         "TMPDIR": str(home),
@@ -382,3 +388,45 @@ def test_corpus_is_fast(corpus_runs: dict[str, CaseRuns]) -> None:
         if run.table.seconds > 6.0
     }
     assert not slow, slow
+
+
+UNTRUSTED_MESHES = "".join(
+    f'<link name="m{i}"><visual><geometry><mesh filename="{uri}"/></geometry></visual></link>'
+    f'<joint name="f{i}" type="fixed"><parent link="base"/><child link="m{i}"/></joint>'
+    for i, uri in enumerate(
+        ["@SECRET@", "file://@SECRET@", "@SECRET_REL@", "package://pkg/meshes/a.stl"]
+    )
+)
+
+
+@pytest.mark.parametrize("command", ["inspect", "check"])
+def test_untrusted_opens_nothing_outside_the_input_tree(
+    command: str, sandbox: Sandbox, check_available: bool
+) -> None:
+    """With ``--untrusted`` jacob opens (or lists) only the input's tree and Python's own files."""
+    if command == "check" and not check_available:
+        pytest.skip("jacob check is not registered yet")
+    case = Case(
+        name=f"untrusted-{command}",
+        files={
+            "robot.urdf": f'<robot name="u"><link name="base"/>{UNTRUSTED_MESHES}</robot>',
+            "pkg/package.xml": "<package><name>pkg</name></package>",
+        },
+        args=("--untrusted",),
+        log_opens=True,
+    )
+    entry = write_case(case, sandbox)
+    outcome = run_jacob(sandbox, case, [command], entry)
+    _assert_contained(outcome, sandbox)
+    assert outcome.returncode in (0, 1), outcome.stderr
+    import jacobcli
+
+    home = sandbox.root / "homes"  # the empty working directory: Python's import system lists it
+    package = Path(jacobcli.__file__).parent
+    python = [Path(sys.prefix), Path(sys.base_prefix), sandbox.site, Path("/proc"), Path("/dev")]
+    allowed = [entry.parent, package, home, *python]
+    logs = list(sandbox.audit_log.parent.glob(f"{case.name}-*.opens"))
+    assert logs, "the audit hook logged no open at all: the test would be vacuous"
+    opened = {Path(line) for log in logs for line in log.read_text().splitlines()}
+    outside = sorted(str(p) for p in opened if not any(p.is_relative_to(root) for root in allowed))
+    assert not outside, outside

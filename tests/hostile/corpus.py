@@ -34,6 +34,7 @@ class Case:
             exactly in the JSON document.
         names_file: Whether the error names the file (a time budget that runs out while the
             command line is parsed cannot).
+        log_opens: Log every file the run opens or lists (the ``--untrusted`` test).
     """
 
     name: str
@@ -46,6 +47,7 @@ class Case:
     line_of: str | None = None
     names: tuple[str, ...] = ()
     names_file: bool = True
+    log_opens: bool = False
 
     @property
     def valid(self) -> bool:
