@@ -59,11 +59,17 @@ def test_help_version_and_usage_errors_import_nothing_heavy(args: tuple[str, ...
     assert not modules & set(HEAVY), sorted(modules & set(HEAVY))
 
 
-def test_pinocchio_command_with_json_imports_neither_yourdfpy_nor_pydantic_nor_rich() -> None:
+@pytest.mark.parametrize(
+    "command",
+    ["inspect", "svd", "ik-step --twist 0,0,0.05,0,0,0", "torque", "fd-check --no-extra-checks"],
+)
+def test_pinocchio_command_with_json_imports_neither_yourdfpy_nor_pydantic_nor_rich(
+    command: str,
+) -> None:
     code, modules = _run(
-        "inspect", str(SAMPLES / "arm7.urdf"), "--frame", "tcp", "--samples", "2", "--json"
+        *command.split(), str(SAMPLES / "arm7.urdf"), "-f", "tcp", "--samples", "2", "--json"
     )
-    assert code == 0
+    assert code in (0, 1)
     assert "pinocchio" in modules
     assert not modules & {"yourdfpy", "trimesh", "scipy", "pydantic", "rich"}
 

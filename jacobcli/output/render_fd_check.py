@@ -3,10 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
-
-from rich.console import Console
-from rich.table import Table
+from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.fd_check import CheckSummary, FdCheckResult
 from jacobcli.commands.fd_cross_check import CrossParserSummary
@@ -14,6 +11,10 @@ from jacobcli.numerics.finite_difference import EpsSweep, ScalarWorst, WorstCase
 from jacobcli.output.jsonable import to_jsonable
 from jacobcli.output.tables import key_value_table, number
 from jacobcli.output.text import safe
+
+if TYPE_CHECKING:
+    from rich.console import Console
+    from rich.table import Table
 
 
 def _label(labels: Sequence[str], column: int | None) -> str | None:
@@ -128,6 +129,8 @@ def _verdict(passed: bool) -> str:
 
 
 def _checks_table(result: FdCheckResult) -> Table:
+    from rich.table import Table
+
     table = Table(title="Checks", header_style="bold")
     for column in ("check", "max error", "allowed at worst", "worst configuration", "result"):
         table.add_column(
@@ -155,6 +158,8 @@ def _checks_table(result: FdCheckResult) -> Table:
 
 
 def _columns_table(result: FdCheckResult) -> Table:
+    from rich.table import Table
+
     table = Table(title="Max |J - J_fd| per column", header_style="bold")
     table.add_column("column")
     table.add_column("max error", justify="right")
@@ -190,6 +195,8 @@ def _cross_lines(console: Console, cross: CrossParserSummary, labels: Sequence[s
 
 
 def _sweep_table(sweep: EpsSweep) -> Table:
+    from rich.table import Table
+
     table = Table(title="Step sweep: max |J - J_fd|", header_style="bold")
     table.add_column("eps", justify="right")
     table.add_column("max error", justify="right")
