@@ -8,6 +8,7 @@ Pinocchio-only command must not load yourdfpy, pydantic (Typer's coercion, see
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -136,3 +137,16 @@ def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
     assert done.returncode == 2
     assert "Invalid value for '--samples' / '-n'" in done.stderr
     assert "valid integer" in done.stderr
+
+
+def test_jacob_owns_its_process_with_one_openblas_thread_unless_told() -> None:
+    probe = "import os, sys; sys.argv = ['jacob', '--version']; " + (
+        "import jacobcli.cli.main as m; m.sys.exit = lambda code: None; m.run(); "
+        "print(os.environ['OPENBLAS_NUM_THREADS'])"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env)
+    assert done.stdout.splitlines()[-1] == "1"
+    env["OPENBLAS_NUM_THREADS"] = "2"
+    done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env)
+    assert done.stdout.splitlines()[-1] == "2"

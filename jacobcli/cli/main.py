@@ -99,6 +99,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     return int(result) if isinstance(result, int) else int(ExitCode.OK)
 
 
+def own_process() -> None:
+    """Settings for a process jacob owns: one OpenBLAS thread (unless the user chose).
+
+    Set before numpy loads: jacob's matrices are 6 x nv, where BLAS threads only cost start-up
+    and contend with ``jacob check --jobs``.
+    """
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+
 def run() -> None:
     """Console-script wrapper: exit the process with :func:`main`'s code."""
+    own_process()
     sys.exit(main())
