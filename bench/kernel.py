@@ -11,6 +11,7 @@ import pinocchio as pin
 from common import PANDA, PANDA_FRAME, TIAGO_DUAL, TIAGO_TOOL, Row, microseconds, per_call
 
 from jacobcli.kinematics.configuration import random_configuration, sampling_plan
+from jacobcli.kinematics.fd_frames import FramesFiniteDifference
 from jacobcli.kinematics.fd_kernel import FrameFiniteDifference
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
@@ -76,7 +77,7 @@ def run(repetitions: int, calls: int) -> list[Row]:
         *_one_frame(
             "Tiago dual arm tool", TIAGO_DUAL, TIAGO_TOOL, TARGET_TIAGO_TOOL, repetitions, calls
         ),
-        _every_frame(repetitions, max(calls // 50, 1)),
+        *_every_frame(repetitions, max(calls // 50, 1)),
     ]
 
 
@@ -123,20 +124,36 @@ def _one_frame(
     ]
 
 
-def _every_frame(repetitions: int, calls: int) -> Row:
+def _every_frame(repetitions: int, calls: int) -> list[Row]:
     robot = load_robot(LoadOptions(location=str(TIAGO_DUAL)))
     frames = [robot.frame_at(i) for i in range(1, robot.model.nframes)]
     kernels = [FrameFiniteDifference(robot, frame) for frame in frames]
+    together = FramesFiniteDifference(robot, frames)
     configurations = _configurations(robot, max(calls, 2))
 
-    def every_frame(q: np.ndarray) -> None:
+    def frame_by_frame(q: np.ndarray) -> None:
         for kernel in kernels:
             kernel.block(q, LWA, EPS)
 
-    seconds = per_call({"all": (_Cycle(every_frame, configurations), calls)}, repetitions)["all"]
-    return Row(
-        f"Tiago dual: jacob FD of every frame ({len(kernels)} frames)",
-        f"{seconds * 1e3:.2f} ms",
-        target=f"<= {TARGET_TIAGO_ALL * 1e3:.0f} ms",
-        ok=seconds <= TARGET_TIAGO_ALL,
+    medians = per_call(
+        {
+            "frame by frame": (_Cycle(frame_by_frame, configurations), calls),
+            "together": (_Cycle(lambda q: together.blocks(q, LWA, EPS), configurations), calls),
+        },
+        repetitions,
     )
+    slow, fast = medians["frame by frame"], medians["together"]
+    return [
+        Row(
+            f"Tiago dual: every frame ({len(frames)}), one kernel per frame",
+            f"{slow * 1e3:.2f} ms",
+        ),
+        Row(
+            "Tiago dual: every frame, perturbations shared per joint",
+            f"{fast * 1e3:.2f} ms",
+            anchor="per frame",
+            ratio=fast / slow,
+            target=f"<= {TARGET_TIAGO_ALL * 1e3:.0f} ms",
+            ok=fast <= TARGET_TIAGO_ALL,
+        ),
+    ]
