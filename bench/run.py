@@ -2,8 +2,9 @@
 
 Every target is measured next to its anchor in the same run (``python -c pass``, ``python -c
 "import pinocchio"``, Pinocchio's Jacobian call, a naive Python finite-difference loop), rounds
-interleaved so machine load affects both alike. Prints tables of medians, ratios and peak RSS
-(``os.wait4``); it never fails on a slow machine (the ``ok`` column says what missed its target).
+interleaved so machine load affects both alike; each section is imported only when it runs.
+Prints tables of medians, ratios and peak RSS (``/usr/bin/time -f %M``, else ``os.wait4``); it
+never fails on a slow machine (the ``ok`` column says what missed its target).
 """
 
 from __future__ import annotations
@@ -13,10 +14,6 @@ import os
 import sys
 import time
 
-import batch
-import corpus
-import kernel
-import startup
 from common import print_table
 
 SECTIONS = ("startup", "kernel", "batch", "corpus")
@@ -55,15 +52,23 @@ def main(argv: list[str] | None = None) -> int:
     )
     started = time.perf_counter()
     if "startup" in sections:
+        import startup
+
         tiago = 3 if args.quick else 1000
         print_table("Start-up and whole commands", startup.run(repetitions, tiago, env))
     if "kernel" in sections:
+        import kernel
+
         calls = 2 if args.quick else 200
         print_table("Finite-difference check, per configuration", kernel.run(repetitions, calls))
     if "batch" in sections:
+        import batch
+
         counts = (3, 6) if args.quick else (1000, 10000)
         print_table("Batch --q-file", batch.run(repetitions, counts))
     if "corpus" in sections:
+        import corpus
+
         limit = 1 if args.quick else None
         print_table(
             "jacob check over example-robot-data",
