@@ -113,3 +113,13 @@ def test_cli_reports_the_budget_as_exit_2(jacob) -> None:
     run = jacob(["--time-limit", "0.000001", "inspect", str(SAMPLES / "planar_2r.urdf")])
     assert run.code == 2
     assert run.stderr.strip().splitlines()[-1].endswith("(limit: time_limit)")
+
+
+def test_check_budgets_time_per_file_not_per_process() -> None:
+    """A batch ``check`` may run longer than one file's budget; an explicit limit still applies."""
+    _, budget = split_budget_arguments(["check", "robots/"], environ={})
+    assert budget.time_seconds == 0
+    _, budget = split_budget_arguments(["inspect", "robot.urdf"], environ={})
+    assert budget.time_seconds == DEFAULT_TIME_LIMIT_SECONDS
+    _, budget = split_budget_arguments(["check", "--time-limit", "7", "robots/"], environ={})
+    assert budget.time_seconds == 7

@@ -42,6 +42,8 @@ MEMORY_OPTION = "--memory-limit"
 TIME_ENV = "JACOB_TIME_LIMIT"
 MEMORY_ENV = "JACOB_MEMORY_LIMIT"
 ALARM_REPEAT_SECONDS = 1.0
+PER_FILE_BUDGET_COMMANDS = ("check",)
+"""Batch commands whose default wall clock is per file (``--file-timeout``), not per process."""
 MIN_MEMORY_LIMIT_MIB = 256
 """Below this, numpy and Pinocchio cannot even be imported (OpenBLAS then fails oddly)."""
 
@@ -92,6 +94,7 @@ def split_budget_arguments(
     """Take ``--time-limit``/``--memory-limit`` out of ``args`` and return the rest and the budget.
 
     Options win over ``JACOB_TIME_LIMIT``/``JACOB_MEMORY_LIMIT``, which win over the defaults.
+    ``jacob check`` has no process-wide default time limit: it budgets each file instead.
     Both ``--time-limit 30`` and ``--time-limit=30`` are accepted; arguments after ``--`` are
     left alone.
 
@@ -120,7 +123,9 @@ def split_budget_arguments(
             if not value or value.startswith("--"):
                 raise UsageError(f"{name} needs a value")
         values[name] = value
-    time_seconds = _number(TIME_OPTION, values.get(TIME_OPTION), DEFAULT_TIME_LIMIT_SECONDS)
+    command = next((item for item in rest if not item.startswith("-")), "")
+    default_time = 0.0 if command in PER_FILE_BUDGET_COMMANDS else DEFAULT_TIME_LIMIT_SECONDS
+    time_seconds = _number(TIME_OPTION, values.get(TIME_OPTION), default_time)
     memory = _number(MEMORY_OPTION, values.get(MEMORY_OPTION), DEFAULT_MEMORY_LIMIT_MIB)
     if memory != int(memory) or 0 < memory < MIN_MEMORY_LIMIT_MIB:
         raise UsageError(
@@ -191,11 +196,14 @@ def _alarm(budget: Budget) -> Iterator[None]:
 
     started = time.monotonic()
     previous_handler = signal.signal(signal.SIGALRM, on_alarm)
-    # Re-fire every second: code that swallows the first exception still cannot run on.
-    previous_delay, previous_interval = signal.setitimer(
-        signal.ITIMER_REAL, budget.time_seconds, ALARM_REPEAT_SECONDS
-    )
+    previous_delay, previous_interval = 0.0, 0.0
     try:
+        # Armed inside the try: a limit so short that the alarm fires before the next bytecode
+        # must still reach the finally below, or the repeating timer would outlive the command.
+        # Re-fire every second: code that swallows the first exception still cannot run on.
+        previous_delay, previous_interval = signal.setitimer(
+            signal.ITIMER_REAL, budget.time_seconds, ALARM_REPEAT_SECONDS
+        )
         yield
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
