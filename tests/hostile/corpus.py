@@ -119,16 +119,17 @@ XACRO_HEAD = '<?xml version="1.0"?>\n<robot name="x" xmlns:xacro="http://www.ros
 XACRO_LINK = '  <link name="base"/>\n'
 
 
-def chain(count: int) -> Callable[[], bytes]:
-    """A serial chain of ``count`` revolute joints."""
+def chain(count: int, kind: str = "revolute") -> Callable[[], bytes]:
+    """A serial chain of ``count`` joints of type ``kind``."""
+    moving = '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>'
 
     def build() -> bytes:
         parts = ['<robot name="chain">\n<link name="l0"/>\n']
         for i in range(1, count + 1):
             parts.append(
-                f'<link name="l{i}"/><joint name="j{i}" type="revolute"><parent link="l{i - 1}"/>'
-                f'<child link="l{i}"/><origin xyz="0 0 0.01"/><axis xyz="0 0 1"/>'
-                '<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>\n'
+                f'<link name="l{i}"/><joint name="j{i}" type="{kind}"><parent link="l{i - 1}"/>'
+                f'<child link="l{i}"/><origin xyz="0 0 0.01"/>'
+                f"{'' if kind == 'fixed' else moving}</joint>\n"
             )
         parts.append("</robot>\n")
         return "".join(parts).encode()
@@ -370,6 +371,7 @@ def _mimic(target: str) -> str:
 
 
 def _mimic_cases() -> Iterator[Case]:
+    """Mimic defects do not refuse the file: the joints become independent, with a warning."""
     base = link("base") + link("l1") + link("l2") + link("l3")
     yield urdf(
         "mimic-missing-target",
@@ -379,8 +381,8 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j2", "l1", "l2", extra=_mimic("nope"))
             + joint("j3", "l2", "l3")
         ),
-        message="nope",
-        line_of='<joint name="j2"',
+        exit_code=0,
+        message="j116",
     )
     yield urdf(
         "mimic-self",
@@ -390,8 +392,8 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j2", "l1", "l2", extra=_mimic("j2"))
             + joint("j3", "l2", "l3")
         ),
-        message="j2",
-        line_of='<joint name="j2"',
+        exit_code=0,
+        message="j117",
     )
     yield urdf(
         "mimic-fixed-target",
@@ -401,8 +403,8 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j2", "l1", "l2", extra=_mimic("j1"))
             + joint("j3", "l2", "l3")
         ),
-        message="j1",
-        line_of='<joint name="j2"',
+        exit_code=0,
+        message="j118",
     )
     yield urdf(
         "mimic-cycle",
@@ -412,8 +414,8 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j2", "l1", "l2", extra=_mimic("j3"))
             + joint("j3", "l2", "l3", extra=_mimic("j2"))
         ),
+        exit_code=0,
         message="j119",
-        line_of='<joint name="j2"',
     )
     yield urdf(
         "mimic-of-mimic",
@@ -519,6 +521,13 @@ def _size_cases() -> Iterator[Case]:
     yield urdf("attribute-20mb", huge_attribute(20 * 1024 * 1024), message="max_attribute_length")
     yield urdf("file-33mb", oversized(33 * 1024 * 1024), message="max_bytes")
     yield urdf("chain-1000-dof", chain(1_000), message="max_degrees_of_freedom")
+    yield Case(
+        name="chain-1000-fixed",
+        files={"robot.urdf": chain(1_000, "fixed")},
+        args=("--tree",),
+        exit_code=0,
+        names=("chain",),
+    )
     yield urdf("star-201-dof", star(201, "revolute"), message="max_degrees_of_freedom")
     yield Case(name="chain-200-dof", files={"robot.urdf": chain(200)}, exit_code=0, names=("l200",))
     yield Case(
