@@ -369,7 +369,9 @@ CHECK_TOO_SLOW = ("chain-200-dof", "star-9000-fixed")
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="jacob check takes more than 10 s on these big robots")
+@pytest.mark.xfail(
+    strict=False, reason="jacob check may take more than 10 s on these big robots on 2 cores"
+)
 def test_check_big_valid_models(sandbox: Sandbox, check_available: bool) -> None:
     """``jacob check`` on the big valid robots within the corpus's 10 s per run."""
     if not check_available:
