@@ -1,6 +1,7 @@
 """Turning results into strict JSON: numpy arrays to lists, NaN/inf to null with a flag.
 
-``json.dumps`` would otherwise write ``NaN`` and ``Infinity``, which are not JSON.
+``json.dumps`` would otherwise write ``NaN`` and ``Infinity``, which are not JSON. Characters a
+terminal would act on are escaped (``\\u009b``), so names from robot files round-trip exactly.
 """
 
 from __future__ import annotations
@@ -8,6 +9,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from collections.abc import Mapping, Sequence
 from enum import Enum
 from pathlib import Path
@@ -50,7 +52,14 @@ def dumps_strict(document: Mapping[str, Any]) -> str:
     safe = to_jsonable(document, non_finite)
     if non_finite:
         safe["non_finite"] = non_finite
-    return json.dumps(safe, allow_nan=False, ensure_ascii=False, indent=2)
+    text = json.dumps(safe, allow_nan=False, ensure_ascii=False, indent=2)
+    return _TERMINAL_UNSAFE.sub(lambda match: f"\\u{ord(match.group()):04x}", text)
+
+
+_TERMINAL_UNSAFE = re.compile(r"[\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069]")
+"""Characters ``json.dumps`` leaves raw that a terminal acts on (DEL, C1 controls such as the
+8-bit CSI, bidi overrides). They can only occur inside strings, so escaping them keeps the
+document valid and the strings exact; C0 controls (ESC...) are always escaped by ``json``."""
 
 
 def write_json(document: Mapping[str, Any], stream: IO[str]) -> None:
