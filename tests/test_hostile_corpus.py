@@ -185,8 +185,13 @@ def _check_available() -> bool:
 
 
 def _checkable(case: Case) -> bool:
-    """Budget options are process-wide: under ``check`` they end the run (exit 2) by design."""
-    return not any(arg in ("--time-limit", "--memory-limit") for arg in case.args)
+    """Budget options are process-wide: under ``check`` they end the run (exit 2) by design.
+
+    Cases that pass ``inspect``-only options (``--tree``, ``--frames``) are not run under
+    ``check``, which rightly refuses them as usage errors.
+    """
+    not_for_check = ("--time-limit", "--memory-limit", "--tree", "--frames")
+    return not any(arg in not_for_check for arg in case.args)
 
 
 CHECK_SAMPLE = (
