@@ -111,3 +111,50 @@ def test_mapping_continuous_angles_and_mimic(tmp_path) -> None:
     assert "panda_finger_joint2" in [
         m.name for m in second.chain(independent.frame("panda_rightfinger")).values
     ]
+
+
+def deep_chain(depth: int, moving: int) -> str:
+    """A chain of ``depth`` joints whose last ``moving`` joints are revolute (about tilted axes)."""
+    parts = ['<robot name="deep"><link name="l0"/>']
+    for i in range(1, depth + 1):
+        kind = "revolute" if i > depth - moving else "fixed"
+        extra = (
+            '<axis xyz="0 1 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>'
+            if kind == "revolute"
+            else ""
+        )
+        parts.append(
+            f'<link name="l{i}"/><joint name="j{i}" type="{kind}"><parent link="l{i - 1}"/>'
+            f'<child link="l{i}"/><origin xyz="0 0.001 0.01" rpy="0.001 0 0.002"/>{extra}</joint>'
+        )
+    return "".join(parts) + "</robot>"
+
+
+def test_cross_parser_composes_a_1000_deep_chain_without_recursion(tmp_path) -> None:
+    """yourdfpy's recursive scene graph overflows Python's stack here; the composition does not."""
+    path = tmp_path / "deep.urdf"
+    path.write_text(deep_chain(1000, 3))
+    robot = load(path)
+    tip = robot.frame("l1000")
+    result = fd_check(robot, tip, Reference.LOCAL_WORLD_ALIGNED, configs(robot), cross_parser=True)
+    cross = result.cross_parser
+    assert cross is not None and cross.passed and result.passed, cross
+    assert cross.anchor_link == "l0" and cross.compared_columns == (0, 1, 2)
+    assert cross.position.max_error < 1e-9 and cross.orientation.max_error < 1e-9
+    assert cross.jacobian is not None and cross.jacobian.max_abs < 1e-8
+
+
+def test_one_joint_shortcut_equals_the_full_composition() -> None:
+    """Moving one joint reuses the cached prefix and suffix: same transform as composing anew."""
+    robot = load(erd("panda_description/urdf/panda.urdf"))
+    second = SecondParserKinematics(robot)
+    chain = second.chain(robot.frame("panda_hand"))
+    base, moved = configs(robot, 2)[1].q, configs(robot, 2)[2].q
+    second.relative_placement(chain, base)
+    for k in range(robot.nq - 2):  # the arm joints; the fingers do not move panda_hand
+        q = base.copy()
+        q[k] = moved[k]
+        shortcut = second.relative_placement(chain, q)
+        fresh = SecondParserKinematics(robot).relative_placement(chain, q)
+        assert fresh is not shortcut
+        assert shortcut == pytest.approx(fresh, abs=1e-14)

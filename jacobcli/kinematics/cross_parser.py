@@ -1,7 +1,12 @@
 """A second opinion on forward kinematics: yourdfpy's parser and FK, in Pinocchio's joint order.
 
 yourdfpy reads the same validated URDF text (never a file, never meshes, never lxml's recover
-mode) and computes link placements with its own scene graph. Pinocchio configurations are
+mode). Link placements compose, joint by joint from the anchor down, the transform yourdfpy
+defines for each joint of its parsed model (``URDF._forward_kinematics_joint``: its origin
+matrix, then ``trimesh.transformations`` about or along its axis as written, mimic joints
+``multiplier * target + offset``). yourdfpy's own scene graph is not built: its queries recurse
+once per link (``RecursionError`` on a 1000-deep chain) and cost ~2 ms each. Pinocchio
+configurations are
 mapped onto yourdfpy's actuated joints by name: revolute and prismatic joints take ``q[idx_q]``,
 continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. When Pinocchio honours mimic
 joints yourdfpy does too (it derives them from their targets); when Pinocchio treats them as
@@ -60,6 +65,8 @@ class CrossChain:
     values: tuple[JointValueMap, ...]
     columns: np.ndarray
     skipped: tuple[str, ...]
+    joints: tuple[Any, ...] = ()
+    """yourdfpy's joints from the anchor down to the frame link, composed in this order."""
 
 
 @functools.lru_cache(maxsize=2)
@@ -91,11 +98,74 @@ def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
 
     return yourdfpy.URDF(
         robot=_kinematic_tree(urdf_text, file, keep_mimic),
-        build_scene_graph=True,
+        build_scene_graph=False,
         build_collision_scene_graph=False,
         load_meshes=False,
         load_collision_meshes=False,
     )
+
+
+def _joint_value(joint: Any, values: dict[str, float], actuated: frozenset[str]) -> float | None:
+    """The value yourdfpy gives ``joint`` (None for joints it does not move)."""
+    if joint.mimic is not None:
+        # yourdfpy: a mimic of an unactuated joint sits at 0 + offset.
+        target = values[joint.mimic.joint] if joint.mimic.joint in actuated else 0.0
+        return float(target * joint.mimic.multiplier + joint.mimic.offset)
+    if joint.type in SECOND_PARSER_MOVES:
+        return values[joint.name]
+    return None
+
+
+def _joint_transform(joint: Any, value: float | None) -> np.ndarray:
+    """yourdfpy's parent -> child transform of ``joint`` at ``value`` (its own formula)."""
+    import trimesh.transformations as tra
+
+    origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
+    if value is None or joint.type not in SECOND_PARSER_MOVES:
+        return origin  # fixed, floating and planar joints: yourdfpy's origin only
+    if joint.type == "prismatic":
+        return origin @ tra.translation_matrix(value * np.asarray(joint.axis, dtype=float))
+    return origin @ tra.rotation_matrix(value, joint.axis)
+
+
+class _ChainComposer:
+    """Compose a chain's joint transforms, reusing the last configuration's products.
+
+    Finite differences move one joint at a time: when only one joint's value differs from the
+    last fully composed configuration, the placement is ``prefix @ M_k @ suffix`` (two
+    products); otherwise the chain is composed again, iteratively, and becomes the new base.
+    """
+
+    def __init__(self, joints: tuple[Any, ...]) -> None:
+        self.joints = joints
+        self.values: list[float | None] | None = None
+        self.prefix: list[np.ndarray] = []  # prefix[k]: joints[:k] composed
+        self.suffix: list[np.ndarray] = []  # suffix[k]: joints[k:] composed
+
+    def transform(self, values: list[float | None]) -> np.ndarray:
+        """The 4 x 4 product of the joints' transforms at ``values`` (one per joint)."""
+        base = self.values
+        if base is not None:
+            changed = [k for k, (a, b) in enumerate(zip(base, values, strict=True)) if a != b]
+            if not changed:
+                return self.prefix[-1]
+            if len(changed) == 1:
+                k = changed[0]
+                moved = _joint_transform(self.joints[k], values[k])
+                return self.prefix[k] @ moved @ self.suffix[k + 1]
+        self._compose(values)
+        return self.prefix[-1]
+
+    def _compose(self, values: list[float | None]) -> None:
+        matrices = [_joint_transform(j, v) for j, v in zip(self.joints, values, strict=True)]
+        prefix = [np.eye(4)]
+        for matrix in matrices:
+            prefix.append(prefix[-1] @ matrix)
+        suffix = [np.eye(4)]
+        for matrix in reversed(matrices):
+            suffix.append(matrix @ suffix[-1])
+        suffix.reverse()
+        self.values, self.prefix, self.suffix = list(values), prefix, suffix
 
 
 class SecondParserKinematics:
@@ -109,6 +179,8 @@ class SecondParserKinematics:
         )
         self._parent_joint = {joint.child: joint for joint in self.urdf.robot.joints}
         self._joints = {joint.name: joint for joint in self.urdf.robot.joints}
+        self._actuated = frozenset(str(name) for name in self.urdf.actuated_joint_names)
+        self._composers: dict[str, _ChainComposer] = {}
 
     def frame_link(self, frame: FrameRef) -> str:
         """The URDF link whose placement equals ``frame`` (links and joint frames only)."""
@@ -157,10 +229,11 @@ class SecondParserKinematics:
             values=values,
             columns=compared.astype(int),
             skipped=tuple(skipped),
+            joints=tuple(reversed(below_anchor)),
         )
 
     def _needed_joint_names(self, joints: list[Any]) -> list[str]:
-        actuated = set(self.urdf.actuated_joint_names)
+        actuated = self._actuated
         names: dict[str, None] = {}
         for joint in joints:
             if joint.mimic is not None and joint.mimic.joint in actuated:
@@ -181,9 +254,14 @@ class SecondParserKinematics:
         }
 
     def relative_placement(self, chain: CrossChain, q: np.ndarray) -> np.ndarray:
-        """yourdfpy's 4 x 4 transform anchor -> frame link at q."""
-        self.urdf.update_cfg(self.joint_values(chain, q))
-        return np.asarray(self.urdf.get_transform(chain.frame_link, chain.anchor_link), dtype=float)
+        """yourdfpy's 4 x 4 transform anchor -> frame link at q (composed iteratively)."""
+        values = self.joint_values(chain, q)
+        key = f"{chain.anchor_link}\0{chain.frame_link}"
+        if key not in self._composers:  # anchor and link fix the joints in between
+            self._composers[key] = _ChainComposer(chain.joints)
+        composer = self._composers[key]
+        per_joint = [_joint_value(joint, values, self._actuated) for joint in chain.joints]
+        return composer.transform(per_joint)
 
     def placement(
         self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
