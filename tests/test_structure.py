@@ -130,6 +130,28 @@ def test_empty_or_control_character_names(element: str, subject: str | None) -> 
     assert problem.element == element[1:].split()[0].rstrip("/>")
 
 
+@pytest.mark.parametrize(
+    ("element", "message"),
+    [
+        ("<link/>", "<link> has no name attribute"),
+        ('<link name=""/>', '<link> has an empty name (name="")'),
+        ('<link name="   "/>', "<link> has a name of only whitespace ('   ')"),
+        (
+            '<link name="a&#9;b"/>',
+            "link name 'a\\tb' contains the control character U+0009 (names must be printable)",
+        ),
+        (
+            '<joint name="j&#x7f;&#x85;&#x7f;" type="fixed"/>',
+            "joint name 'j\\x7f\\x85\\x7f' contains the control characters U+007F, U+0085 "
+            "(names must be printable)",
+        ),
+    ],
+    ids=["missing", "empty", "blank", "tab", "several"],
+)
+def test_name_messages_say_what_is_wrong(element: str, message: str) -> None:
+    assert only(check(LINKS_AB + "\n" + element), "J101").message == message
+
+
 def test_duplicate_link_and_joint_names() -> None:
     report = check(
         LINKS_AB
@@ -222,6 +244,37 @@ def test_long_cycle_message_is_shortened() -> None:
     message = only(check(links + "\n" + joints), "J106").message
     assert "(50 in all)" in message
     assert len(message) < 200
+
+
+def test_missing_child_link_is_reported_before_the_extra_root_it_causes() -> None:
+    report = check(
+        LINKS_AB + '\n<joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint>'
+    )
+    assert found(report) == [("J104", 4), ("J107", 3)]
+    first = report.first_error()
+    assert first is not None and first.rule_id == "J104"
+    assert "'ghost' is not declared" in first.message
+
+
+def test_second_parent_is_reported_before_the_extra_root_it_causes() -> None:
+    report = check(
+        LINKS_AB
+        + '\n<link name="c"/>\n'
+        + '<joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>\n'
+        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'
+    )
+    assert found(report) == [("J105", 6), ("J107", 3)]
+    first = report.first_error()
+    assert first is not None and first.rule_id == "J105"
+
+
+def test_root_causes_keep_line_order_and_precede_every_symptom() -> None:
+    report = check(
+        '<link name="a"/>\n<link name="b"/>\n<link name="c"/>\n'
+        + '<joint name="j1" type="fixed"><parent link="a"/><child link="gone"/></joint>\n'
+        + '<joint name="j2" type="Fixed"><parent link="a"/><child link="c"/></joint>'
+    )
+    assert found(report) == [("J104", 5), ("J109", 6), ("J107", 3)]
 
 
 def test_multiple_roots() -> None:
@@ -678,7 +731,7 @@ def test_fifty_thousand_link_cycle_is_found_iteratively() -> None:
     start = time.perf_counter()
     report = check(links + "\n" + joints, BIG)
     assert time.perf_counter() - start < 3.0
-    assert [p.rule_id for p in report.problems] == ["J107", "J106"]
+    assert [p.rule_id for p in report.problems] == ["J106", "J107"]
     assert "(50000 in all)" in only(report, "J106").message
 
 

@@ -1,0 +1,77 @@
+"""Link checks: visual/collision numbers, masses (J121) and inertia tensors (J122, J123)."""
+
+from __future__ import annotations
+
+from lxml import etree
+
+from jacobcli.loading.structure_pass import RELATIVE_TOLERANCE, ValidationPass
+from jacobcli.loading.structure_report import Severity
+
+INERTIA_ABS_TOLERANCE = 1e-12  # kg m^2: below this a principal moment counts as zero
+
+_INERTIA_KEYS = ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+_GEOMETRY_NUMBERS = {
+    "box": (("size", 3),),
+    "cylinder": (("radius", 1), ("length", 1)),
+    "capsule": (("radius", 1), ("length", 1)),
+    "sphere": (("radius", 1),),
+    "mesh": (("scale", 3),),
+}
+
+
+def check_link(state: ValidationPass, link: etree._Element) -> None:
+    """Check a ``<link>``'s numbers and mass; queue its inertia for :func:`check_inertias`."""
+    for part in link.iterchildren("visual", "collision"):
+        state.origin(part)
+        for shape in part.iterfind("geometry/*"):
+            for attribute, count in _GEOMETRY_NUMBERS.get(shape.tag, ()):
+                state.numbers(shape, attribute, count)
+    inertial = link.find("inertial")
+    if inertial is None:
+        return
+    state.origin(inertial)
+    mass_element, inertia = inertial.find("mass"), inertial.find("inertia")
+    for tag, child in (("mass", mass_element), ("inertia", inertia)):
+        if child is None:
+            state.error("J110", inertial, f"<inertial> of {state.owner} has no <{tag}>")
+    mass = state.scalar(mass_element, "value", required=True)
+    if mass is not None and mass_element is not None and mass <= 0:
+        severity: Severity = "error" if mass < 0 else "warning"
+        state.add("J121", severity, mass_element, f"{state.owner} has mass {mass:g} kg")
+    if inertia is not None:
+        values = [state.scalar(inertia, key, required=True) for key in _INERTIA_KEYS]
+        if all(value is not None for value in values):
+            moments = [value for value in values if value is not None]
+            state.inertias.append((state.subject, inertia, moments))
+
+
+def check_inertias(state: ValidationPass) -> None:
+    """Check every queued inertia tensor at once (one batched eigenvalue call).
+
+    Principal moments must be >= 0 (J122, error) and obey the triangle inequality (J123,
+    warning: physically impossible but still a usable positive tensor).
+    """
+    if not state.inertias:
+        return
+    import numpy as np
+
+    tensors = np.array(
+        [
+            [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]]
+            for _, _, (xx, xy, xz, yy, yz, zz) in state.inertias
+        ]
+    )
+    principal = np.linalg.eigvalsh(tensors)
+    for (name, element, _), moments in zip(state.inertias, principal, strict=True):
+        low, mid, high = (float(m) for m in moments)
+        tolerance = max(RELATIVE_TOLERANCE * max(abs(low), abs(high)), INERTIA_ABS_TOLERANCE)
+        shown = f"principal moments {low:.4g}, {mid:.4g}, {high:.4g} kg m^2"
+        if low < -tolerance:
+            message = f"inertia of link '{name}' has a negative principal moment: {shown}"
+            state.add("J122", "error", element, message, name)
+        elif low + mid < high - tolerance:
+            message = (
+                f"inertia of link '{name}' violates the triangle inequality "
+                f"({low:.4g} + {mid:.4g} < {high:.4g}): {shown}"
+            )
+            state.add("J123", "warning", element, message, name)
