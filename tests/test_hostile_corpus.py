@@ -34,6 +34,8 @@ WORKERS = 3
 CASES = all_cases()
 SECRET_ENV = "JACOB_TEST_SECRET"
 CPP_SOURCE = re.compile(r"\.(?:hpp|hxx|cpp|cc|h)\b|/include/pinocchio/")
+INSPECT_ONLY = ("--tree",)
+"""Case options only ``jacob inspect`` takes: the other commands run without them."""
 DANGEROUS = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
 """Terminal control characters (ESC, C1 controls such as CSI) and bidi overrides."""
 
@@ -129,7 +131,7 @@ def run_jacob(sandbox: Sandbox, case: Case, command: list[str], entry: Path) -> 
         str(JACOB),
         *command,
         str(entry),
-        *case.args,
+        *(a for a in case.args if command[0] == "inspect" or a not in INSPECT_ONLY),
     ]
     corpus_before = _listing(sandbox.corpus / case.name)
     started = time.monotonic()
@@ -369,22 +371,33 @@ def test_check(
     _assert_check(case, corpus_runs[case.name].check, sandbox)
 
 
-CHECK_TOO_SLOW = ("chain-200-dof", "star-9000-fixed")
-"""Valid but big robots on which ``jacob check`` runs longer than the 10 s a case may take."""
+CHECK_BIG = ("chain-200-dof", "star-9000-fixed", "chain-1000-fixed")
+"""Valid but big robots: ``jacob check`` must end on them within the 10 s a case may take."""
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=False, reason="jacob check may take more than 10 s on these big robots on 2 cores"
-)
 def test_check_big_valid_models(sandbox: Sandbox, check_available: bool) -> None:
     """``jacob check`` on the big valid robots within the corpus's 10 s per run."""
     if not check_available:
         pytest.skip("jacob check is not registered yet")
-    cases = [c for c in CASES if c.name in CHECK_TOO_SLOW]
+    cases = [c for c in CASES if c.name in CHECK_BIG]
     runs = _run_all(sandbox, cases, check=True, inspect=False)
     for case in cases:
         _assert_check(case, runs[case.name].check, sandbox)
+        assert runs[case.name].check.returncode == 0, runs[case.name].check.stdout
+
+
+@pytest.mark.parametrize(
+    ("name", "frame"), [("chain-1000-fixed", "l1000"), ("chain-200-dof", "l200")]
+)
+def test_fd_check_cross_parser_on_big_chains(name: str, frame: str, sandbox: Sandbox) -> None:
+    """The yourdfpy cross-check composes a 1000-deep chain without recursing, within 10 s."""
+    case = next(c for c in CASES if c.name == name)
+    entry = write_case(case, sandbox)
+    outcome = run_jacob(sandbox, case, ["fd-check", "-f", frame, "--cross-parser"], entry)
+    _assert_contained(outcome, sandbox)
+    assert outcome.returncode == 0, outcome.stderr
+    assert "Result: pass" in outcome.stdout, outcome.stdout[-2000:]
 
 
 @pytest.mark.slow
@@ -393,9 +406,7 @@ def test_check_everything(sandbox: Sandbox, check_available: bool) -> None:
     if not check_available:
         pytest.skip("jacob check is not registered yet")
     rest = [
-        c
-        for c in CASES
-        if c.name not in CHECK_SAMPLE and c.name not in CHECK_TOO_SLOW and _checkable(c)
+        c for c in CASES if c.name not in CHECK_SAMPLE and c.name not in CHECK_BIG and _checkable(c)
     ]
     runs = _run_all(sandbox, rest, check=True, inspect=False)
     failures = []

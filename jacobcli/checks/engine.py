@@ -21,6 +21,7 @@ from jacobcli.checks.model import CheckContext, Finding, Location, Rule, Severit
 from jacobcli.checks.report import FileResult, RuleRun, RunStatus
 from jacobcli.checks.selection import RuleSelection
 from jacobcli.errors import JacobError
+from jacobcli.loading.description import Description, UrdfJoint
 from jacobcli.loading.loader import LoadOptions
 
 INTERNAL_ERROR_NAME = "internal-error"
@@ -86,7 +87,7 @@ def check_file(
         file=location, load_options=request.load_options, settings=request.settings
     )
     findings: list[Finding] = []
-    skip_reason = _load(context, request, internal, findings, tell)
+    skip_reason, frames_note = _load(context, request, internal, findings, tell)
     display = context.description.display_name if context.description else location
     runs: list[RuleRun] = []
 
@@ -108,7 +109,8 @@ def check_file(
     for stage, reason in later.items():
         stage_rules = [r for r in rules if r.stage is stage]
         if reason is None:
-            _run_rules(stage_rules, context, internal, display, findings, runs, tell)
+            note = frames_note if stage is Stage.MODEL else None
+            _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
         else:
             runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, reason) for r in stage_rules)
     return FileResult(
@@ -127,33 +129,47 @@ def _load(
     internal: Rule,
     findings: list[Finding],
     tell: Progress,
-) -> str | None:
-    """Load description, model and frames into ``context``; return why MODEL is skipped."""
+) -> tuple[str | None, str | None]:
+    """Load description, model and frames into ``context``.
+
+    Returns:
+        Why the MODEL stage is skipped (None: it runs), and a note on the frames: without
+        ``--frame`` the leaf links are checked, except those no joint moves (no moving joint
+        between them and the root, and a fixed root joint), whose Jacobian is zero whatever
+        the model: a 9000-link fixed star is checked in no time, and the note says so.
+    """
     from jacobcli.loading.loader import load_description, robot_from_description
 
     options = request.load_options
+    note = None
     try:
         tell("reading and parsing the file")
         context.description = load_description(options, raise_on_error=False)
     except JacobError as error:
         context.load_error = error
-        return "the file did not load"
+        return "the file did not load", None
     except Exception as error:  # a bug in the loader: report it, check the other files
         findings.append(_crash(internal, context.file, "loading the file", error))
-        return "the file did not load"
+        return "the file did not load", None
     description = context.description
     if any(getattr(p, "severity", None) == "error" for p in description.problems):
-        return "the description has structural errors"
+        return "the description has structural errors", None
     try:
         tell("building the Pinocchio model")
         context.robot = robot_from_description(description, options)
     except JacobError as error:
         context.load_error = error
-        return "the Pinocchio model did not build"
+        return "the Pinocchio model did not build", None
     except Exception as error:
         findings.append(_crash(internal, description.display_name, "building the model", error))
-        return "the Pinocchio model did not build"
-    names = request.frames or tuple(context.robot.leaf_links())
+        return "the Pinocchio model did not build", None
+    names = request.frames
+    if not names:
+        static = static_links(description, context.robot.root_joint)
+        names = tuple(n for n in context.robot.leaf_links() if n not in static)
+        skipped = len(context.robot.leaf_links()) - len(names)
+        if skipped:
+            note = f"{skipped} leaf link(s) moved by no joint not checked (zero Jacobian)"
     frames = []
     for name in names:
         try:
@@ -161,7 +177,25 @@ def _load(
         except JacobError as error:
             context.load_error = context.load_error or error
     context.frames = tuple(frames)
-    return None
+    return None, note
+
+
+def static_links(description: Description, root_joint: str) -> frozenset[str]:
+    """Links with only fixed joints between them and the root, under a fixed root joint.
+
+    No joint moves such a link: its Jacobian is zero in every configuration.
+    """
+    if root_joint != "fixed":
+        return frozenset()
+    below: dict[str, list[UrdfJoint]] = {}
+    for joint in description.joints:
+        below.setdefault(joint.parent, []).append(joint)
+    static, todo = set(), [description.root_link]
+    while todo:  # iterative: a 1000-deep chain must not recurse
+        link = todo.pop()
+        static.add(link)
+        todo.extend(j.child for j in below.get(link, ()) if j.type == "fixed")
+    return frozenset(static)
 
 
 def _run_rules(
@@ -172,6 +206,7 @@ def _run_rules(
     findings: list[Finding],
     runs: list[RuleRun],
     tell: Progress,
+    note: str | None = None,
 ) -> None:
     from jacobcli.checks.rules_common import rule_options
 
@@ -187,7 +222,7 @@ def _run_rules(
             )
         else:
             findings.extend(produced)
-        runs.append(RuleRun(rule.id, rule.name, RunStatus.RAN))
+        runs.append(RuleRun(rule.id, rule.name, RunStatus.RAN, note))
 
 
 def _crash(internal: Rule, file: str, what: str, error: Exception) -> Finding:
