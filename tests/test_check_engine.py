@@ -239,3 +239,38 @@ def test_the_memory_budget_is_reported_by_name() -> None:
     (finding,) = results[0].findings
     assert "--file-memory" in finding.message and "8 GiB" in finding.message
     assert finding.data["failure"] == "memory"
+
+
+STATIC_CAMERA = (
+    '<link name="cam"/><joint name="cam_mount" type="fixed">'
+    '<parent link="base_link"/><child link="cam"/></joint></robot>'
+)
+
+
+def test_leaf_links_no_joint_moves_are_skipped_and_said_so(tmp_path: Path) -> None:
+    path = tmp_path / "camera.urdf"
+    path.write_text(Path(PLANAR).read_text().replace("</robot>", STATIC_CAMERA))
+    result = check_file(request(str(path)), CheckPlan(RULES))
+    assert result.frames == ("tip",)
+    assert [f.data["frame"] for f in result.findings if f.rule_id == "J950"] == ["tip"]
+    model_run = next(run for run in result.runs if run.rule_id == "J950")
+    assert model_run.reason == "1 leaf link(s) moved by no joint not checked (zero Jacobian)"
+    assert all(run.reason is None for run in result.runs if run.rule_id != "J950")
+    named = check_file(request(str(path), "cam"), CheckPlan(RULES))  # asked for: checked
+    assert (
+        named.frames == ("cam",)
+        and next(r for r in named.runs if r.rule_id == "J950").reason is None
+    )
+    floating = FileRequest(LoadOptions(location=str(path), root_joint="free-flyer"))
+    assert check_file(floating, CheckPlan(RULES)).frames == ("tip", "cam")  # the root moves it
+
+
+def test_static_links_of_a_fixed_tree(tmp_path: Path) -> None:
+    from jacobcli.checks.engine import static_links
+    from jacobcli.loading.loader import load_description
+
+    path = tmp_path / "camera.urdf"
+    path.write_text(Path(PLANAR).read_text().replace("</robot>", STATIC_CAMERA))
+    description = load_description(LoadOptions(location=str(path)))
+    assert static_links(description, "fixed") == {"base_link", "cam"}
+    assert static_links(description, "planar") == frozenset()
