@@ -19,14 +19,17 @@ from jacobcli.errors import (
     PackageNotFoundError,
     RefusedInputError,
     ResourceLimitError,
+    UsageError,
     XacroError,
 )
 from jacobcli.loading.packages import PackageResolver
 from jacobcli.loading.xacro_expand import (
+    DEFAULT_XACRO_LIMITS,
     XacroLimits,
     expand_xacro,
     is_xacro_path,
     refuse_untrusted_xacro,
+    xacro_limits_from_environment,
 )
 
 DATA = Path(__file__).parent / "data" / "xacro"
@@ -319,3 +322,30 @@ def test_untrusted_mode_refuses_xacro() -> None:
         refuse_untrusted_xacro(ARM_XACRO)
     assert "is xacro, which is code; --untrusted refuses it" in caught.value.message
     assert caught.value.file == str(ARM_XACRO)
+
+
+def test_default_xacro_limits_stop_a_hostile_file_within_10_seconds() -> None:
+    assert (DEFAULT_XACRO_LIMITS.cpu_seconds, DEFAULT_XACRO_LIMITS.wall_seconds) == (5, 8.0)
+    assert xacro_limits_from_environment({}) == DEFAULT_XACRO_LIMITS
+    assert xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": " "}) == DEFAULT_XACRO_LIMITS
+
+
+def test_xacro_timeout_from_the_environment() -> None:
+    limits = xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": "42.5"})
+    assert (limits.cpu_seconds, limits.wall_seconds) == (43, 42.5)
+    assert limits.memory_bytes == DEFAULT_XACRO_LIMITS.memory_bytes
+    assert xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": "0.2"}).cpu_seconds == 1
+    for bad in ("0", "-3", "nan", "inf", "soon"):
+        with pytest.raises(UsageError, match="JACOB_XACRO_TIMEOUT expects a positive number"):
+            xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": bad})
+
+
+def test_the_loader_honours_the_xacro_timeout(monkeypatch: pytest.MonkeyPatch) -> None:
+    from jacobcli.loading.loader import LoadOptions, load_description
+
+    monkeypatch.setenv("JACOB_XACRO_TIMEOUT", "1")
+    with pytest.raises(ResourceLimitError) as caught:
+        load_description(LoadOptions(location=str(HOSTILE / "power_bomb.xacro"), xacro=True))
+    assert caught.value.limit in ("xacro_cpu_seconds", "xacro_wall_seconds")
+    assert " than 1 s" in caught.value.message  # not the default 5 s / 8 s
+    assert "raise it with JACOB_XACRO_TIMEOUT=SECONDS" in caught.value.message

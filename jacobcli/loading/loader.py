@@ -84,7 +84,8 @@ def _expanded_text(options: LoadOptions, source: SourceBytes) -> tuple[bytes, bo
     if options.untrusted:
         xacro_expand.refuse_untrusted_xacro(source.path)
     resolver = make_resolver(options, source.path)
-    text = xacro_expand.expand_xacro(source.path, dict(options.xacro_args), resolver)
+    limits = xacro_expand.xacro_limits_from_environment()
+    text = xacro_expand.expand_xacro(source.path, dict(options.xacro_args), resolver, limits)
     return text.encode("utf-8"), True
 
 

@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import resource
 import selectors
@@ -59,7 +60,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, NoReturn
 
@@ -72,6 +73,7 @@ from jacobcli.errors import (
     PackageNotFoundError,
     RefusedInputError,
     ResourceLimitError,
+    UsageError,
     XacroError,
 )
 from jacobcli.loading.packages import PackageResolver
@@ -94,14 +96,39 @@ class XacroLimits:
         max_include_depth: Nesting depth of ``xacro:include``.
     """
 
-    cpu_seconds: int = 20
+    cpu_seconds: int = 5
     memory_bytes: int = 1024 * MIB
-    wall_seconds: float = 30.0
+    wall_seconds: float = 8.0
     output_bytes: int = 32 * MIB
     max_include_depth: int = 32
 
 
 DEFAULT_XACRO_LIMITS = XacroLimits()
+"""Real robots expand in about a second; a hostile file is stopped within 10 s by default."""
+XACRO_TIMEOUT_ENV = "JACOB_XACRO_TIMEOUT"
+
+
+def xacro_limits_from_environment(environ: Mapping[str, str] | None = None) -> XacroLimits:
+    """The default limits, with ``JACOB_XACRO_TIMEOUT=SECONDS`` setting the child's time.
+
+    The value becomes both the wall-clock and the CPU limit of the child (so a slow but
+    legitimate expansion can be given more time); unset or empty keeps the defaults.
+
+    Raises:
+        UsageError: The value is not a positive finite number.
+    """
+    text = (os.environ if environ is None else environ).get(XACRO_TIMEOUT_ENV, "").strip()
+    if not text:
+        return DEFAULT_XACRO_LIMITS
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = float("nan")
+    if not 0 < seconds < float("inf"):
+        raise UsageError(f"{XACRO_TIMEOUT_ENV} expects a positive number of seconds, got {text!r}")
+    return replace(
+        DEFAULT_XACRO_LIMITS, cpu_seconds=max(1, math.ceil(seconds)), wall_seconds=seconds
+    )
 
 
 def is_xacro_path(path: Path) -> bool:
@@ -159,8 +186,14 @@ def expand_xacro(
 
 
 _LIMIT_MESSAGES = {
-    "xacro_cpu_seconds": lambda lim: f"xacro expansion used more than {lim.cpu_seconds} s of CPU",
-    "xacro_wall_seconds": lambda lim: f"xacro expansion took longer than {lim.wall_seconds} s",
+    "xacro_cpu_seconds": lambda lim: (
+        f"xacro expansion used more than {lim.cpu_seconds} s of CPU; "
+        f"raise it with {XACRO_TIMEOUT_ENV}=SECONDS"
+    ),
+    "xacro_wall_seconds": lambda lim: (
+        f"xacro expansion took longer than {lim.wall_seconds:g} s; "
+        f"raise it with {XACRO_TIMEOUT_ENV}=SECONDS"
+    ),
     "xacro_output_bytes": lambda lim: f"xacro output is larger than {lim.output_bytes} bytes",
     "xacro_memory": lambda lim: f"xacro expansion needed more than {lim.memory_bytes} bytes",
 }

@@ -620,8 +620,7 @@ def _xacro_cases() -> Iterator[Case]:
     yield xacro(
         "xacro-power-bomb",
         body('  <link name="${9**9**9}"/>'),
-        args=("--time-limit", "3"),
-        message="limit",
+        message="xacro_cpu_seconds",
     )
     yield xacro(
         "xacro-doubling-macro",
@@ -631,7 +630,6 @@ def _xacro_cases() -> Iterator[Case]:
             "  </xacro:macro>\n"
             '  <xacro:d n="1"/>'
         ),
-        args=("--time-limit", "5"),
         message="limit",
     )
     yield xacro("xacro-missing-arg", body('  <link name="$(arg nope)"/>'), message="nope")
