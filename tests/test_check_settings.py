@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 from pathlib import Path
@@ -67,6 +68,7 @@ def test_find_config_walks_up_and_prefers_jacob_toml(tmp_path: Path) -> None:
         ('[[robots]]\nframes = ["tool"]', "robots[0]: a robot needs a path"),
         ('[[robots]]\npath = "a.urdf"\nroot-joint = "hinge"', "robots[0]: root-joint must be"),
         ('select = ["J777"]', "select: unknown rule id 'J777'"),
+        ('exclude = "legacy"', "exclude: expected a list of globs"),
     ],
 )
 def test_invalid_configuration_is_exit_2_naming_file_and_key(
@@ -127,6 +129,30 @@ def test_environment_and_command_line_override_the_file(
     monkeypatch.setenv("JACOB_IGNORE", "J112")
     assert check(capsys, "urdf", "--fail-on", "warning")[0] == 0
     assert check(capsys, "urdf", "--fail-on", "warning", "--no-config", "--ignore", "J2")[0] == 1
+
+
+def test_exclude_from_the_file_and_the_command_line(
+    repo: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (repo / "urdf" / "deep").mkdir()
+    shutil.copy(SAMPLES / "planar_2r.urdf", repo / "urdf" / "deep" / "other.urdf")
+    (repo / "jacob.toml").write_text('exclude = ["legacy", "urdf/deep"]\n')
+
+    def checked(*args: str) -> list[str]:
+        code, out, _ = check(capsys, *args, "--format", "json", "--exit-zero")
+        assert code == 0
+        return [entry["path"] for entry in json.loads(out)["result"]["files"]]
+
+    assert checked(".") == ["urdf/planar.urdf"]
+    assert checked("urdf/*.urdf", "urdf/**/*.urdf") == ["urdf/planar.urdf"]
+    # --exclude replaces the file's list.
+    assert checked(".", "--exclude", "planar.urdf") == ["legacy/old.urdf", "urdf/deep/other.urdf"]
+    assert checked(".", "--no-config") == [
+        "legacy/old.urdf",
+        "urdf/planar.urdf",
+        "urdf/deep/other.urdf",
+    ]
+    assert checked("legacy/old.urdf") == ["legacy/old.urdf"]  # named explicitly: checked
 
 
 def test_severity_override_from_the_file(repo: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -5,10 +5,13 @@ Robot files are ``*.urdf`` and the ``*.xacro`` files that are robots: a ``<robot
 skipped, also when named explicitly, as pre-commit does). Directories are walked recursively,
 skipping hidden directories and ``build``/``install``/``log``/``node_modules``/virtualenvs.
 The order is the input order (directory and glob contents sorted); duplicates are dropped.
+``exclude`` globs (``[tool.jacob] exclude``, ``--exclude``) prune directory walks and glob
+matches; a file named explicitly is always checked.
 """
 
 from __future__ import annotations
 
+import fnmatch
 import glob
 import os
 from collections.abc import Sequence
@@ -76,11 +79,16 @@ def _declares_robot(root: etree._Element) -> bool:
     return False
 
 
-def discover(inputs: Sequence[str]) -> Discovery:
+def discover(inputs: Sequence[str], exclude: Sequence[str] = ()) -> Discovery:
     """Expand ``inputs`` (files, globs, directories, ``-``) into robot files, in order.
+
+    ``exclude`` holds globs: one without a ``/`` matches a file or directory name below a
+    walked directory or a glob's fixed part (``legacy``, ``*_old.urdf``); one with a ``/``
+    matches a whole path, relative ones against the working directory (``robots/legacy/*``).
 
     A path that does not exist (and is no glob) is a :class:`UsageError`.
     """
+    excluded = Exclusions(exclude)
     found: dict[str, None] = {}
     notes: list[str] = []
     for item in inputs:
@@ -89,7 +97,7 @@ def discover(inputs: Sequence[str]) -> Discovery:
             continue
         path = Path(item)
         if path.is_dir():
-            matches = _walk(path)
+            matches = _walk(path, excluded)
             if not matches:
                 notes.append(f"{item}: no URDF or robot xacro files in this directory")
         elif path.exists():
@@ -97,7 +105,12 @@ def discover(inputs: Sequence[str]) -> Discovery:
             if not matches:
                 notes.append(f"{item}: skipped (a xacro macro file, not a robot)")
         elif glob.has_magic(item):
-            matches = [m for m in sorted(glob.glob(item, recursive=True)) if _candidate(Path(m))]
+            fixed = fixed_prefix(item)
+            matches = [
+                match
+                for match in sorted(glob.glob(item, recursive=True))
+                if not excluded.below(fixed, match) and _candidate(Path(match))
+            ]
             if not matches:
                 notes.append(f"{item}: the pattern matched no robot files")
         else:
@@ -105,6 +118,43 @@ def discover(inputs: Sequence[str]) -> Discovery:
         for match in matches:
             found.setdefault(match, None)
     return Discovery(files=tuple(found), notes=tuple(notes))
+
+
+class Exclusions:
+    """``exclude`` globs split into name patterns and (absolute) path patterns."""
+
+    def __init__(self, patterns: Sequence[str]) -> None:
+        self.names = tuple(p for p in patterns if "/" not in p)
+        self.paths = tuple(os.path.abspath(p) for p in patterns if "/" in p)
+
+    def matches(self, path: str) -> bool:
+        """True when this file or directory itself is excluded (not looking at its parents)."""
+        name = os.path.basename(path)
+        if any(fnmatch.fnmatchcase(name, pattern) for pattern in self.names):
+            return True
+        absolute = os.path.abspath(path)
+        return any(fnmatch.fnmatchcase(absolute, pattern) for pattern in self.paths)
+
+    def below(self, root: str, path: str) -> bool:
+        """True when ``path`` or a directory between ``root`` (not included) and it is excluded."""
+        if not (self.names or self.paths):
+            return False
+        relative = os.path.relpath(path, root)
+        parts = Path(relative).parts
+        return any(
+            self.matches(os.path.join(root, *parts[: depth + 1])) for depth in range(len(parts))
+        )
+
+
+def fixed_prefix(pattern: str) -> str:
+    """The directory part of a glob before its first wildcard (``.`` when it starts with one)."""
+    parts = Path(pattern).parts
+    fixed: list[str] = []
+    for part in parts[:-1]:
+        if glob.has_magic(part):
+            break
+        fixed.append(part)
+    return os.path.join(*fixed) if fixed else "."
 
 
 def _is_xacro(path: Path) -> bool:
@@ -115,16 +165,23 @@ def _candidate(path: Path) -> bool:
     return path.is_file() and is_robot_file(path)
 
 
-def _walk(directory: Path) -> list[str]:
+def _walk(directory: Path, excluded: Exclusions) -> list[str]:
     matches = []
     for current, subdirectories, names in os.walk(directory):
         subdirectories[:] = sorted(
             d
             for d in subdirectories
-            if not d.startswith(".") and d not in SKIPPED_DIRECTORIES and not d.endswith("venv")
+            if not d.startswith(".")
+            and d not in SKIPPED_DIRECTORIES
+            and not d.endswith("venv")
+            and not excluded.matches(os.path.join(current, d))
         )
         for name in sorted(names):
             candidate = Path(current) / name
-            if (name.endswith((".urdf", ".xacro"))) and _candidate(candidate):
+            if (
+                name.endswith((".urdf", ".xacro"))
+                and not excluded.matches(str(candidate))
+                and _candidate(candidate)
+            ):
                 matches.append(str(candidate))
     return matches

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TextIO
 
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
-from jacobcli.checks.discovery import discover
+from jacobcli.checks.discovery import Exclusions, discover, fixed_prefix
 from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule
 from jacobcli.checks.model import Rule
 from jacobcli.checks.registry import all_rules
@@ -68,6 +68,7 @@ class CheckArgs:
     file_memory: str | None = None
     config_file: Path | None = None
     no_config: bool = False
+    exclude: tuple[str, ...] = ()
 
 
 def command_line_settings(args: CheckArgs) -> Settings:
@@ -101,6 +102,7 @@ def command_line_settings(args: CheckArgs) -> Settings:
         file_timeout=args.file_timeout,
         file_memory=memory,
         output_format=args.output_format,
+        exclude=args.exclude or None,
     )
 
 
@@ -129,19 +131,25 @@ def resolved_settings(args: CheckArgs, rules: Sequence[Rule]) -> Settings:
 
 def targets(args: CheckArgs, settings: Settings) -> tuple[list[str], list[str]]:
     """The files to check and notes about skipped inputs."""
+    exclude = settings.exclude or ()
     if args.inputs:
-        found = discover(args.inputs)
+        found = discover(args.inputs, exclude)
         return list(found.files), list(found.notes)
     if not settings.robots:
         raise UsageError(
             "nothing to check: pass URDF/xacro files or directories, or list robots in "
             "[tool.jacob] (pyproject.toml) or jacob.toml"
         )
+    excluded = Exclusions(exclude)
     files: list[str] = []
     notes: list[str] = []
     for entry in settings.robots:
         matches = (
-            sorted(glob.glob(entry.path, recursive=True))
+            [
+                match
+                for match in sorted(glob.glob(entry.path, recursive=True))
+                if not excluded.below(fixed_prefix(entry.path), match)
+            ]
             if glob.has_magic(entry.path)
             else [entry.path]
         )

@@ -54,6 +54,14 @@ def check_command(
         bool | None,
         typer.Option("--mimic/--no-mimic", help="Honour mimic joints.", rich_help_panel=INPUT),
     ] = None,
+    exclude: Annotated[
+        list[str],
+        typer.Option(
+            "--exclude",
+            help="Glob of paths skipped in directories and globs (repeatable).",
+            rich_help_panel=INPUT,
+        ),
+    ] = [],  # noqa: B006
     untrusted: Annotated[
         bool,
         typer.Option(
@@ -174,6 +182,7 @@ def check_command(
             file_memory=file_memory,
             config_file=config_file,
             no_config=no_config,
+            exclude=tuple(exclude),
         )
     )
 
