@@ -19,11 +19,12 @@ def inspect_command(
     ] = False,
 ) -> int:
     """Show the model, its joints, and a frame's placement and Jacobian at q."""
+    # Load first: a refused file is refused by lxml alone, before numpy and Pinocchio import.
+    robot = runtime.load_robot(common)
     from jacobcli.commands.inspect import inspect_robot
     from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_inspect import inspect_json, render_inspect
 
-    robot = runtime.load_robot(common)
     frame = runtime.resolve_frame(robot, common, required=False)
     reference = common.reference_frame()
     resolved = runtime.configurations(robot, common) if frame else None

@@ -16,10 +16,17 @@ if TYPE_CHECKING:
 
 
 def load_robot(common: CommonArgs) -> Robot:
-    """Load the input named by the shared options into a :class:`Robot`."""
-    from jacobcli.loading.loader import load_robot as load
+    """Load the input named by the shared options into a :class:`Robot`.
 
-    return load(common.load_options())
+    The description is read and validated with lxml alone; Pinocchio is imported only to build
+    the model of a valid one, so refused input costs no Pinocchio import. Commands should call
+    this before importing their numerical modules.
+    """
+    from jacobcli.loading.loader import load_description, robot_from_description
+
+    options = common.load_options()
+    description = load_description(options)
+    return robot_from_description(description, options)
 
 
 def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) -> FrameRef | None:
@@ -70,7 +77,14 @@ def warn(common: CommonArgs, messages: Iterable[str], *, file: str | None = None
 
 
 def emit_json(document: Mapping[str, Any]) -> None:
-    """Write a JSON document to stdout (never through rich, which wraps lines)."""
+    """Write a JSON document to stdout as it is produced (never through rich, which wraps).
+
+    A reader that goes away (``jacob ... --json | head``) ends the command quietly, as for
+    the tables.
+    """
     from jacobcli.output.jsonable import write_json
 
-    write_json(document, sys.stdout)
+    try:
+        write_json(document, sys.stdout)
+    except BrokenPipeError:
+        raise SystemExit(0) from None  # main() silences stdout and exits 0
