@@ -17,6 +17,7 @@ from check_fakes import install_fake_rules
 from jacobcli import __version__
 from jacobcli.checks.model import Finding, Location, Severity
 from jacobcli.checks.registry import all_rules
+from jacobcli.checks.report import CheckReport, FileResult, RuleRun, RunStatus, junit_cases
 from jacobcli.checks.rules_table import END, START, markdown_table
 from jacobcli.cli.main import main
 from jacobcli.output.report_github import annotation, escape_data, escape_property
@@ -123,10 +124,47 @@ def test_junit_parses_and_counts(fake: None, capsys: pytest.CaptureFixture[str])
     }
     passing = [c for c in cases if len(c) == 0]
     assert passing, "passing checks are test cases too"
+    planar = root.find("testsuite[@name='sample_urdfs/planar_2r.urdf']")
+    assert [c.get("name") for c in planar if c.get("name").startswith("J201")] == [
+        "J201 fake-frame-check [link2]",
+        "J201 fake-frame-check [tip]",  # one case per checked frame, the passing one included
+    ]
     warning = next(c for c in cases if c.get("name") == "J112 fake-joint-two [joint2]")
     assert warning.find("failure") is None and "joint2 is bad" in warning.find("system-out").text
     assert "\x1b" not in out
     assert int(root.get("skipped")) == len(root.findall(".//skipped")) > 0
+
+
+def test_junit_cases_per_frame_for_frame_rules_only() -> None:
+    rules = {r.id: r for r in all_rules()}
+    frames = ("left_tool", "right_tool", "head")
+
+    def finding(rule_id: str, severity: Severity, **data: object) -> Finding:
+        rule = rules[rule_id]
+        where = Location("r.urdf", None, "link", str(data.get("frame", "")) or "j1")
+        return Finding(rule_id, rule.name, severity, "bad", where, data)
+
+    found = (
+        finding("J201", Severity.ERROR, frame="right_tool"),
+        finding("J303", Severity.WARNING, frame="head"),
+        finding("J401", Severity.ERROR),
+    )
+    runs = tuple(RuleRun(i, rules[i].name, RunStatus.RAN) for i in ("J201", "J303", "J401", "J102"))
+    result = FileResult("r.urdf", found, runs, frames)
+    report = CheckReport((result,), tuple(rules[r.rule_id] for r in runs))
+    cases = {case.name: case for case in junit_cases(report)}
+    assert list(cases) == [
+        "J201 jacobian-fd-mismatch [left_tool]",
+        "J201 jacobian-fd-mismatch [right_tool]",
+        "J201 jacobian-fd-mismatch [head]",
+        "J303 ill-conditioned-at-neutral [left_tool]",
+        "J303 ill-conditioned-at-neutral [right_tool]",
+        "J303 ill-conditioned-at-neutral [head]",
+        "J401 effort-below-gravity [j1]",  # a joint rule: one case per finding's subject
+        "J102 duplicate-link-name",  # a description rule that found nothing: one case
+    ]
+    assert [len(c.failures) for c in cases.values()] == [0, 1, 0, 0, 0, 0, 1, 0]
+    assert len(cases["J303 ill-conditioned-at-neutral [head]"].notes) == 1
 
 
 def test_sarif_parses_with_rule_metadata(fake: None, capsys: pytest.CaptureFixture[str]) -> None:

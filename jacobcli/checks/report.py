@@ -11,8 +11,13 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
-from jacobcli.checks.model import Finding, Rule, Severity
+from jacobcli.checks.model import Finding, Rule, Severity, Stage
 from jacobcli.errors import ExitCode
+
+FRAME_RULE_FAMILIES = ("J2", "J3")
+"""Model-stage rule families that check each checked frame: the Jacobian (J2xx: finite
+differences, cross-parser, identities, dead joints) and its rank (J3xx). Their findings name the
+frame in ``data["frame"]``."""
 
 
 class RunStatus(str, Enum):
@@ -136,9 +141,11 @@ def finding_subject(finding: Finding) -> str:
 def junit_cases(report: CheckReport) -> list[JUnitCase]:
     """One test case per rule and subject, passing checks included.
 
-    A rule that found nothing on a file is one passing case; a rule with findings is one
-    case per subject, failing when a finding is at or above ``fail_on`` (findings below it
-    are kept as notes). Rules whose stage was not reached are skipped cases.
+    A per-frame rule (see :func:`checks_each_frame`) is one case per checked frame, failing
+    where a finding about that frame is at or above ``fail_on``; any other rule that found
+    nothing on a file is one passing case, and one with findings is one case per subject.
+    Findings below ``fail_on`` are kept as notes. Rules whose stage was not reached are skipped
+    cases.
     """
     cases: list[JUnitCase] = []
     for result in report.files:
@@ -149,25 +156,43 @@ def junit_cases(report: CheckReport) -> list[JUnitCase]:
         seen: set[str] = set()
         for run in result.runs:
             seen.add(run.rule_id)
-            cases.extend(_cases_for(result.path, run, by_rule.get(run.rule_id, {}), report))
+            frames = result.frames if checks_each_frame(report.rule(run.rule_id)) else ()
+            subjects = by_rule.get(run.rule_id, {})
+            cases.extend(_cases_for(result.path, run, subjects, frames, report))
         for rule_id, subjects in by_rule.items():  # findings of rules outside the run list
             if rule_id not in seen:
                 name = subjects[next(iter(subjects))][0].rule_name
                 run = RuleRun(rule_id, name, RunStatus.RAN)
-                cases.extend(_cases_for(result.path, run, subjects, report))
+                cases.extend(_cases_for(result.path, run, subjects, (), report))
     return cases
 
 
+def checks_each_frame(rule: Rule | None) -> bool:
+    """True for a model-stage rule of :data:`FRAME_RULE_FAMILIES` (its subjects are frames)."""
+    return (
+        rule is not None and rule.stage is Stage.MODEL and rule.id.startswith(FRAME_RULE_FAMILIES)
+    )
+
+
 def _cases_for(
-    path: str, run: RuleRun, subjects: Mapping[str, Sequence[Finding]], report: CheckReport
+    path: str,
+    run: RuleRun,
+    subjects: Mapping[str, Sequence[Finding]],
+    frames: Sequence[str],
+    report: CheckReport,
 ) -> list[JUnitCase]:
+    """The cases of one rule on one file: one per frame in ``frames``, then other subjects."""
     title = f"{run.rule_id} {run.rule_name}"
     if run.status is RunStatus.SKIPPED:
         return [JUnitCase(path, title, run.rule_id, skipped=run.reason or "not run")]
-    if not subjects:
+    if not subjects and not frames:
         return [JUnitCase(path, title, run.rule_id)]
+    ordered = {frame: subjects.get(frame, ()) for frame in frames}
+    ordered.update(
+        (subject, found) for subject, found in subjects.items() if subject not in ordered
+    )
     cases = []
-    for subject, findings in subjects.items():
+    for subject, findings in ordered.items():
         failures = tuple(f for f in findings if report.failing(f))
         notes = tuple(f for f in findings if not report.failing(f))
         name = f"{title} [{subject}]" if subject else title
