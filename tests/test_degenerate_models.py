@@ -151,3 +151,48 @@ def test_robot_facade_guards(tmp_path: Path) -> None:
     for index in (-1, robot.model.nframes, int(robot.model.getFrameId("nope"))):
         with pytest.raises(FrameNotFoundError):
             robot.frame_at(index)
+
+
+NO_DOF = "is moved by no joint (no degrees of freedom)"
+
+
+@pytest.mark.parametrize("command", ["svd", "ik-step", "inspect"])
+@pytest.mark.parametrize(("robot", "warned"), [("fixed-only", True), ("one-dof", False)])
+def test_a_frame_moved_by_no_joint_is_warned_about(
+    command: str, robot: str, warned: bool, tmp_path: Path, jacob: Callable[..., JacobRun]
+) -> None:
+    """svd's manipulability 1.0 (the empty product) or a zero IK step must not pass silently."""
+    text, frame, _ = ROBOTS[robot]
+    path = tmp_path / f"{robot}.urdf"
+    path.write_text(text, encoding="utf-8")
+    args = [command, str(path), "--frame", frame, *COMMANDS[command]]
+    table = jacob(args)
+    assert table.code == 0, table.stderr
+    assert (f"jacob: warning: {path}: frame '{frame}' {NO_DOF}" in table.stderr) is warned
+    document = json.loads(jacob([*args, "--json"]).stdout)
+    assert any(NO_DOF in w for w in document["warnings"]) is warned
+    assert (NO_DOF in (document["frame"]["note"] or "")) is warned
+
+
+def test_identity_evaluator_at_zero_degrees_of_freedom(tmp_path: Path) -> None:
+    """Pinocchio's getFrameJacobian crashes at nv = 0: the evaluator must not call it."""
+    path = tmp_path / "fixed.urdf"
+    path.write_text(ROBOTS["fixed-only"][0], encoding="utf-8")
+    probe = (
+        "import numpy as np, sys, json\n"
+        "from jacobcli.loading.loader import LoadOptions, load_robot\n"
+        "from jacobcli.kinematics.consistency import IdentityEvaluator\n"
+        "from jacobcli.kinematics.reference import Reference\n"
+        "robot = load_robot(LoadOptions(location=sys.argv[1]))\n"
+        "for reference in Reference:\n"
+        "    e = IdentityEvaluator(robot, robot.frame('tool'), reference, np.zeros(0, int))\n"
+        "    errors = e.evaluate(np.zeros(0), np.zeros(0), 1e-6)\n"
+        "    assert e.jacobian_at(np.zeros(0)).shape == (6, 0)\n"
+        "print(json.dumps([errors.velocity, errors.reference_frames, errors.time_variation,\n"
+        "                  errors.null_space.rank, errors.null_space.columns]))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe, str(path)], capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, f"exit {done.returncode}: {done.stderr}"
+    assert json.loads(done.stdout) == [0.0, 0.0, 0.0, 0, 0]

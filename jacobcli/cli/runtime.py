@@ -4,9 +4,15 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterable, Mapping
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
 from jacobcli.cli.options import CommonArgs
+
+NO_DEGREES_OF_FREEDOM = (
+    "frame '{name}' is moved by no joint (no degrees of freedom): its Jacobian is zero in "
+    "every configuration, so rank, singular values, manipulability and IK steps say nothing"
+)
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -30,10 +36,22 @@ def load_robot(common: CommonArgs) -> Robot:
 
 
 def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) -> FrameRef | None:
-    """The ``--frame`` (or the unique leaf link when omitted and ``required``)."""
+    """The ``--frame`` (or the unique leaf link when omitted and ``required``).
+
+    A frame no joint moves gets a note (every command prints it as a warning and puts it in
+    the JSON ``warnings`` and ``frame.note``): its Jacobian is zero, so a rank of 0, a
+    manipulability of 1.0 (the empty product) or a zero IK step say nothing about it.
+    """
     if common.frame is not None:
-        return robot.frame(common.frame)
-    return robot.default_frame() if required else None
+        frame = robot.frame(common.frame)
+    elif required:
+        frame = robot.default_frame()
+    else:
+        return None
+    if robot.supporting_velocity_indices(frame).size:
+        return frame
+    unmoved = NO_DEGREES_OF_FREEDOM.format(name=frame.name)
+    return replace(frame, note=f"{frame.note}; {unmoved}" if frame.note else unmoved)
 
 
 def resolve_frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:

@@ -134,6 +134,8 @@ class IdentityEvaluator:
         self._pin_references = {ref: ref.to_pin() for ref in Reference}
 
     def _frame_jacobian(self, reference: Reference) -> np.ndarray:
+        if self.nv == 0:
+            return np.zeros((6, 0))
         jac = pin.getFrameJacobian(
             self.model, self.data, self.frame_id, self._pin_references[reference]
         )
@@ -141,13 +143,22 @@ class IdentityEvaluator:
 
     def jacobian_at(self, q: np.ndarray) -> np.ndarray:
         """Analytic 6 x nv Jacobian in the evaluator's reference at ``q``."""
+        if self.nv == 0:
+            return np.zeros((6, 0))
         jac = pin.computeFrameJacobian(
             self.model, self.data, q, self.frame_id, self._pin_references[self.reference]
         )
         return np.asarray(jac).reshape(6, self.nv)
 
     def evaluate(self, q: np.ndarray, velocity: np.ndarray, eps: float) -> IdentityErrors:
-        """All four identities at ``q`` with joint velocity ``velocity`` (length nv)."""
+        """All four identities at ``q`` with joint velocity ``velocity`` (length nv).
+
+        A model without degrees of freedom has 6 x 0 Jacobians: every identity holds trivially
+        (all residuals 0) and Pinocchio, whose Jacobian routines crash at nv = 0, is not called.
+        """
+        if self.nv == 0:
+            empty = np.zeros((6, 0))
+            return IdentityErrors(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, null_space_errors(empty))
         model, data, fid = self.model, self.data, self.frame_id
         pin_reference = self._pin_references[self.reference]
         pin.computeJointJacobians(model, data, q)
