@@ -291,3 +291,40 @@ def test_supporting_chain_of_a_leg() -> None:
     chain = supporting_chain(robot, robot.frame("left_foot"))
     assert chain == ("root_joint", "left_hip_joint", "left_knee_joint")
     assert supporting_chain(robot, robot.frame("base")) == ("root_joint",)
+
+
+def test_a_tree_too_deep_to_indent_is_listed_flat_not_cut(tmp_path, clean_env) -> None:
+    """rich's guides fill the width at depth ~49 and drop the rest: every link must be shown."""
+    count = 300
+    links = "".join(f'<link name="l{i}"/>' for i in range(count))
+    joints = "".join(
+        f'<joint name="j{i}" type="fixed"><parent link="l{i}"/><child link="l{i + 1}"/></joint>'
+        for i in range(count - 1)
+    )
+    path = tmp_path / "deep.urdf"
+    path.write_text(f'<robot name="deep">{links}{joints}</robot>')
+    run = run_jacob(["inspect", path, "--tree"])
+    assert run.code == 0, run.stderr
+    lines = run.stdout.splitlines()
+    assert f"Kinematic tree: {count} links, {count - 1} levels deep, too deep to indent" in (
+        run.stdout.replace("\n", " ")
+    )
+    listed = [line for line in lines if line[:5].strip().rstrip(":").isdigit() and "->" in line]
+    assert len(listed) == count - 1
+    assert listed[0] == "   1: l0 -> j0 (fixed) -> l1"
+    assert listed[-1] == f" {count - 1}: l{count - 2} -> j{count - 2} (fixed) -> l{count - 1}"
+
+
+def test_tree_fits_by_depth_and_width() -> None:
+    from jacobcli.output.render_inspect import tree_fits
+
+    rows = [{"depth": d} for d in range(11)]  # 10 levels: 40 columns of guides + 24 for a label
+    assert tree_fits(rows, 64) and not tree_fits(rows, 63)
+    assert tree_fits([{"depth": 0}], 24)
+
+
+def test_a_shallow_tree_is_still_drawn_nested(clean_env) -> None:
+    run = run_jacob(["inspect", SAMPLES / "floating_base.urdf", "--tree"])
+    assert run.code == 0
+    assert "└── root_joint (floating) -> base" in run.stdout
+    assert "too deep to indent" not in run.stdout

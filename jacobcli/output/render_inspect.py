@@ -146,6 +146,38 @@ def _tree(node: TreeNode) -> Tree:
     return root
 
 
+TREE_GUIDE_COLUMNS = 4
+"""Columns rich's tree guides take per level."""
+TREE_LABEL_COLUMNS = 24
+"""Columns left for a label at the deepest level; a deeper tree is printed as a flat list."""
+
+
+def tree_fits(rows: list[dict[str, Any]], width: int) -> bool:
+    """Whether a tree of these rows can be drawn nested in ``width`` columns.
+
+    rich's guides take 4 columns per level and it drops what no longer fits (a 1000-deep chain
+    stopped at depth ~49 of 200 columns), so a deeper tree is listed flat instead.
+    """
+    depth = max((row["depth"] for row in rows), default=0)
+    return depth * TREE_GUIDE_COLUMNS + TREE_LABEL_COLUMNS <= width
+
+
+def _flat_tree(console: Console, rows: list[dict[str, Any]]) -> None:
+    """The tree depth-first, one line per link with its depth and parent (no indentation)."""
+    depth = max(row["depth"] for row in rows)
+    console.print(
+        f"[bold]Kinematic tree[/bold]: {len(rows)} links, {depth} levels deep, too deep to "
+        f"indent in {console.width} columns: listed depth-first as depth: parent -> joint "
+        "(type) -> link"
+    )
+    console.print(f"{0:>4}: [bold]{safe(rows[0]['link'])}[/bold] (root)")
+    for row in rows[1:]:
+        console.print(
+            f"{row['depth']:>4}: {safe(row['parent_link'])} -> {safe(row['joint'] or '')} "
+            f"({row['joint_type']}) -> [bold]{safe(row['link'])}[/bold]"
+        )
+
+
 def _frames_table(result: InspectResult) -> Table:
     from rich.table import Table
 
@@ -197,7 +229,11 @@ def render_inspect(console: Console, result: InspectResult, path: str, sha256: s
     console.print(_summary(result, path, sha256))
     console.print(_joint_table(result))
     if result.tree is not None:
-        console.print(_tree(result.tree))
+        rows = tree_rows(result.tree)
+        if tree_fits(rows, console.width):
+            console.print(_tree(result.tree))
+        else:
+            _flat_tree(console, rows)
     if result.frames is not None:
         console.print(_frames_table(result))
     if result.frame_report is not None:
