@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 from typing import Annotated
 
@@ -11,6 +12,10 @@ INPUT = "Input"
 RULES = "Rules"
 OUTPUT = "Output"
 RUN = "Run"
+input_option = partial(typer.Option, rich_help_panel=INPUT)
+rules_option = partial(typer.Option, rich_help_panel=RULES)
+output_option = partial(typer.Option, rich_help_panel=OUTPUT)
+run_option = partial(typer.Option, rich_help_panel=RUN)
 
 
 def check_command(
@@ -21,131 +26,102 @@ def check_command(
             show_default=False,
         ),
     ] = None,
-    urdf: Annotated[
-        str | None, typer.Option("--urdf", help="A URDF or xacro file.", rich_help_panel=INPUT)
-    ] = None,
+    urdf: Annotated[str | None, input_option("--urdf", help="A URDF or xacro file.")] = None,
     frame: Annotated[
         list[str],
         typer.Option("--frame", "-f", help="Frame to check (repeatable; default every leaf link)."),
     ] = [],  # noqa: B006 - Typer needs a list default
     xacro: Annotated[
         bool | None,
-        typer.Option("--xacro/--no-xacro", help="Force xacro on or off.", rich_help_panel=INPUT),
+        input_option("--xacro/--no-xacro", help="Force xacro on or off."),
     ] = None,
     xacro_arg: Annotated[
         list[str],
-        typer.Option("--xacro-arg", help="xacro argument name:=value.", rich_help_panel=INPUT),
+        input_option("--xacro-arg", help="xacro argument name:=value."),
     ] = [],  # noqa: B006
     package: Annotated[
         list[str],
-        typer.Option("--package", help="Package location NAME=DIR.", rich_help_panel=INPUT),
+        input_option("--package", help="Package location NAME=DIR."),
     ] = [],  # noqa: B006
     package_path: Annotated[
         list[str],
-        typer.Option(
-            "--package-path", help="Directory searched for packages.", rich_help_panel=INPUT
-        ),
+        input_option("--package-path", help="Directory searched for packages."),
     ] = [],  # noqa: B006
     root_joint: Annotated[
         str | None,
-        typer.Option("--root-joint", help="fixed, free-flyer or planar.", rich_help_panel=INPUT),
+        input_option("--root-joint", help="fixed, free-flyer or planar."),
     ] = None,
     mimic: Annotated[
         bool | None,
-        typer.Option("--mimic/--no-mimic", help="Honour mimic joints.", rich_help_panel=INPUT),
+        input_option("--mimic/--no-mimic", help="Honour mimic joints."),
     ] = None,
     exclude: Annotated[
         list[str],
-        typer.Option(
-            "--exclude",
-            help="Glob of paths skipped in directories and globs (repeatable).",
-            rich_help_panel=INPUT,
+        input_option(
+            "--exclude", help="Glob of paths skipped in directories and globs (repeatable)."
         ),
     ] = [],  # noqa: B006
     untrusted: Annotated[
         bool,
-        typer.Option(
-            "--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1).", rich_help_panel=INPUT
-        ),
+        input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
     ] = False,
     select: Annotated[
         list[str],
-        typer.Option(
-            "--select", help="Rules to run: ids, prefixes (J2) or names.", rich_help_panel=RULES
-        ),
+        rules_option("--select", help="Rules to run: ids, prefixes (J2) or names."),
     ] = [],  # noqa: B006
     ignore: Annotated[
         list[str],
-        typer.Option(
-            "--ignore", help="Rules not to run: ids, prefixes or names.", rich_help_panel=RULES
-        ),
+        rules_option("--ignore", help="Rules not to run: ids, prefixes or names."),
     ] = [],  # noqa: B006
     severity: Annotated[
         list[str],
-        typer.Option(
-            "--severity", help="Override a rule's severity: J112=error.", rich_help_panel=RULES
-        ),
+        rules_option("--severity", help="Override a rule's severity: J112=error."),
     ] = [],  # noqa: B006
     fail_on: Annotated[
         str | None,
-        typer.Option("--fail-on", help="error (default), warning or info.", rich_help_panel=RULES),
+        rules_option("--fail-on", help="error (default), warning or info."),
     ] = None,
     exit_zero: Annotated[
-        bool, typer.Option("--exit-zero", help="Exit 0 even with findings.", rich_help_panel=RULES)
+        bool, rules_option("--exit-zero", help="Exit 0 even with findings.")
     ] = False,
     samples: Annotated[
         int | None,
-        typer.Option(
-            "--samples", "-n", help="Random configurations per check.", rich_help_panel=RULES
-        ),
+        rules_option("--samples", "-n", help="Random configurations per check."),
     ] = None,
-    seed: Annotated[
-        int | None, typer.Option("--seed", help="Seed of the samples.", rich_help_panel=RULES)
-    ] = None,
+    seed: Annotated[int | None, rules_option("--seed", help="Seed of the samples.")] = None,
     output_format: Annotated[
         str | None,
-        typer.Option(
+        output_option(
             "--format",
             "-F",
             help="table, concise, json, junit, github or sarif (default: table on a terminal).",
-            rich_help_panel=OUTPUT,
         ),
     ] = None,
     output: Annotated[
         Path | None,
-        typer.Option("--output", "-o", help="Write the report to FILE.", rich_help_panel=OUTPUT),
+        output_option("--output", "-o", help="Write the report to FILE."),
     ] = None,
-    color: Annotated[
-        str, typer.Option("--color", help="auto, always or never.", rich_help_panel=OUTPUT)
-    ] = "auto",
-    verbose: Annotated[
-        bool, typer.Option("--verbose", "-v", help="List every rule run.", rich_help_panel=OUTPUT)
-    ] = False,
-    quiet: Annotated[
-        bool, typer.Option("--quiet", "-q", help="Findings only.", rich_help_panel=OUTPUT)
-    ] = False,
+    color: Annotated[str, output_option("--color", help="auto, always or never.")] = "auto",
+    verbose: Annotated[bool, output_option("--verbose", "-v", help="List every rule run.")] = False,
+    quiet: Annotated[bool, output_option("--quiet", "-q", help="Findings only.")] = False,
     jobs: Annotated[
         int | None,
-        typer.Option("--jobs", "-j", help="Files checked in parallel.", rich_help_panel=RUN),
+        run_option("--jobs", "-j", help="Files checked in parallel."),
     ] = None,
     file_timeout: Annotated[
         float | None,
-        typer.Option("--file-timeout", help="Seconds per file (default 120).", rich_help_panel=RUN),
+        run_option("--file-timeout", help="Seconds per file (default 120)."),
     ] = None,
     file_memory: Annotated[
         str | None,
-        typer.Option(
-            "--file-memory", help="Memory per file, e.g. 4G (default).", rich_help_panel=RUN
-        ),
+        run_option("--file-memory", help="Memory per file, e.g. 4G (default)."),
     ] = None,
     config_file: Annotated[
         Path | None,
-        typer.Option(
-            "--config-file", help="Use this jacob.toml / pyproject.toml.", rich_help_panel=RUN
-        ),
+        run_option("--config-file", help="Use this jacob.toml / pyproject.toml."),
     ] = None,
     no_config: Annotated[
-        bool, typer.Option("--no-config", help="Ignore configuration files.", rich_help_panel=RUN)
+        bool, run_option("--no-config", help="Ignore configuration files.")
     ] = False,
 ) -> int:
     """Check robot descriptions and their Jacobians; exit 1 on findings at or above --fail-on."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Annotated
 
 import typer
@@ -11,6 +12,8 @@ from jacobcli.cli.options import CommonArgs, shared_options
 
 TARGET = "Target"
 SOLVER = "Solver"
+target_option = partial(typer.Option, rich_help_panel=TARGET)
+solver_option = partial(typer.Option, rich_help_panel=SOLVER)
 
 
 @shared_options(frame=True, configuration=True)
@@ -18,119 +21,80 @@ def ik_step_command(
     common: CommonArgs,
     twist: Annotated[
         str | None,
-        typer.Option(
-            "--twist",
-            help="Desired twist 'vx vy vz wx wy wz' (m/s, rad/s) in --reference.",
-            rich_help_panel=TARGET,
+        target_option(
+            "--twist", help="Desired twist 'vx vy vz wx wy wz' (m/s, rad/s) in --reference."
         ),
     ] = None,
     target_xyz: Annotated[
         str | None,
-        typer.Option(
-            "--target-xyz", help="Target position x,y,z (m, world).", rich_help_panel=TARGET
-        ),
+        target_option("--target-xyz", help="Target position x,y,z (m, world)."),
     ] = None,
     target_rpy: Annotated[
         str | None,
-        typer.Option(
-            "--target-rpy", help="Target orientation r,p,y (rad, world).", rich_help_panel=TARGET
-        ),
+        target_option("--target-rpy", help="Target orientation r,p,y (rad, world)."),
     ] = None,
     target_quat: Annotated[
         str | None,
-        typer.Option(
-            "--target-quat", help="Target orientation quaternion x,y,z,w.", rich_help_panel=TARGET
-        ),
+        target_option("--target-quat", help="Target orientation quaternion x,y,z,w."),
     ] = None,
-    gain: Annotated[
-        float, typer.Option("--gain", help="Pose error gain (1/s).", rich_help_panel=SOLVER)
-    ] = 1.0,
+    gain: Annotated[float, solver_option("--gain", help="Pose error gain (1/s).")] = 1.0,
     task: Annotated[
         str,
-        typer.Option(
-            "--task",
-            "-t",
-            help="Task rows: all, linear, angular, vx,vy,...",
-            rich_help_panel=SOLVER,
-        ),
+        solver_option("--task", "-t", help="Task rows: all, linear, angular, vx,vy,..."),
     ] = "all",
     task_weights: Annotated[
         str | None,
-        typer.Option("--task-weights", help="One weight per task row.", rich_help_panel=SOLVER),
+        solver_option("--task-weights", help="One weight per task row."),
     ] = None,
     length_scale: Annotated[
         float | None,
-        typer.Option(
-            "--length-scale", help="Metres: angular rows times L.", rich_help_panel=SOLVER
-        ),
+        solver_option("--length-scale", help="Metres: angular rows times L."),
     ] = None,
-    damping: Annotated[
-        float, typer.Option("--damping", help="DLS damping lambda.", rich_help_panel=SOLVER)
-    ] = 1e-3,
+    damping: Annotated[float, solver_option("--damping", help="DLS damping lambda.")] = 1e-3,
     adaptive_damping: Annotated[
         bool,
-        typer.Option(
+        solver_option(
             "--adaptive-damping",
             help="Raise lambda when sigma_min < epsilon: lambda^2 = damping^2 + "
             "(1 - (sigma_min/epsilon)^2) lambda_max^2.",
-            rich_help_panel=SOLVER,
         ),
     ] = False,
     damping_epsilon: Annotated[
         float,
-        typer.Option(
-            "--damping-epsilon", help="Adaptive damping threshold epsilon.", rich_help_panel=SOLVER
-        ),
+        solver_option("--damping-epsilon", help="Adaptive damping threshold epsilon."),
     ] = 0.05,
     damping_max: Annotated[
         float,
-        typer.Option("--damping-max", help="Adaptive damping lambda_max.", rich_help_panel=SOLVER),
+        solver_option("--damping-max", help="Adaptive damping lambda_max."),
     ] = 0.1,
     nullspace: Annotated[
         str | None,
-        typer.Option(
-            "--nullspace",
-            help="Secondary task in the null space: mid-range.",
-            rich_help_panel=SOLVER,
-        ),
+        solver_option("--nullspace", help="Secondary task in the null space: mid-range."),
     ] = None,
     nullspace_gain: Annotated[
         float,
-        typer.Option("--nullspace-gain", help="Secondary task gain (1/s).", rich_help_panel=SOLVER),
+        solver_option("--nullspace-gain", help="Secondary task gain (1/s)."),
     ] = 1.0,
     dt: Annotated[
         float,
-        typer.Option(
-            "--dt",
-            help="Step duration (s): q_next = integrate(q, qdot dt).",
-            rich_help_panel=SOLVER,
-        ),
+        solver_option("--dt", help="Step duration (s): q_next = integrate(q, qdot dt)."),
     ] = 0.01,
     respect_velocity_limits: Annotated[
         bool,
-        typer.Option(
+        solver_option(
             "--respect-velocity-limits",
             help="Scale qdot uniformly to stay within the URDF velocity limits.",
-            rich_help_panel=SOLVER,
         ),
     ] = False,
     iterations: Annotated[
         int,
-        typer.Option(
-            "--iterations", help="Resolved-rate loop: at most K steps.", rich_help_panel=SOLVER
-        ),
+        solver_option("--iterations", help="Resolved-rate loop: at most K steps."),
     ] = 1,
     tol: Annotated[
         float,
-        typer.Option(
-            "--tol",
-            help="Stop when the task pose error norm is below this.",
-            rich_help_panel=SOLVER,
-        ),
+        solver_option("--tol", help="Stop when the task pose error norm is below this."),
     ] = 1e-4,
-    rank_tol: Annotated[
-        float, typer.Option("--rank-tol", help="Relative rank tolerance.", rich_help_panel=SOLVER)
-    ] = 1e-6,
+    rank_tol: Annotated[float, solver_option("--rank-tol", help="Relative rank tolerance.")] = 1e-6,
 ) -> int:
     """One velocity IK step toward a twist or pose: qdot, q_next, tracking, gains, limits."""
     import numpy as np
@@ -140,7 +104,6 @@ def ik_step_command(
     from jacobcli.commands.svd import generic_rank
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import make_task, parse_numbers
-    from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_ik_step import ik_json, render_ik
 
     pose_given = target_xyz is not None or target_rpy is not None or target_quat is not None
@@ -224,34 +187,27 @@ def ik_step_command(
     runtime.warn(common, warnings, file=robot.description.display_name)
     columns = joint_columns(robot)
     if common.json:
-        runtime.emit_json(
-            make_envelope(
-                "ik-step",
-                result=ik_json(runs, spec, columns, reference),
-                robot=robot,
-                frame=frame,
-                reference=reference,
-                configurations=resolved.configurations,
-                warnings=warnings,
-                settings={
-                    "task": list(spec.labels),
-                    "task_weights": list(spec.weights),
-                    "gain": gain,
-                    "damping": damping,
-                    "adaptive_damping": adaptive_damping,
-                    "damping_epsilon": damping_epsilon,
-                    "damping_max": damping_max,
-                    "nullspace": nullspace,
-                    "nullspace_gain": nullspace_gain,
-                    "dt": dt,
-                    "respect_velocity_limits": respect_velocity_limits,
-                    "iterations": iterations,
-                    "tol": tol,
-                    "rank_tol": rank_tol,
-                    "generic_rank": generic,
-                    "seed": common.seed,
-                },
-            )
+        json_settings = {
+            "task": list(spec.labels),
+            "task_weights": list(spec.weights),
+            "gain": gain,
+            "damping": damping,
+            "adaptive_damping": adaptive_damping,
+            "damping_epsilon": damping_epsilon,
+            "damping_max": damping_max,
+            "nullspace": nullspace,
+            "nullspace_gain": nullspace_gain,
+            "dt": dt,
+            "respect_velocity_limits": respect_velocity_limits,
+            "iterations": iterations,
+            "tol": tol,
+            "rank_tol": rank_tol,
+            "generic_rank": generic,
+            "seed": common.seed,
+        }
+        result = ik_json(runs, spec, columns, reference)
+        runtime.emit_frame_json(
+            "ik-step", common, robot, frame, resolved, result, warnings, json_settings
         )
     else:
         render_ik(runtime.stdout_console(common), runs, spec, columns, reference, frame)

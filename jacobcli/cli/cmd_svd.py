@@ -49,7 +49,6 @@ def svd_command(
     from jacobcli.commands.svd import svd_report
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import MIXED_UNITS_WARNING, make_task, parse_numbers
-    from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_svd import render_svd, svd_json
 
     if generic_samples < 1:
@@ -84,27 +83,19 @@ def svd_command(
     if common.json:
         result = svd_json(report)
         result["gate"] = {"min_sigma": min_sigma, "failed": failed}
-        runtime.emit_json(
-            make_envelope(
-                "svd",
-                result=result,
-                robot=robot,
-                frame=frame,
-                reference=reference,
-                configurations=resolved.configurations,
-                warnings=warnings,
-                settings={
-                    "task": list(spec.labels),
-                    "weights": list(spec.weights),
-                    "length_scale": length_scale,
-                    "rank_tol": rank_tol,
-                    "rank_atol": rank_atol,
-                    "generic_samples": generic_samples,
-                    "seed": common.seed,
-                    "near_singular": near_singular,
-                    "min_sigma": min_sigma,
-                },
-            )
+        json_settings = {
+            "task": list(spec.labels),
+            "weights": list(spec.weights),
+            "length_scale": length_scale,
+            "rank_tol": rank_tol,
+            "rank_atol": rank_atol,
+            "generic_samples": generic_samples,
+            "seed": common.seed,
+            "near_singular": near_singular,
+            "min_sigma": min_sigma,
+        }
+        runtime.emit_frame_json(
+            "svd", common, robot, frame, resolved, result, warnings, json_settings
         )
     else:
         console = runtime.stdout_console(common)

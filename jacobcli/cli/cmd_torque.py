@@ -30,7 +30,6 @@ def torque_command(
     from jacobcli.commands.torque import torque_report
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import parse_numbers
-    from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_torque import render_torque, torque_json
 
     values = parse_numbers(wrench, "--wrench")
@@ -58,22 +57,15 @@ def torque_command(
     runtime.warn(common, warnings, file=robot.description.display_name)
     failed = fail_over_limit and report.any_over_limit
     if common.json:
-        runtime.emit_json(
-            make_envelope(
-                "torque",
-                result=torque_json(report),
-                robot=robot,
-                frame=frame,
-                reference=reference,
-                configurations=resolved.configurations,
-                warnings=warnings,
-                settings={
-                    "wrench": values,
-                    "gravity": gravity,
-                    "fail_over_limit": fail_over_limit,
-                    "seed": common.seed,
-                },
-            )
+        json_settings = {
+            "wrench": values,
+            "gravity": gravity,
+            "fail_over_limit": fail_over_limit,
+            "seed": common.seed,
+        }
+        result = torque_json(report)
+        runtime.emit_frame_json(
+            "torque", common, robot, frame, resolved, result, warnings, json_settings
         )
     else:
         console = runtime.stdout_console(common)

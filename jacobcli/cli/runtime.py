@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
@@ -106,3 +106,33 @@ def emit_json(document: Mapping[str, Any]) -> None:
         write_json(document, sys.stdout)
     except BrokenPipeError:
         raise SystemExit(0) from None  # main() silences stdout and exits 0
+
+
+def emit_frame_json(
+    command: str,
+    common: CommonArgs,
+    robot: Robot,
+    frame: FrameRef,
+    resolved: ResolvedConfigurations,
+    result: Any,
+    warnings: Sequence[str],
+    settings: Mapping[str, Any],
+) -> None:
+    """Write the JSON envelope of a command about one frame (svd, ik-step, torque) to stdout.
+
+    The envelope names the robot, the frame, the ``--reference`` frame and the configurations
+    the command evaluated; ``settings`` are the command's own options as reported.
+    """
+    from jacobcli.output.envelope import make_envelope
+
+    document = make_envelope(
+        command,
+        result=result,
+        robot=robot,
+        frame=frame,
+        reference=common.reference_frame(),
+        configurations=resolved.configurations,
+        warnings=warnings,
+        settings=settings,
+    )
+    emit_json(document)
