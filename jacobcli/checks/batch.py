@@ -2,9 +2,11 @@
 
 A native crash (a SIGSEGV in Pinocchio), a time-out or an exhausted memory budget becomes an
 ``internal-error`` finding for that file naming what happened and what was running; the other
-files are still checked. Children are forked from the parent after its imports (numpy,
-Pinocchio) are done, so each file costs only its checks. Results come back over a pipe and are
-reported in input order whatever ``jobs`` is.
+files are still checked. For several files, children are forked from the parent after its
+imports (numpy, Pinocchio, yourdfpy) are done, so each file costs only its checks; a single
+file's child imports only what its stages reach, so a file refused by the strict parser or
+the structure rules costs no Pinocchio or yourdfpy import (about a second). Results come back
+over a pipe and are reported in input order whatever ``jobs`` is.
 """
 
 from __future__ import annotations
@@ -70,7 +72,8 @@ def check_files(
             results.append(check_file(request, plan))
             notify(index + 1, len(requests), request.load_options.location)
         return results
-    preload()
+    if len(requests) > 1:
+        preload()  # once for every child; a single file's child imports only what it reaches
     return _Pool(plan, budget, max(1, jobs), notify).run(requests)
 
 
