@@ -62,21 +62,19 @@ class Budget:
 
     def time_exceeded(self) -> ResourceLimitError:
         """The error raised when the wall-clock budget runs out (naming the noted input)."""
-        return ResourceLimitError(
-            "time_limit",
-            f"jacob ran longer than {self.time_seconds:g} s; raise it with {TIME_OPTION} "
-            f"SECONDS or {TIME_ENV} (0 disables it)",
-            file=_noted_input.get("location"),
-        )
+        what = f"jacob ran longer than {self.time_seconds:g} s"
+        return _exceeded("time_limit", what, f"{TIME_OPTION} SECONDS", TIME_ENV)
 
     def memory_exceeded(self) -> ResourceLimitError:
         """The error raised when an allocation fails under the memory budget."""
-        return ResourceLimitError(
-            "memory_limit",
-            f"jacob needed more than {self.memory_mib} MiB of memory; raise it with "
-            f"{MEMORY_OPTION} MiB or {MEMORY_ENV} (0 disables it)",
-            file=_noted_input.get("location"),
-        )
+        what = f"jacob needed more than {self.memory_mib} MiB of memory"
+        return _exceeded("memory_limit", what, f"{MEMORY_OPTION} MiB", MEMORY_ENV)
+
+
+def _exceeded(limit: str, what: str, option: str, variable: str) -> ResourceLimitError:
+    """A budget error saying what ran out and how to raise the limit, naming the noted input."""
+    message = f"{what}; raise it with {option} or {variable} (0 disables it)"
+    return ResourceLimitError(limit, message, file=_noted_input.get("location"))
 
 
 _noted_input: dict[str, str] = {}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -15,6 +16,7 @@ if TYPE_CHECKING:
     from jacobcli.loading.user_jacobians import UserJacobianSet
 
 COMPARE = "Compare"
+compare_option = partial(typer.Option, rich_help_panel=COMPARE)
 
 
 def _configuration_given(common: CommonArgs) -> bool:
@@ -130,56 +132,36 @@ def compare_command(
     common: CommonArgs,
     jacobian: Annotated[
         Path | None,
-        typer.Option(
-            "--jacobian", help="Your Jacobians: .json, .csv, .npz or .npy.", rich_help_panel=COMPARE
-        ),
+        compare_option("--jacobian", help="Your Jacobians: .json, .csv, .npz or .npy."),
     ] = None,
     export: Annotated[
         Path | None,
-        typer.Option(
-            "--export",
-            help="Write jacob's Jacobians (at --q/--samples/...) to this file instead.",
-            rich_help_panel=COMPARE,
+        compare_option(
+            "--export", help="Write jacob's Jacobians (at --q/--samples/...) to this file instead."
         ),
     ] = None,
     frame_name: Annotated[
         str | None,
-        typer.Option(
-            "--frame",
-            "-f",
-            help="Frame (default: the file's, else the leaf link).",
-            rich_help_panel=COMPARE,
-        ),
+        compare_option("--frame", "-f", help="Frame (default: the file's, else the leaf link)."),
     ] = None,
     reference_text: Annotated[
         str | None,
-        typer.Option(
+        compare_option(
             "--reference",
             "-r",
             help="local, world or local-world-aligned (default: the file's, else LWA).",
-            rich_help_panel=COMPARE,
         ),
     ] = None,
     rows: Annotated[
         str | None,
-        typer.Option(
-            "--rows",
-            help="Row order vw or wv (default: the file's, else vw).",
-            rich_help_panel=COMPARE,
-        ),
+        compare_option("--rows", help="Row order vw or wv (default: the file's, else vw)."),
     ] = None,
     joint_order: Annotated[
         str,
-        typer.Option(
-            "--joint-order", help="--export columns: pinocchio or urdf.", rich_help_panel=COMPARE
-        ),
+        compare_option("--joint-order", help="--export columns: pinocchio or urdf."),
     ] = "pinocchio",
-    atol: Annotated[
-        float, typer.Option("--atol", help="Absolute tolerance.", rich_help_panel=COMPARE)
-    ] = 1e-6,
-    rtol: Annotated[
-        float, typer.Option("--rtol", help="Relative tolerance.", rich_help_panel=COMPARE)
-    ] = 1e-6,
+    atol: Annotated[float, compare_option("--atol", help="Absolute tolerance.")] = 1e-6,
+    rtol: Annotated[float, compare_option("--rtol", help="Relative tolerance.")] = 1e-6,
 ) -> int:
     """Compare your Jacobians with jacob's and diagnose convention mistakes."""
     from jacobcli.errors import UsageError
