@@ -325,7 +325,7 @@ def test_untrusted_mode_refuses_xacro() -> None:
 
 
 def test_default_xacro_limits_stop_a_hostile_file_within_10_seconds() -> None:
-    assert (DEFAULT_XACRO_LIMITS.cpu_seconds, DEFAULT_XACRO_LIMITS.wall_seconds) == (5, 8.0)
+    assert (DEFAULT_XACRO_LIMITS.cpu_seconds, DEFAULT_XACRO_LIMITS.wall_seconds) == (3, 5.0)
     assert xacro_limits_from_environment({}) == DEFAULT_XACRO_LIMITS
     assert xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": " "}) == DEFAULT_XACRO_LIMITS
 
@@ -347,5 +347,5 @@ def test_the_loader_honours_the_xacro_timeout(monkeypatch: pytest.MonkeyPatch) -
     with pytest.raises(ResourceLimitError) as caught:
         load_description(LoadOptions(location=str(HOSTILE / "power_bomb.xacro"), xacro=True))
     assert caught.value.limit in ("xacro_cpu_seconds", "xacro_wall_seconds")
-    assert " than 1 s" in caught.value.message  # not the default 5 s / 8 s
+    assert " than 1 s" in caught.value.message  # not the default 3 s / 5 s
     assert "raise it with JACOB_XACRO_TIMEOUT=SECONDS" in caught.value.message

@@ -96,9 +96,9 @@ class XacroLimits:
         max_include_depth: Nesting depth of ``xacro:include``.
     """
 
-    cpu_seconds: int = 5
+    cpu_seconds: int = 3
     memory_bytes: int = 1024 * MIB
-    wall_seconds: float = 8.0
+    wall_seconds: float = 5.0
     output_bytes: int = 32 * MIB
     max_include_depth: int = 32
 

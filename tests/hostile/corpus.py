@@ -310,8 +310,8 @@ def _structure_cases() -> Iterator[Case]:
     yield urdf(
         "missing-parent-link",
         robot(link("b") + joint("j", "ghost", "b")),
-        message="j10",
-        line_of="<link",
+        message="parent link 'ghost' is not declared [j104 missing-link]",
+        line_of="<joint",
     )
     yield urdf(
         "missing-child-link",
@@ -328,7 +328,8 @@ def _structure_cases() -> Iterator[Case]:
     yield urdf(
         "two-parents",
         robot(link("a") + link("b") + link("c") + joint("j1", "a", "c") + joint("j2", "b", "c")),
-        message="j10",
+        message="link 'c' is the child of several joints: 'j1', 'j2' [j105 multiple-parents]",
+        line_of='<joint name="j2"',
     )
     yield urdf(
         "cycle-below-root",
