@@ -118,27 +118,20 @@ def test_null_space_term_keeps_the_twist_when_undamped_and_leaks_when_damped(arm
     q = np.array([0.4, 0.5, -0.3, 1.0, 0.2, -0.6, 0.1])
     twist = np.array([0.05, -0.02, 0.03, 0.1, 0.0, -0.1])
     plain = ik_step(arm7, frame, LWA, q, IkSettings(task=make_task(), damping=0.0), twist=twist)
-    secondary = ik_step(
-        arm7,
-        frame,
-        LWA,
-        q,
-        IkSettings(task=make_task(), damping=0.0, nullspace="mid-range", nullspace_gain=2.0),
-        twist=twist,
-    )
+
+    def with_nullspace(damping: float):
+        settings = IkSettings(
+            task=make_task(), damping=damping, nullspace="mid-range", nullspace_gain=2.0
+        )
+        return ik_step(arm7, frame, LWA, q, settings, twist=twist)
+
+    secondary = with_nullspace(0.0)
     assert secondary.nullspace is not None
     assert np.linalg.norm(secondary.qdot - plain.qdot) > 1e-3  # the joints do move
     np.testing.assert_allclose(secondary.achieved, plain.achieved, atol=1e-10)
     np.testing.assert_allclose(secondary.achieved, twist, atol=1e-10)
     assert secondary.nullspace.leakage < 1e-10
-    damped = ik_step(
-        arm7,
-        frame,
-        LWA,
-        q,
-        IkSettings(task=make_task(), damping=0.2, nullspace="mid-range", nullspace_gain=2.0),
-        twist=twist,
-    )
+    damped = with_nullspace(0.2)
     assert damped.nullspace is not None
     assert damped.nullspace.leakage > 1e-4
     assert damped.nullspace.exact_leakage < 1e-10

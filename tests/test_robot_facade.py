@@ -19,6 +19,10 @@ pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS p
 LINK = '<link name="{}"/>'
 
 
+def links(*names: str) -> str:
+    return "".join(LINK.format(name) for name in names)
+
+
 def revolute(name: str, parent: str, child: str, xyz: str = "0 0 0", axis: str = "0 0 1") -> str:
     return (
         f'<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
@@ -75,9 +79,7 @@ def test_frames_by_link_fixed_joint_and_joint_name() -> None:
 
 def test_link_and_joint_sharing_a_name_prefer_the_link(tmp_path) -> None:
     body = (
-        LINK.format("base")
-        + LINK.format("elbow")
-        + LINK.format("hand")
+        links("base", "elbow", "hand")
         + revolute("elbow", "base", "elbow")
         + revolute("wrist", "elbow", "hand", xyz="1 0 0")
     )
@@ -89,7 +91,7 @@ def test_link_and_joint_sharing_a_name_prefer_the_link(tmp_path) -> None:
 
 
 def test_shared_name_warns_on_the_cli(tmp_path, jacob) -> None:
-    body = LINK.format("base") + LINK.format("elbow") + revolute("elbow", "base", "elbow")
+    body = links("base", "elbow") + revolute("elbow", "base", "elbow")
     path = tmp_path / "same.urdf"
     path.write_text(f'<robot name="same">{body}</robot>')
     run = jacob(["inspect", path, "--frame", "elbow", "--json"])
@@ -135,9 +137,7 @@ def test_default_frame_is_the_unique_leaf_else_an_error_listing_leaves() -> None
 
 def test_one_dof_jacobian_is_6_by_1(tmp_path) -> None:
     body = (
-        LINK.format("base")
-        + LINK.format("arm")
-        + LINK.format("tip")
+        links("base", "arm", "tip")
         + revolute("j", "base", "arm")
         + fixed("t", "arm", "tip", xyz="2 0 0")
     )
@@ -156,7 +156,7 @@ def test_one_dof_jacobian_is_6_by_1(tmp_path) -> None:
 
 @pytest.mark.parametrize(
     "body",
-    [LINK.format("only"), LINK.format("a") + LINK.format("b") + fixed("ab", "a", "b", "0 0 1")],
+    [LINK.format("only"), links("a", "b") + fixed("ab", "a", "b", "0 0 1")],
     ids=["single-link", "fixed-only"],
 )
 def test_zero_dof_models_give_6_by_0_jacobians(tmp_path, body, jacob) -> None:
@@ -190,8 +190,7 @@ def test_labels_follow_nv_and_nq_for_continuous_and_free_flyer() -> None:
 
 def test_unaligned_continuous_joint_is_continuous(tmp_path) -> None:
     body = (
-        LINK.format("base")
-        + LINK.format("a")
+        links("base", "a")
         + '<joint name="spin" type="continuous"><parent link="base"/><child link="a"/>'
         '<axis xyz="1 1 0"/></joint>'
     )

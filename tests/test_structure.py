@@ -48,7 +48,18 @@ def revolute(name: str, parent: str, child: str, extra: str = "", limit: str | N
     )
 
 
+def fixed(name: str, parent: str, child: str) -> str:
+    return (
+        f'<joint name="{name}" type="fixed"><parent link="{parent}"/>'
+        f'<child link="{child}"/></joint>'
+    )
+
+
 LINKS_AB = '<link name="a"/>\n<link name="b"/>'
+TWO_PARENTS = (
+    LINKS_AB + '\n<link name="c"/>\n' + fixed("j1", "a", "c") + "\n" + fixed("j2", "b", "c")
+)
+"""Lines 2-6: links a, b, c; joints j1 (a -> c) and j2 (b -> c)."""
 
 
 # -- a clean robot and the tree summary -----------------------------------------------
@@ -59,8 +70,9 @@ def test_clean_tree_has_no_problems_and_a_summary() -> None:
         '<link name="base"/>\n<link name="arm"/>\n<link name="left"/>\n<link name="right"/>\n'
         + revolute("shoulder", "base", "arm")
         + "\n"
-        + '<joint name="l" type="fixed"><parent link="arm"/><child link="left"/></joint>\n'
-        + '<joint name="r" type="fixed"><parent link="arm"/><child link="right"/></joint>'
+        + fixed("l", "arm", "left")
+        + "\n"
+        + fixed("r", "arm", "right")
     )
     assert report.problems == ()
     assert report.first_error() is None
@@ -156,8 +168,9 @@ def test_duplicate_link_and_joint_names() -> None:
     report = check(
         LINKS_AB
         + '\n<link name="c"/>\n<link name="b"/>\n'
-        + '<joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
-        + '<joint name="j" type="fixed"><parent link="a"/><child link="c"/></joint>'
+        + fixed("j", "a", "b")
+        + "\n"
+        + fixed("j", "a", "c")
     )
     duplicate_link = only(report, "J102")
     assert (duplicate_link.line, duplicate_link.subject) == (5, "b")
@@ -174,8 +187,8 @@ def test_duplicate_link_and_joint_names() -> None:
     [
         ('<joint name="j" type="fixed"><child link="b"/></joint>', "no <parent"),
         ('<joint name="j" type="fixed"><parent link="a"/><child/></joint>', "no <child"),
-        ('<joint name="j" type="fixed"><parent link="x"/><child link="b"/></joint>', "'x'"),
-        ('<joint name="j" type="fixed"><parent link="a"/><child link="y"/></joint>', "'y'"),
+        (fixed("j", "x", "b"), "'x'"),
+        (fixed("j", "a", "y"), "'y'"),
     ],
     ids=["no-parent", "child-without-link", "unknown-parent", "unknown-child"],
 )
@@ -186,12 +199,7 @@ def test_missing_link(joint: str, fragment: str) -> None:
 
 
 def test_multiple_parents() -> None:
-    report = check(
-        LINKS_AB
-        + '\n<link name="c"/>\n'
-        + '<joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>\n'
-        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'
-    )
+    report = check(TWO_PARENTS)
     problem = only(report, "J105")
     assert (problem.line, problem.subject) == (6, "c")
     assert "'j1', 'j2'" in problem.message
@@ -202,9 +210,11 @@ def test_cycle_below_a_root() -> None:
         '<link name="root"/>\n'
         + LINKS_AB
         + "\n"
-        + '<joint name="j0" type="fixed"><parent link="root"/><child link="a"/></joint>\n'
-        + '<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
-        + '<joint name="j2" type="fixed"><parent link="b"/><child link="a"/></joint>'
+        + fixed("j0", "root", "a")
+        + "\n"
+        + fixed("j1", "a", "b")
+        + "\n"
+        + fixed("j2", "b", "a")
     )
     cycle = only(report, "J106")
     assert cycle.message == "kinematic cycle: 'a' -> 'b' -> 'a'"
@@ -217,9 +227,11 @@ def test_cycle_without_a_root() -> None:
     report = check(
         LINKS_AB
         + '\n<link name="c"/>\n'
-        + '<joint name="j1" type="fixed"><parent link="a"/><child link="b"/></joint>\n'
-        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>\n'
-        + '<joint name="j3" type="fixed"><parent link="c"/><child link="a"/></joint>'
+        + fixed("j1", "a", "b")
+        + "\n"
+        + fixed("j2", "b", "c")
+        + "\n"
+        + fixed("j3", "c", "a")
     )
     assert only(report, "J106").message == "kinematic cycle: 'a' -> 'b' -> 'c' -> 'a'"
     assert "no root link" in only(report, "J107").message
@@ -257,12 +269,7 @@ def test_missing_child_link_is_reported_before_the_extra_root_it_causes() -> Non
 
 
 def test_second_parent_is_reported_before_the_extra_root_it_causes() -> None:
-    report = check(
-        LINKS_AB
-        + '\n<link name="c"/>\n'
-        + '<joint name="j1" type="fixed"><parent link="a"/><child link="c"/></joint>\n'
-        + '<joint name="j2" type="fixed"><parent link="b"/><child link="c"/></joint>'
-    )
+    report = check(TWO_PARENTS)
     assert found(report) == [("J105", 6), ("J107", 3)]
     first = report.first_error()
     assert first is not None and first.rule_id == "J105"
@@ -271,7 +278,8 @@ def test_second_parent_is_reported_before_the_extra_root_it_causes() -> None:
 def test_root_causes_keep_line_order_and_precede_every_symptom() -> None:
     report = check(
         '<link name="a"/>\n<link name="b"/>\n<link name="c"/>\n'
-        + '<joint name="j1" type="fixed"><parent link="a"/><child link="gone"/></joint>\n'
+        + fixed("j1", "a", "gone")
+        + "\n"
         + '<joint name="j2" type="Fixed"><parent link="a"/><child link="c"/></joint>'
     )
     assert found(report) == [("J104", 5), ("J109", 6), ("J107", 3)]
@@ -401,9 +409,9 @@ def test_malformed_geometry_numbers() -> None:
 def test_zero_axis_on_a_moving_joint_only() -> None:
     body = LINKS_AB + '\n<link name="c"/>\n'
     moving = '<joint name="m" type="continuous"><parent link="a"/><child link="b"/>\n'
-    fixed = '<joint name="f" type="fixed"><parent link="a"/><child link="c"/>'
+    still = '<joint name="f" type="fixed"><parent link="a"/><child link="c"/>'
     report = check(
-        body + moving + '<axis xyz="0 0 0"/></joint>\n' + fixed + '<axis xyz="0 0 0"/></joint>'
+        body + moving + '<axis xyz="0 0 0"/></joint>\n' + still + '<axis xyz="0 0 0"/></joint>'
     )
     assert found(report) == [("J111", 6)]
     assert only(report, "J111").subject == "m"
