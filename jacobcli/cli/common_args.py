@@ -1,0 +1,143 @@
+"""The shared options of every subcommand as parsed, and the library requests they make.
+
+:func:`common_from` turns the values Typer parsed (see :mod:`jacobcli.cli.options`) into one
+:class:`CommonArgs`. Nothing heavy is imported here: ``jacob --help`` must stay fast.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from jacobcli.cli import budget
+from jacobcli.errors import UsageError
+
+
+@dataclass(frozen=True)
+class CommonArgs:
+    """The shared options as parsed; turned into library requests by the helpers below."""
+
+    location: str | None = None
+    xacro: bool | None = None
+    xacro_args: tuple[str, ...] = ()
+    packages: tuple[str, ...] = ()
+    package_paths: tuple[str, ...] = ()
+    root_joint: str = "fixed"
+    mimic: bool = True
+    untrusted: bool = False
+    frames: tuple[str, ...] = ()
+    reference: str = "local-world-aligned"
+    q: str | None = None
+    joints: tuple[str, ...] = ()
+    q_file: Path | None = None
+    config: str = "neutral"
+    samples: int = 0
+    seed: int = 0
+    degrees: bool = False
+    strict_limits: bool = False
+    format: str = "table"
+    color: str = "auto"
+
+    @property
+    def frame(self) -> str | None:
+        """The single --frame given (commands that take one frame)."""
+        return self.frames[0] if self.frames else None
+
+    @property
+    def json(self) -> bool:
+        """True when machine output was asked for."""
+        return self.format == "json"
+
+    def load_options(self) -> Any:
+        """A :class:`jacobcli.loading.loader.LoadOptions` for the input."""
+        from jacobcli.loading.loader import LoadOptions, parse_xacro_args
+
+        if not self.location:
+            raise UsageError("no input: pass a URDF/xacro path, --urdf PATH, or - for stdin")
+        budget.note_input("<stdin>" if self.location == "-" else self.location)
+        untrusted = self.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
+        return LoadOptions(
+            location=self.location,
+            xacro=self.xacro,
+            xacro_args=parse_xacro_args(self.xacro_args),
+            packages=self.packages,
+            package_paths=self.package_paths,
+            root_joint=self.root_joint,
+            mimic=self.mimic,
+            untrusted=untrusted,
+        )
+
+    def configuration_request(self, *, default_samples: int = 0) -> Any:
+        """A :class:`jacobcli.kinematics.configuration.ConfigurationRequest`."""
+        from jacobcli.kinematics.configuration import (
+            ConfigurationRequest,
+            parse_joint_assignments,
+            parse_q_text,
+        )
+
+        return ConfigurationRequest(
+            keyword=self.config,
+            q_values=parse_q_text(self.q) if self.q is not None else None,
+            joint_values=parse_joint_assignments(self.joints) if self.joints else None,
+            q_file=self.q_file,
+            samples=self.samples if self.samples >= 0 else default_samples,
+            seed=self.seed,
+            degrees=self.degrees,
+            strict_limits=self.strict_limits,
+        )
+
+    def reference_frame(self) -> Any:
+        """The parsed :class:`jacobcli.kinematics.reference.Reference`."""
+        from jacobcli.kinematics.reference import Reference
+
+        try:
+            return Reference.parse(self.reference)
+        except ValueError as error:
+            raise UsageError(str(error)) from error
+
+
+def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
+    """The :class:`CommonArgs` of the shared options' values as Typer passed them.
+
+    ``path`` is the positional input; ``--urdf`` may repeat it but not contradict it.
+
+    Raises:
+        UsageError: Two different inputs, or an out-of-range ``--format``, ``--samples``,
+            ``--seed`` or ``--color``.
+    """
+    urdf = values.get("urdf")
+    if urdf and path and urdf != path:
+        raise UsageError(f"two inputs given: '{path}' and --urdf '{urdf}'")
+    fmt = "json" if values.get("json_flag") else values.get("format", "table")
+    if fmt not in ("table", "json"):
+        raise UsageError(f"--format must be table or json, got '{fmt}'")
+    for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
+        if values.get(name, 0) < 0:
+            raise UsageError(f"--{name} must be >= 0, got {values[name]}")
+    color = values.get("color", "auto")
+    if color not in ("auto", "always", "never"):
+        raise UsageError(f"--color must be auto, always or never, got '{color}'")
+    return CommonArgs(
+        location=urdf or path,
+        xacro=values.get("xacro"),
+        xacro_args=tuple(values.get("xacro_arg", ())),
+        packages=tuple(values.get("package", ())),
+        package_paths=tuple(values.get("package_path", ())),
+        root_joint=values.get("root_joint", "fixed"),
+        mimic=values.get("mimic", True),
+        untrusted=values.get("untrusted", False),
+        frames=tuple(values.get("frame", ())),
+        reference=values.get("reference", "local-world-aligned"),
+        q=values.get("q"),
+        joints=tuple(values.get("joint", ())),
+        q_file=values.get("q_file"),
+        config=values.get("config", "neutral"),
+        samples=values.get("samples", 0),
+        seed=values.get("seed", 0),
+        degrees=values.get("degrees", False),
+        strict_limits=values.get("strict_limits", False),
+        format=fmt,
+        color=color,
+    )
