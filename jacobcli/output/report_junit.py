@@ -2,10 +2,11 @@
 
 One ``<testsuite>`` per file and one ``<testcase>`` per rule and subject, passing checks
 included: the per-frame rules (J2xx, J3xx) have one case per checked frame, so the count means
-something (see :func:`jacobcli.checks.report.junit_cases`). A case fails (``<failure>``) when a finding is at or above ``--fail-on``, so the
-failures are exactly what fails the run; findings below the threshold (warnings by default)
-are listed in the case's ``<system-out>``. ``internal-error`` findings are ``<error>``s;
-rules whose stage was not reached are ``<skipped>``.
+something (see :func:`jacobcli.checks.report.junit_cases`). A case fails (``<failure>``) when
+a finding is at or above ``--fail-on``, so the failures are exactly what fails the run;
+findings below the threshold (warnings by default) are listed in the case's ``<system-out>``.
+``internal-error`` findings are ``<error>``s; rules whose stage was not reached are
+``<skipped>``.
 """
 
 from __future__ import annotations
