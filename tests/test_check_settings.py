@@ -155,6 +155,19 @@ def test_exclude_from_the_file_and_the_command_line(
     assert checked("legacy/old.urdf") == ["legacy/old.urdf"]  # named explicitly: checked
 
 
+def test_exclude_applies_to_the_configured_robot_globs(
+    repo: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (repo / "jacob.toml").write_text(
+        'exclude = ["old*"]\n\n[[robots]]\npath = "**/*.urdf"\n\n'
+        '[[robots]]\npath = "legacy/old.urdf"\n'
+    )
+    code, out, _ = check(capsys, "--format", "json", "--exit-zero")
+    assert code == 0
+    paths = [entry["path"] for entry in json.loads(out)["result"]["files"]]
+    assert paths == ["urdf/planar.urdf", "legacy/old.urdf"]  # a path that is no glob is kept
+
+
 def test_severity_override_from_the_file(repo: Path, capsys: pytest.CaptureFixture[str]) -> None:
     (repo / "jacob.toml").write_text('[severity]\nfake-joint-two = "error"\n')
     code, out, _ = check(capsys, "urdf/planar.urdf")
