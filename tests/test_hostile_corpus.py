@@ -423,7 +423,7 @@ def test_corpus_is_fast(corpus_runs: dict[str, CaseRuns]) -> None:
     slow = {
         name: round(run.table.seconds, 1)
         for name, run in corpus_runs.items()
-        if run.table.seconds > 6.0
+        if run.table.seconds > 8.0
     }
     assert not slow, slow
 

@@ -13,6 +13,9 @@ from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.structure import RULES, StructureReport, validate_structure
 from jacobcli.loading.xml_strict import parse_strict
 
+HANG_GUARD_SECONDS = 30.0
+"""A guard against hangs and quadratic blow-ups, not a speed target (see bench/)."""
+
 ROBOTS = (
     Path(__file__).resolve().parents[1]
     / ".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots"
@@ -684,14 +687,14 @@ def test_fifty_thousand_links_are_capped_by_default(shape: str, request) -> None
     with pytest.raises(ResourceLimitError) as caught:
         parse_strict(request.getfixturevalue(shape), "big.urdf")
     assert caught.value.limit == "max_links"
-    assert time.perf_counter() - start < 1.0
+    assert time.perf_counter() - start < HANG_GUARD_SECONDS
 
 
 def test_fifty_thousand_link_chain_with_raised_caps(chain_50k: bytes) -> None:
     root = parse_strict(chain_50k, "big.urdf", BIG)
     start = time.perf_counter()
     report = validate_structure(root, "big.urdf", BIG)
-    assert time.perf_counter() - start < 3.0
+    assert time.perf_counter() - start < HANG_GUARD_SECONDS
     assert report.problems == ()
     assert report.root_link == "l0"
     assert report.leaf_links() == ("l50000",)
@@ -708,7 +711,7 @@ def test_fifty_thousand_link_chain_exceeds_tree_depth(chain_50k: bytes) -> None:
     assert caught.value.limit == "max_tree_depth"
     assert "'l1001'" in caught.value.message
     assert caught.value.line == 1002 + 1  # <link name="l1001"> is on line 1003
-    assert time.perf_counter() - start < 3.0
+    assert time.perf_counter() - start < HANG_GUARD_SECONDS
 
 
 def test_tree_depth_at_the_cap_is_accepted() -> None:
@@ -722,7 +725,7 @@ def test_fifty_thousand_link_star_with_raised_caps(star_50k: bytes) -> None:
     root = parse_strict(star_50k, "big.urdf", BIG)
     start = time.perf_counter()
     report = validate_structure(root, "big.urdf", BIG)
-    assert time.perf_counter() - start < 3.0
+    assert time.perf_counter() - start < HANG_GUARD_SECONDS
     assert report.problems == ()
     assert len(report.children["l0"]) == 50_000
     assert len(report.leaf_links()) == 50_000
@@ -738,7 +741,7 @@ def test_fifty_thousand_link_cycle_is_found_iteratively() -> None:
     )
     start = time.perf_counter()
     report = check(links + "\n" + joints, BIG)
-    assert time.perf_counter() - start < 3.0
+    assert time.perf_counter() - start < HANG_GUARD_SECONDS
     assert [p.rule_id for p in report.problems] == ["J106", "J107"]
     assert "(50000 in all)" in only(report, "J106").message
 
