@@ -181,6 +181,20 @@ def test_cli_loop_json_and_feedback(jacob, output_schema) -> None:
     assert table.code == 0 and "q_next:" in table.stdout
 
 
+def test_position_only_target_defaults_to_the_linear_task(jacob) -> None:
+    """--target-xyz alone does not hold the current orientation (a 2R arm could not)."""
+    args = ["ik-step", SAMPLES / "planar_2r.urdf", "-f", "tip", "--target-xyz", "1.0,0.8,0"]
+    args += ["--q", "0,0.5", "--iterations", "100", "--dt", "0.5", "--tol", "1e-8", "--json"]
+    document = jacob(args).json()
+    assert document["settings"]["task"] == ["vx", "vy", "vz"]
+    (result,) = document["result"]["runs"]
+    assert result["converged"] is True
+    q_final = np.array([float(v) for v in result["q_final_text"].split(",")])
+    np.testing.assert_allclose(planar_tip(q_final), [1.0, 0.8], atol=1e-7)
+    held = jacob([*args[:8], "--target-rpy", "0,0,0.5", *args[8:]]).json()
+    assert held["settings"]["task"] == ["vx", "vy", "vz", "wx", "wy", "wz"]
+
+
 def test_cli_usage_errors(jacob) -> None:
     base = ["ik-step", SAMPLES / "planar_2r.urdf", "-f", "tip"]
     assert jacob(base).code == 2  # no target

@@ -39,9 +39,14 @@ def ik_step_command(
     ] = None,
     gain: Annotated[float, solver_option("--gain", help="Pose error gain (1/s).")] = 1.0,
     task: Annotated[
-        str,
-        solver_option("--task", "-t", help="Task rows: all, linear, angular, vx,vy,..."),
-    ] = "all",
+        str | None,
+        solver_option(
+            "--task",
+            "-t",
+            help="Task rows: all, linear, angular, vx,vy,... (default: linear for a "
+            "position-only target, else all).",
+        ),
+    ] = None,
     task_weights: Annotated[
         str | None,
         solver_option("--task-weights", help="One weight per task row."),
@@ -113,6 +118,10 @@ def ik_step_command(
         )
     if dt <= 0 or damping < 0 or tol <= 0:
         raise UsageError("--dt and --tol must be positive and --damping non-negative")
+    if task is None:
+        # A target position alone asks for no orientation: do not hold the current one.
+        position_only = target_xyz is not None and target_rpy is None and target_quat is None
+        task = "linear" if position_only else "all"
     spec = make_task(
         task, parse_numbers(task_weights, "--task-weights") if task_weights else None, length_scale
     )
