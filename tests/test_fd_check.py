@@ -9,12 +9,13 @@ import pinocchio as pin
 import pytest
 from conftest import SAMPLES, erd
 
-from jacobcli.commands.fd_check import compare_jacobian, fd_check, jacobian_fd_sweep
+from jacobcli.commands.fd_check import FdChecker, compare_jacobian, fd_check, jacobian_fd_sweep
 from jacobcli.kinematics.configuration import (
     Configuration,
     ConfigurationRequest,
     resolve_configurations,
 )
+from jacobcli.kinematics.fd_frames import FramesFiniteDifference
 from jacobcli.kinematics.fd_kernel import WORLD_COMPARISON, FrameFiniteDifference, fd_jacobian
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
@@ -199,3 +200,37 @@ def test_identity_checks_can_be_limited_and_say_so(planar) -> None:
     assert result.worst.count == 6
     off = fd_check(planar, planar.frame("tip"), Reference.LOCAL, configs, extra_checks=False)
     assert [c.name for c in off.checks] == ["support-columns-zero"]
+
+
+def test_checker_one_configuration_at_a_time_keeps_only_worst_cases(panda) -> None:
+    frame = panda.frame("panda_hand")
+    configs = samples(panda, 7)
+
+    def wrong(q):
+        jac = panda.frame_jacobian(q, frame, Reference.LOCAL_WORLD_ALIGNED)
+        jac[:, 2] *= 1.0 + 1e-3 * q[0]  # fails at some configurations only
+        return jac
+
+    kept = fd_check(panda, frame, Reference.LOCAL_WORLD_ALIGNED, configs, analytic=wrong)
+    checker = FdChecker(panda, frame, Reference.LOCAL_WORLD_ALIGNED, analytic=wrong)
+    streamed = list(checker.records(configs))
+    result = checker.result()
+    assert result.configurations == () and tuple(streamed) == kept.configurations
+    np.testing.assert_array_equal(result.worst.column_max, kept.worst.column_max)
+    assert result.worst.worst_label == kept.worst.worst_label
+    assert np.array_equal(result.worst_q, kept.worst_q)
+    assert result.checks == kept.checks and result.passed == kept.passed
+    failing = [c.allowed for c in kept.configurations if not c.passed]
+    assert failing and result.failing_allowed == kept.failing_allowed == min(failing)
+    assert fd_check(panda, frame, Reference.LOCAL, configs).failing_allowed is None
+
+
+def test_a_shared_kernel_gives_the_same_verdicts(panda) -> None:
+    frames = [panda.frame(name) for name in ("panda_hand", "panda_link4", "panda_leftfinger")]
+    shared = FramesFiniteDifference(panda, frames)
+    configs = samples(panda, 4)
+    for index, frame in enumerate(frames):
+        own = fd_check(panda, frame, Reference.WORLD, configs)
+        common = fd_check(panda, frame, Reference.WORLD, configs, kernel=shared.kernel(index))
+        assert common.passed == own.passed and common.worst.failures == own.worst.failures == 0
+        assert abs(common.worst.max_abs - own.worst.max_abs) < 1e-9

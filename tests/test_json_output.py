@@ -11,9 +11,18 @@ import jsonschema
 import numpy as np
 import pytest
 from conftest import SAMPLES, validate_output
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from jacobcli.output.console import make_console
-from jacobcli.output.jsonable import dumps_strict, labelled_matrix, to_jsonable
+from jacobcli.output.jsonable import (
+    JsonObjectStream,
+    JsonStream,
+    dumps_strict,
+    labelled_matrix,
+    to_jsonable,
+    write_json,
+)
 from jacobcli.output.text import plain, safe
 
 pytestmark = pytest.mark.usefixtures("clean_env")  # no NO_COLOR, JACOB_*, ROS paths
@@ -265,3 +274,132 @@ def test_json_never_contains_ansi_even_with_color_always(jacob) -> None:
     run = jacob(["inspect", PLANAR, "--frame", "tip", "--json", "--color", "always", "--tree"])
     assert run.code == 0 and "\x1b" not in run.stdout
     json.loads(run.stdout)
+
+
+# ----- streaming ---------------------------------------------------------------------------
+
+
+def _reference_dumps(document) -> str:
+    """What the writer must produce: ``json.dumps(indent=2)`` of the converted document."""
+    non_finite: list[str] = []
+    safe_document = to_jsonable(document, non_finite)
+    if non_finite:
+        safe_document["non_finite"] = non_finite
+    text = json.dumps(safe_document, allow_nan=False, ensure_ascii=False, indent=2)
+    return re.sub(
+        r"[\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069]",
+        lambda m: f"\\u{ord(m.group()):04x}",
+        text,
+    )
+
+
+def test_streamed_text_is_exactly_json_dumps_of_the_document() -> None:
+    document = {
+        "a\x9b\u202e": [{"x": math.nan, "n\u2066": "\x7fé\x1b"}, {}, []],
+        "b": {"c": [], "d": {}, "e": np.arange(4.0).reshape(2, 2), "f": [[1, math.inf]]},
+        "g": [1, 2.5, None, True, "s"],
+        "h": {},
+    }
+    assert dumps_strict(document) == _reference_dumps(document)
+    assert dumps_strict({}) == "{}"
+
+
+class _Recorder(io.StringIO):
+    """A stream that notes, for each write, how many items were produced by then."""
+
+    def __init__(self, produced: list[int]) -> None:
+        super().__init__()
+        self.produced, self.seen = produced, []
+
+    def write(self, text: str) -> int:
+        self.seen.append((len(self.produced), text))
+        return super().write(text)
+
+
+def test_a_stream_is_written_item_by_item_and_non_finite_comes_last() -> None:
+    produced: list[int] = []
+
+    def items():
+        for i in range(3):
+            produced.append(i)
+            yield {"i": i, "value": math.nan if i == 1 else float(i)}
+
+    summary_asked = []
+
+    def members():
+        yield "records", JsonStream(items())
+        summary_asked.append(len(produced))
+        yield "count", len(produced)
+
+    stream = _Recorder(produced)
+    write_json({"head": 1, "result": JsonObjectStream(members())}, stream)
+    document = json.loads(stream.getvalue())
+    assert document["result"] == {
+        "records": [{"i": 0, "value": 0.0}, {"i": 1, "value": None}, {"i": 2, "value": 2.0}],
+        "count": 3,
+    }
+    assert document["non_finite"] == ["$.result.records[1].value"]
+    assert list(document)[-1] == "non_finite" and summary_asked == [3]
+    produced_when_written = [n for n, text in stream.seen if '"value": ' in text]
+    assert produced_when_written == [1, 2, 3]  # each record written before the next is made
+
+
+def test_a_stream_can_be_written_only_once() -> None:
+    stream = JsonStream([1, 2])
+    assert json.loads(dumps_strict({"s": stream})) == {"s": [1, 2]}
+    with pytest.raises(RuntimeError, match="only once"):
+        dumps_strict({"s": stream})
+    with pytest.raises(TypeError, match="only be written by write_json"):
+        to_jsonable({"s": JsonStream([])})
+
+
+def test_fd_check_json_streams_each_configuration_as_it_is_checked(jacob, output_schema) -> None:
+    run = jacob(["fd-check", SAMPLES / "arm7.urdf", "-f", "tcp", "--samples", "5", "--json"])
+    assert run.code == 0, run.stderr
+    doc = run.json()
+    validate_output(doc, output_schema)
+    result = doc["result"]
+    assert [c["label"] for c in result["configurations"]] == ["neutral"] + [
+        f"random[{i}]" for i in range(5)
+    ]
+    assert result["finite_difference"]["count"] == 6 and result["passed"] is True
+    assert next(iter(result)) == "configurations"  # written first, the summary after it
+    table = jacob(["fd-check", SAMPLES / "arm7.urdf", "-f", "tcp", "--samples", "5"])
+    assert table.code == 0 and "0 of 6" in table.stdout
+
+
+def test_fd_check_json_to_a_closed_pipe_exits_quietly(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "jacobcli", "fd-check", str(SAMPLES / "arm7.urdf")]
+    command += ["-f", "tcp", "--samples", "3000", "--no-extra-checks", "--json"]
+    with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE) as child:
+        assert child.stdout is not None and child.stderr is not None
+        child.stdout.read(100)
+        child.stdout.close()
+        errors = child.stderr.read()
+        assert child.wait(timeout=120) == 0, errors
+    assert b"internal error" not in errors
+
+
+_SCALARS = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(alphabet=st.characters(codec="utf-8", exclude_categories=("Cs",))),
+)
+_VALUES = st.recursive(
+    _SCALARS,
+    lambda children: (
+        st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=4), children, max_size=4)
+    ),
+    max_leaves=20,
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.dictionaries(st.text(max_size=4), _VALUES, max_size=5))
+def test_streamed_text_equals_json_dumps_for_any_document(document) -> None:
+    assert dumps_strict(document) == _reference_dumps(document)

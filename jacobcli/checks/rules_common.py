@@ -8,13 +8,21 @@ overridden in turn by ``context.settings["rules"][<id or name>]``. The engine ca
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from jacobcli.checks.model import CheckContext, Finding, Location, Rule
-from jacobcli.checks.registry import get_rule
+from jacobcli.checks.model import (
+    CheckContext,
+    CheckFunction,
+    Finding,
+    Location,
+    Rule,
+    Severity,
+    Stage,
+)
+from jacobcli.checks.registry import get_rule, rule
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
@@ -42,6 +50,16 @@ def rule_options(context: CheckContext, rule: Rule) -> dict[str, Any]:
     return options
 
 
+def model_rule(
+    rule_id: str,
+    name: str,
+    options: Mapping[str, Any],
+    severity: Severity = Severity.ERROR,
+) -> Callable[[CheckFunction], CheckFunction]:
+    """Register a model-stage rule (it runs on the loaded robot) with :func:`registry.rule`."""
+    return rule(rule_id, name, severity=severity, stage=Stage.MODEL, options=options)
+
+
 def registered(rule_id: str) -> Rule:
     """The registered rule ``rule_id`` (rule functions use it to build findings)."""
     found = get_rule(rule_id)
@@ -65,6 +83,18 @@ def joint_location(context: CheckContext, name: str) -> Location:
     """The ``<joint>`` called ``name``, with its URDF line when known."""
     joint = context.description.urdf_joint(name) if context.description else None
     return Location(_display_name(context), joint.line if joint else None, "joint", name)
+
+
+def column_finding(
+    found: Rule, context: CheckContext, label: str, message: str, **data: Any
+) -> Finding:
+    """A finding about velocity column ``label``, at the ``<joint>`` owning it (``column`` set).
+
+    ``base:wz`` belongs to the joint ``base``; ``data`` is the rest of the finding's data.
+    """
+    assert context.robot is not None
+    where = joint_location(context, owner_joint(context.robot, label))
+    return found.finding(message, where, column=label, **data)
 
 
 def link_location(context: CheckContext, name: str) -> Location:

@@ -16,10 +16,10 @@ from jacobcli.checks.model import CheckContext, Finding, Severity, Stage
 from jacobcli.checks.registry import rule
 from jacobcli.checks.rules_common import (
     as_list,
+    column_finding,
     file_location,
-    joint_location,
     link_location,
-    owner_joint,
+    model_rule,
     registered,
     sample_configurations,
 )
@@ -101,12 +101,8 @@ def missing_inertial(context: CheckContext, options: Mapping[str, Any]) -> Itera
         yield found.finding(message, link_location(context, head), joint=mover, merged=merged)
 
 
-@rule(
-    "J401",
-    "effort-below-gravity",
-    severity=Severity.WARNING,
-    stage=Stage.MODEL,
-    options={"samples": 16, "seed": 0, "margin": 1.0},
+@model_rule(
+    "J401", "effort-below-gravity", {"samples": 16, "seed": 0, "margin": 1.0}, Severity.WARNING
 )
 def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
     """A joint's effort limit cannot hold the robot against gravity at some configuration.
@@ -154,10 +150,11 @@ def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> I
             f"joint '{label}': gravity needs {abs(torque):.4g} {unit} at {where}, "
             f"above its effort limit {limit:.4g} {unit} (x{column_ratios[worst]:.3g})"
         )
-        yield found.finding(
+        yield column_finding(
+            found,
+            context,
+            label,
             message,
-            joint_location(context, owner_joint(robot, label)),
-            column=label,
             torque=torque,
             effort_limit=limit,
             ratio=float(column_ratios[worst]),

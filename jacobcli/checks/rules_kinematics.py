@@ -14,19 +14,26 @@ from typing import Any
 
 import numpy as np
 
-from jacobcli.checks.model import CheckContext, Finding, Rule, Severity, Stage
-from jacobcli.checks.registry import rule
+from jacobcli.checks.model import CheckContext, Finding, Rule, Severity
 from jacobcli.checks.rules_common import (
     as_list,
+    column_finding,
     file_location,
     frame_location,
-    joint_location,
-    owner_joint,
+    model_rule,
     registered,
     sample_configurations,
 )
-from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, FdCheckResult, fd_check
+from jacobcli.commands.fd_check import (
+    DEFAULT_ATOL,
+    DEFAULT_RTOL,
+    FdCheckResult,
+    FiniteDifferenceKernel,
+    fd_check,
+    pinocchio_jacobian,
+)
 from jacobcli.kinematics.configuration import Configuration
+from jacobcli.kinematics.fd_frames import CACHED_CONFIGURATIONS, FramesFiniteDifference
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.finite_difference import DEFAULT_EPS, ScalarWorst, WorstCase
@@ -73,6 +80,14 @@ def _run_fd_check(
     configurations = tuple(
         Configuration(label, q) for label, q in sample_configurations(robot, samples, seed)
     )
+    magnitude = np.zeros(robot.nv)
+    jacobian_of = pinocchio_jacobian(robot, frame, reference)
+
+    def analytic(q: np.ndarray) -> np.ndarray:  # records the largest |J| per column (J204)
+        jacobian = jacobian_of(q)
+        np.maximum(magnitude, np.abs(jacobian).max(axis=0, initial=0.0), out=magnitude)
+        return jacobian
+
     result = fd_check(
         robot,
         frame,
@@ -84,12 +99,29 @@ def _run_fd_check(
         seed=seed,
         cross_parser=True,
         extra_checks=True,
+        analytic=analytic,
+        kernel=_shared_kernel(context, frame, len(configurations)),
     )
-    magnitude = np.zeros(robot.nv)
-    for configuration in configurations:
-        jacobian = robot.frame_jacobian(configuration.q, frame, reference)
-        magnitude = np.maximum(magnitude, np.abs(jacobian).max(axis=0, initial=0.0))
     return FrameKinematics(result, configurations, magnitude, samples)
+
+
+def _shared_kernel(
+    context: CheckContext, frame: FrameRef, configurations: int
+) -> FiniteDifferenceKernel | None:
+    """The finite differences of all the checked frames at once, seen from ``frame``.
+
+    One perturbation per column serves every checked frame (Tiago dual: every frame in under
+    3 ms a configuration, where one kernel per frame builds a reduced model each). None (the
+    frame's own kernel) for a single frame or more configurations than the blocks kept.
+    """
+    frames = list(context.frames)
+    if len(frames) < 2 or frame not in frames or configurations > CACHED_CONFIGURATIONS:
+        return None
+    assert context.robot is not None
+    if "fd-frames" not in context.cache:
+        context.cache["fd-frames"] = FramesFiniteDifference(context.robot, frames)
+    shared: FramesFiniteDifference = context.cache["fd-frames"]
+    return shared.kernel(frames.index(frame))
 
 
 def _common_data(run: FrameKinematics) -> dict[str, Any]:
@@ -140,10 +172,11 @@ def _column_findings(
         lost = _step_lost_in_rounding(robot, label, q, run.result.eps)
         if lost is not None:
             message += f"; {lost}"
-        yield found.finding(
+        yield column_finding(
+            found,
+            context,
+            label,
             message,
-            joint_location(context, owner_joint(robot, label)),
-            column=label,
             error=error,
             allowed=allowed,
             max_linear=worst.max_linear,
@@ -181,17 +214,11 @@ def _step_lost_in_rounding(
 
 def _failing_allowed(run: FrameKinematics) -> float:
     """The smallest threshold among the failing configurations (the binding one)."""
-    failing = [c.allowed for c in run.result.configurations if not c.passed]
-    return min(failing) if failing else run.result.atol
+    allowed = run.result.failing_allowed
+    return run.result.atol if allowed is None else allowed
 
 
-@rule(
-    "J201",
-    "jacobian-fd-mismatch",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=FD_OPTIONS,
-)
+@model_rule("J201", "jacobian-fd-mismatch", FD_OPTIONS)
 def jacobian_fd_mismatch(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
     """The analytic frame Jacobian disagrees with finite differences of the frame placement.
 
@@ -240,13 +267,7 @@ def jacobian_fd_mismatch(context: CheckContext, options: Mapping[str, Any]) -> I
                 )
 
 
-@rule(
-    "J202",
-    "cross-parser-fk-mismatch",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=FD_OPTIONS,
-)
+@model_rule("J202", "cross-parser-fk-mismatch", FD_OPTIONS)
 def cross_parser_fk_mismatch(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
@@ -346,13 +367,7 @@ def _identity_findings(
         )
 
 
-@rule(
-    "J203",
-    "reference-frame-inconsistent",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=FD_OPTIONS,
-)
+@model_rule("J203", "reference-frame-inconsistent", FD_OPTIONS)
 def reference_frame_inconsistent(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
@@ -376,13 +391,7 @@ def reference_frame_inconsistent(
     )
 
 
-@rule(
-    "J204",
-    "dead-joint",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options={**FD_OPTIONS, "zero_tol": 1e-12},
-)
+@model_rule("J204", "dead-joint", {**FD_OPTIONS, "zero_tol": 1e-12})
 def dead_joint(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
     """A joint upstream of the frame never moves it: its Jacobian column is zero everywhere.
 
@@ -420,23 +429,18 @@ def dead_joint(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Fi
                 f"joint '{label}': moves nothing at frame '{frame.name}' (largest |J| entry "
                 f"{magnitude:.3g} <= {zero_tol:g} over {len(run.configurations)} configurations)"
             )
-            yield found.finding(
+            yield column_finding(
+                found,
+                context,
+                label,
                 message,
-                joint_location(context, owner_joint(robot, label)),
-                column=label,
                 magnitude=magnitude,
                 zero_tol=zero_tol,
                 **_common_data(run),
             )
 
 
-@rule(
-    "J205",
-    "jacobian-velocity-mismatch",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=FD_OPTIONS,
-)
+@model_rule("J205", "jacobian-velocity-mismatch", FD_OPTIONS)
 def jacobian_velocity_mismatch(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
@@ -460,13 +464,7 @@ def jacobian_velocity_mismatch(
     )
 
 
-@rule(
-    "J206",
-    "jacobian-time-variation-mismatch",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=FD_OPTIONS,
-)
+@model_rule("J206", "jacobian-time-variation-mismatch", FD_OPTIONS)
 def jacobian_time_variation_mismatch(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:

@@ -16,12 +16,12 @@ from typing import Any
 
 import numpy as np
 
-from jacobcli.checks.model import CheckContext, Finding, Severity, Stage
-from jacobcli.checks.registry import rule
+from jacobcli.checks.model import CheckContext, Finding, Severity
 from jacobcli.checks.rules_common import (
     as_list,
     frame_location,
     joint_location,
+    model_rule,
     owner_joint,
     registered,
     sample_configurations,
@@ -89,13 +89,7 @@ def _rank_options(options: Mapping[str, Any]) -> tuple[int, int, float]:
     return int(options["samples"]), int(options["seed"]), float(options["rank_tol"])
 
 
-@rule(
-    "J301",
-    "structural-rank-deficiency",
-    severity=Severity.ERROR,
-    stage=Stage.MODEL,
-    options=RANK_OPTIONS,
-)
+@model_rule("J301", "structural-rank-deficiency", RANK_OPTIONS)
 def structural_rank_deficiency(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
@@ -161,13 +155,7 @@ def structural_rank_deficiency(
         )
 
 
-@rule(
-    "J302",
-    "singular-at-neutral",
-    severity=Severity.WARNING,
-    stage=Stage.MODEL,
-    options=RANK_OPTIONS,
-)
+@model_rule("J302", "singular-at-neutral", RANK_OPTIONS, Severity.WARNING)
 def singular_at_neutral(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
     """The frame's Jacobian at the neutral configuration has less than its generic rank.
 
@@ -232,12 +220,11 @@ def _direction(vector: np.ndarray) -> str:
     return "[" + " ".join(parts) + "]"
 
 
-@rule(
+@model_rule(
     "J303",
     "ill-conditioned-at-neutral",
-    severity=Severity.WARNING,
-    stage=Stage.MODEL,
-    options={**RANK_OPTIONS, "threshold": 1000.0, "length_scale": 0.0},
+    {**RANK_OPTIONS, "threshold": 1000.0, "length_scale": 0.0},
+    Severity.WARNING,
 )
 def ill_conditioned_at_neutral(
     context: CheckContext, options: Mapping[str, Any]

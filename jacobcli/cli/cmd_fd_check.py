@@ -47,11 +47,11 @@ def fd_check_command(
     ] = True,
 ) -> int:
     """Check a frame Jacobian against finite differences; exit 1 when it is wrong."""
-    from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, fd_check
+    from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, FdChecker
     from jacobcli.errors import UsageError
     from jacobcli.numerics.finite_difference import DEFAULT_EPS
     from jacobcli.output.envelope import make_envelope
-    from jacobcli.output.render_fd_check import fd_check_json, render_fd_check
+    from jacobcli.output.render_fd_check import fd_check_json_stream, render_fd_check
 
     step = DEFAULT_EPS if eps is None else eps
     absolute = DEFAULT_ATOL if atol is None else atol
@@ -69,24 +69,27 @@ def fd_check_command(
     if frame.note:
         warnings.append(frame.note)
     runtime.warn(common, warnings, file=robot.description.display_name)
-    result = fd_check(
+    checker = FdChecker(
         robot,
         frame,
         reference,
-        resolved.configurations,
         eps=step,
         atol=absolute,
         rtol=relative,
         seed=resolved.seed,
         cross_parser=cross_parser,
         extra_checks=extra_checks,
-        eps_sweep=eps_sweep,
     )
+    sweep_over = resolved.configurations if eps_sweep else ()
     if common.json:
         runtime.emit_json(
             make_envelope(
                 "fd-check",
-                result=fd_check_json(result),
+                result=fd_check_json_stream(
+                    checker.records(resolved.configurations),
+                    robot.velocity_labels(),
+                    lambda: checker.result(sweep_over=sweep_over),
+                ),
                 robot=robot,
                 frame=frame,
                 reference=reference,
@@ -104,9 +107,14 @@ def fd_check_command(
                 warnings=warnings,
             )
         )
-    else:
+        passed = checker.result().passed
+    else:  # the table needs only the worst cases: each configuration's summary is dropped
+        for configuration in resolved.configurations:
+            checker.check(configuration)
+        result = checker.result(sweep_over=sweep_over)
         render_fd_check(runtime.stdout_console(common), result)
-    return 0 if result.passed else 1
+        passed = result.passed
+    return 0 if passed else 1
 
 
 def register(app: typer.Typer) -> None:

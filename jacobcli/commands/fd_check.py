@@ -3,7 +3,10 @@
 Library API (stable; ``jacob check`` rules such as J201 ``jacobian-fd-mismatch`` call it):
 
 - :func:`fd_check` runs everything over a list of configurations and returns a
-  :class:`FdCheckResult`;
+  :class:`FdCheckResult` with one :class:`ConfigurationSummary` per configuration;
+- :class:`FdChecker` is the same check one configuration at a time, keeping only worst cases
+  and counts: ``jacob fd-check`` streams each summary into its JSON output (or drops it for
+  the table) instead of keeping 10,000 of them;
 - :func:`compare_jacobian` judges one analytic Jacobian against a reference one;
 - :func:`jacobian_fd_sweep` is the error-against-step study of ``--eps-sweep``;
 - :func:`jacobcli.kinematics.fd_kernel.fd_jacobian` is the finite-difference Jacobian itself.
@@ -15,12 +18,12 @@ identity checks use the same rule with their own magnitudes, the placement cross
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
-from jacobcli.commands.fd_cross_check import CrossParserSummary, CrossParserTracker
 from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.consistency import IdentityEvaluator
 from jacobcli.kinematics.fd_kernel import WORLD_COMPARISON, FrameFiniteDifference
@@ -40,6 +43,9 @@ from jacobcli.numerics.finite_difference import (
     summarize_sweep,
 )
 
+if TYPE_CHECKING:  # the cross-check (and yourdfpy) is imported only when asked for
+    from jacobcli.commands.fd_cross_check import CrossParserSummary, CrossParserTracker
+
 DEFAULT_ATOL = 1e-6
 DEFAULT_RTOL = 1e-5
 IDENTITY_CHECK_LIMIT = 200
@@ -50,6 +56,20 @@ VELOCITY_SEED_OFFSET = 1
 
 AnalyticJacobian = Callable[[np.ndarray], np.ndarray]
 """``q -> 6 x nv`` Jacobian under test (default: Pinocchio's ``computeFrameJacobian``)."""
+
+
+class FiniteDifferenceKernel(Protocol):
+    """What :class:`FdChecker` needs of a finite-difference kernel (6 x k blocks on ``columns``).
+
+    :class:`jacobcli.kinematics.fd_kernel.FrameFiniteDifference` is one; so are the per-frame
+    views of :class:`jacobcli.kinematics.fd_frames.FramesFiniteDifference`.
+    """
+
+    columns: np.ndarray
+
+    def block(self, q: np.ndarray, reference: Reference, eps: float) -> np.ndarray:
+        """The 6 x k finite-difference Jacobian of the ``columns`` at ``q``."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -124,6 +144,8 @@ class FdCheckResult:
     cross_parser: CrossParserSummary | None
     eps_sweep: EpsSweep | None
     world_comparison: str | None
+    failing_allowed: float | None = None
+    """The smallest threshold ``atol + rtol max |J|`` among the failing configurations."""
 
     @property
     def fd_passed(self) -> bool:
@@ -240,6 +262,146 @@ class _IdentityTrackers:
         ]
 
 
+class FdChecker:
+    """:func:`fd_check` one configuration at a time, keeping worst cases and counts only.
+
+    ``check(configuration)`` judges one configuration and returns its summary (the caller
+    keeps, writes or drops it); ``result()`` freezes everything seen so far. Arguments as
+    :func:`fd_check`; ``kernel`` replaces the frame's own finite-difference kernel (e.g. one
+    shared by many frames).
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        frame: FrameRef,
+        reference: Reference,
+        *,
+        eps: float = DEFAULT_EPS,
+        atol: float = DEFAULT_ATOL,
+        rtol: float = DEFAULT_RTOL,
+        seed: int = 0,
+        cross_parser: bool = False,
+        extra_checks: bool = True,
+        identity_limit: int | None = IDENTITY_CHECK_LIMIT,
+        analytic: AnalyticJacobian | None = None,
+        kernel: FiniteDifferenceKernel | None = None,
+    ) -> None:
+        self.robot, self.frame, self.reference = robot, frame, reference
+        self.eps, self.atol, self.rtol, self.seed = eps, atol, rtol, seed
+        self.identity_limit = identity_limit
+        self.analytic = analytic
+        self._jacobian_of = analytic or pinocchio_jacobian(robot, frame, reference)
+        self._kernel = kernel or FrameFiniteDifference(robot, frame)
+        self.columns = self._kernel.columns
+        outside = np.ones(robot.nv, dtype=bool)
+        outside[self.columns] = False
+        self._others = np.flatnonzero(outside)
+        self._accumulator = WorstCaseAccumulator(robot.nv)
+        self._zero_columns = ScalarWorstTracker(0.0, 0.0)
+        self._identities = _IdentityTrackers(atol, rtol) if extra_checks and robot.nv else None
+        self._evaluator: IdentityEvaluator | None = None
+        self._velocity_rng: np.random.Generator | None = None
+        if self._identities is not None:
+            self._evaluator = IdentityEvaluator(robot, frame, reference, self.columns)
+            self._velocity_rng = np.random.default_rng(seed + VELOCITY_SEED_OFFSET)
+        self._cross: CrossParserTracker | None = None
+        if cross_parser:
+            from jacobcli.commands.fd_cross_check import CrossParserTracker
+
+            self._cross = CrossParserTracker(robot, frame, reference, eps, atol, rtol)
+        self._worst_q: np.ndarray | None = None
+        self._worst_margin = 0.0
+        self._failing_allowed: float | None = None
+
+    def check(self, configuration: Configuration) -> ConfigurationSummary:
+        """Compare the Jacobian with finite differences (and run the other checks) at one q."""
+        q, label, columns = configuration.q, configuration.label, self.columns
+        jacobian = self._jacobian_of(q)
+        self._zero_columns.add(label, float(np.abs(jacobian[:, self._others]).max(initial=0.0)))
+        fd = self._kernel.block(q, self.reference, self.eps)
+        comparison = compare_jacobian(jacobian[:, columns], fd, atol=self.atol, rtol=self.rtol)
+        first = self._worst_q is None
+        margin = self._accumulator.add(label, comparison.stats, comparison.allowed, columns)
+        if first or margin > self._worst_margin:  # the accumulator's rule for its worst case
+            self._worst_q, self._worst_margin = np.array(q, dtype=float), margin
+        if not comparison.passed:
+            allowed = comparison.allowed
+            if self._failing_allowed is None or allowed < self._failing_allowed:
+                self._failing_allowed = allowed
+        identities = self._identities
+        if identities is not None and identities.wants_more(self.identity_limit):
+            assert self._evaluator is not None and self._velocity_rng is not None
+            velocity = self._velocity_rng.uniform(-1.0, 1.0, self.robot.nv)
+            identities.add(self._evaluator, label, q, velocity, self.eps)
+        if self._cross is not None:
+            self._cross.add(label, q, jacobian)
+        stats = comparison.stats
+        return ConfigurationSummary(
+            label=label,
+            max_abs=stats.max_abs,
+            max_linear=stats.max_linear,
+            max_angular=stats.max_angular,
+            worst_column=int(columns[stats.worst_column]) if columns.size else None,
+            allowed=comparison.allowed,
+            passed=comparison.passed,
+        )
+
+    def records(self, configurations: Iterable[Configuration]) -> Iterator[ConfigurationSummary]:
+        """Check each configuration as it is asked for, yielding its summary."""
+        for configuration in configurations:
+            yield self.check(configuration)
+
+    def result(
+        self,
+        configurations: Sequence[ConfigurationSummary] = (),
+        *,
+        sweep_over: Sequence[Configuration] = (),
+    ) -> FdCheckResult:
+        """Everything checked so far; ``configurations``: the summaries the caller kept.
+
+        With ``sweep_over``, the step sweep of ``--eps-sweep`` runs over those configurations.
+        """
+        robot, columns = self.robot, self.columns
+        worst = self._accumulator.result()
+        checks = [
+            CheckSummary(
+                "support-columns-zero",
+                "analytic columns of joints that do not move the frame are exactly zero",
+                bool(self._others.size),
+                self._zero_columns.result(),
+                note=f"{self._others.size} of {robot.nv} columns do not move the frame",
+            )
+        ]
+        if self._identities is not None:
+            checks.extend(
+                self._identities.summaries(self.reference, int(columns.size), worst.count)
+            )
+        sweep = None
+        if sweep_over:
+            sweep = jacobian_fd_sweep(
+                robot, self.frame, self.reference, sweep_over, analytic=self.analytic
+            )
+        return FdCheckResult(
+            frame=self.frame,
+            reference=self.reference,
+            eps=self.eps,
+            atol=self.atol,
+            rtol=self.rtol,
+            seed=self.seed,
+            column_labels=tuple(robot.velocity_labels()),
+            support_columns=tuple(int(c) for c in columns),
+            worst=worst,
+            worst_q=self._worst_q,
+            configurations=tuple(configurations),
+            checks=tuple(checks),
+            cross_parser=self._cross.result() if self._cross is not None else None,
+            eps_sweep=sweep,
+            world_comparison=WORLD_COMPARISON if self.reference is Reference.WORLD else None,
+            failing_allowed=self._failing_allowed,
+        )
+
+
 def fd_check(
     robot: Robot,
     frame: FrameRef,
@@ -255,6 +417,7 @@ def fd_check(
     identity_limit: int | None = IDENTITY_CHECK_LIMIT,
     eps_sweep: bool = False,
     analytic: AnalyticJacobian | None = None,
+    kernel: FiniteDifferenceKernel | None = None,
 ) -> FdCheckResult:
     """Compare ``frame``'s Jacobian with manifold central differences at every configuration.
 
@@ -272,74 +435,21 @@ def fd_check(
         identity_limit: run them at the first this-many configurations only (None: all).
         eps_sweep: also sweep the step from 1e-1 to 1e-10.
         analytic: the Jacobian under test (default: Pinocchio's).
+        kernel: the finite-difference kernel (default: the frame's own).
     """
-    jacobian_of = analytic or pinocchio_jacobian(robot, frame, reference)
-    kernel = FrameFiniteDifference(robot, frame)
-    columns = kernel.columns
-    others = np.setdiff1d(np.arange(robot.nv), columns)
-    accumulator = WorstCaseAccumulator(robot.nv)
-    zero_columns = ScalarWorstTracker(0.0, 0.0)
-    identities = _IdentityTrackers(atol, rtol) if extra_checks and robot.nv else None
-    evaluator = IdentityEvaluator(robot, frame, reference, columns) if identities else None
-    cross = CrossParserTracker(robot, frame, reference, eps, atol, rtol) if cross_parser else None
-    velocity_rng = np.random.default_rng(seed + VELOCITY_SEED_OFFSET)
-    records = []
-    for configuration in configurations:
-        q, label = configuration.q, configuration.label
-        jacobian = jacobian_of(q)
-        zero_columns.add(label, float(np.abs(jacobian[:, others]).max(initial=0.0)))
-        block = jacobian[:, columns]
-        comparison = compare_jacobian(block, kernel.block(q, reference, eps), atol=atol, rtol=rtol)
-        accumulator.add(label, comparison.stats, comparison.allowed, columns)
-        stats = comparison.stats
-        records.append(
-            ConfigurationSummary(
-                label=label,
-                max_abs=stats.max_abs,
-                max_linear=stats.max_linear,
-                max_angular=stats.max_angular,
-                worst_column=int(columns[stats.worst_column]) if columns.size else None,
-                allowed=comparison.allowed,
-                passed=comparison.passed,
-            )
-        )
-        if (
-            identities is not None
-            and evaluator is not None
-            and identities.wants_more(identity_limit)
-        ):
-            velocity = velocity_rng.uniform(-1.0, 1.0, robot.nv)
-            identities.add(evaluator, label, q, velocity, eps)
-        if cross is not None:
-            cross.add(label, q, jacobian)
-    worst = accumulator.result()
-    checks = [
-        CheckSummary(
-            "support-columns-zero",
-            "analytic columns of joints that do not move the frame are exactly zero",
-            bool(others.size),
-            zero_columns.result(),
-            note=f"{others.size} of {robot.nv} columns do not move the frame",
-        )
-    ]
-    if identities is not None:
-        checks.extend(identities.summaries(reference, int(columns.size), len(configurations)))
-    return FdCheckResult(
-        frame=frame,
-        reference=reference,
+    checker = FdChecker(
+        robot,
+        frame,
+        reference,
         eps=eps,
         atol=atol,
         rtol=rtol,
         seed=seed,
-        column_labels=tuple(robot.velocity_labels()),
-        support_columns=tuple(int(c) for c in columns),
-        worst=worst,
-        worst_q=configurations[worst.worst_index].q if worst.worst_index is not None else None,
-        configurations=tuple(records),
-        checks=tuple(checks),
-        cross_parser=cross.result() if cross is not None else None,
-        eps_sweep=jacobian_fd_sweep(robot, frame, reference, configurations, analytic=analytic)
-        if eps_sweep and configurations
-        else None,
-        world_comparison=WORLD_COMPARISON if reference is Reference.WORLD else None,
+        cross_parser=cross_parser,
+        extra_checks=extra_checks,
+        identity_limit=identity_limit,
+        analytic=analytic,
+        kernel=kernel,
     )
+    records = [checker.check(configuration) for configuration in configurations]
+    return checker.result(records, sweep_over=configurations if eps_sweep else ())

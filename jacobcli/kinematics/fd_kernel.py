@@ -87,13 +87,16 @@ class SupportingChain:
     columns: np.ndarray
 
 
-def supporting_chain(model: Any, frame_id: int, columns: np.ndarray) -> SupportingChain | None:
+def supporting_chain(
+    model: Any, frame_id: int, columns: np.ndarray, data: Any = None
+) -> SupportingChain | None:
     """The reduced model when it pays and is exact, else None (use the full model).
 
     Pays: the perturbed columns are at most half of ``nv`` (every perturbation then runs
     forward kinematics over the chain only: Tiago dual's arm, 8 of 101 joints). Exact: no
     mimic joint (Pinocchio's reduction does not keep their coupling) and the reduced frame
-    placement equals the full one, to the bit, at two configurations.
+    placement equals the full one, to the bit, at two configurations (computed in ``data``,
+    the full model's, when given: a new ``Data`` of a 100-joint model costs 25 ms).
     """
     if columns.size == 0 or 2 * columns.size > model.nv:
         return None
@@ -107,7 +110,8 @@ def supporting_chain(model: Any, frame_id: int, columns: np.ndarray) -> Supporti
         reduced_frame = reduced.getFrameId(frame.name, frame.type)
     except (RuntimeError, ValueError, IndexError):
         return None
-    q_index, v_of = [], {}
+    q_index: list[int] = []
+    v_of: dict[int, int] = {}
     for j in range(1, reduced.njoints):
         original = model.joints[model.getJointId(reduced.names[j])]
         q_index.extend(range(original.idx_q, original.idx_q + original.nq))
@@ -121,11 +125,12 @@ def supporting_chain(model: Any, frame_id: int, columns: np.ndarray) -> Supporti
         np.array(q_index, dtype=int),
         np.array([v_of[int(c)] for c in columns]),
     )
-    return chain if _same_placements(model, frame_id, chain) else None
+    return chain if _same_placements(model, frame_id, chain, data) else None
 
 
-def _same_placements(model: Any, frame_id: int, chain: SupportingChain) -> bool:
-    full_data, reduced_data = model.createData(), chain.model.createData()
+def _same_placements(model: Any, frame_id: int, chain: SupportingChain, data: Any) -> bool:
+    full_data = model.createData() if data is None else data
+    reduced_data = chain.model.createData()
     neutral = pin.neutral(model)
     for q in (neutral, pin.integrate(model, neutral, np.full(model.nv, 0.3))):
         pin.forwardKinematics(model, full_data, q)
@@ -150,7 +155,7 @@ class FrameFiniteDifference:
         chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
         self.columns = np.asarray(chosen, dtype=int).reshape(-1)
         self.nv = robot.nv
-        chain = supporting_chain(robot.model, frame.index, self.columns)
+        chain = supporting_chain(robot.model, frame.index, self.columns, robot.data)
         if chain is None:
             self.model, self.data, self.frame_id = robot.model, robot.data, frame.index
             self._q_index: np.ndarray | None = None

@@ -2,15 +2,22 @@
 
 ``json.dumps`` would otherwise write ``NaN`` and ``Infinity``, which are not JSON. Characters a
 terminal would act on are escaped (``\\u009b``), so names from robot files round-trip exactly.
+
+Documents are written incrementally (:func:`write_json`): objects and arrays of records are
+written piece by piece, each piece encoded by ``json`` and escaped on its own, and an array
+given as a :class:`JsonStream` is consumed while it is written, so a command with 10,000
+configurations never holds its whole document, as Python objects or as one string. The text is
+the same as ``json.dumps(..., indent=2)`` of the converted document (:func:`dumps_strict`).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import io
 import json
 import math
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from enum import Enum
 from pathlib import Path
 from typing import IO, Any
@@ -41,32 +48,141 @@ def to_jsonable(value: Any, non_finite: list[str] | None = None, path: str = "$"
         }
     if isinstance(value, Mapping):
         return {str(k): to_jsonable(v, non_finite, f"{path}.{k}") for k, v in value.items()}
+    if isinstance(value, JsonStream | JsonObjectStream):
+        raise TypeError(f"a {type(value).__name__} at {path} can only be written by write_json")
     if isinstance(value, Sequence | set | frozenset):
         return [to_jsonable(v, non_finite, f"{path}[{i}]") for i, v in enumerate(value)]
     raise TypeError(f"cannot serialise {type(value).__name__} at {path}")
 
 
-def dumps_strict(document: Mapping[str, Any]) -> str:
-    """Serialise a JSON document; non-finite numbers become null, listed in ``non_finite``."""
-    non_finite: list[str] = []
-    safe = to_jsonable(document, non_finite)
-    if non_finite:
-        safe["non_finite"] = non_finite
-    text = json.dumps(safe, allow_nan=False, ensure_ascii=False, indent=2)
-    return _TERMINAL_UNSAFE.sub(lambda match: f"\\u{ord(match.group()):04x}", text)
+class JsonStream:
+    """A JSON array whose items are produced while the document is written (once only).
+
+    Items may be anything :func:`to_jsonable` converts; a generator that computes each
+    configuration's record when asked keeps only one record alive at a time.
+    """
+
+    def __init__(self, items: Iterable[Any]) -> None:
+        self._items: Iterator[Any] | None = iter(items)
+
+    def __iter__(self) -> Iterator[Any]:
+        if self._items is None:
+            raise RuntimeError(f"a {type(self).__name__} can be written only once")
+        items, self._items = self._items, None
+        return items
+
+
+class JsonObjectStream(JsonStream):
+    """A JSON object whose ``(key, value)`` members are produced while it is written.
+
+    A member is asked for only once the ones before it are written, so a summary that comes
+    after a streamed array is computed after every item of the array.
+    """
 
 
 _TERMINAL_UNSAFE = re.compile(r"[\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069]")
 """Characters ``json.dumps`` leaves raw that a terminal acts on (DEL, C1 controls such as the
 8-bit CSI, bidi overrides). They can only occur inside strings, so escaping them keeps the
-document valid and the strings exact; C0 controls (ESC...) are always escaped by ``json``."""
+document valid and the strings exact (and can be done piece by piece); C0 controls (ESC...)
+are always escaped by ``json``."""
+
+_ENCODER = json.JSONEncoder(allow_nan=False, ensure_ascii=False, indent=2)
+_INDENT = "  "
+_encode_string = json.encoder.encode_basestring  # what _ENCODER uses for str (ensure_ascii off)
+
+
+def _encode_scalar(value: Any) -> str | None:
+    """The text ``_ENCODER`` gives a plain str, int, finite float, bool or None; else None."""
+    kind = type(value)
+    if kind is str:
+        return _encode_string(value)
+    if kind is float:
+        return float.__repr__(value) if math.isfinite(value) else None
+    if kind is int:
+        return int.__repr__(value)
+    if value is None:
+        return "null"
+    if kind is bool:
+        return "true" if value else "false"
+    return None
+
+
+def _escape(text: str) -> str:
+    return _TERMINAL_UNSAFE.sub(lambda match: f"\\u{ord(match.group()):04x}", text)
+
+
+def _is_container(value: Any) -> bool:
+    """Written piece by piece: objects, streams, and arrays of objects (records)."""
+    if isinstance(value, Mapping | JsonStream):
+        return True
+    return isinstance(value, list | tuple) and bool(value) and isinstance(value[0], Mapping)
+
+
+class _Writer:
+    """Writes one document to ``stream``, recording the paths of non-finite numbers."""
+
+    def __init__(self, stream: IO[str]) -> None:
+        self.write = stream.write
+        self.non_finite: list[str] = []
+
+    def value(self, value: Any, path: str, level: int) -> None:
+        if isinstance(value, Mapping):
+            self.members(((str(k), v) for k, v in value.items()), path, level)
+        elif isinstance(value, JsonObjectStream):
+            self.members(((str(k), v) for k, v in value), path, level)
+        elif _is_container(value):
+            self.items(value, path, level)
+        else:
+            text = _encode_scalar(value) or _ENCODER.encode(
+                to_jsonable(value, self.non_finite, path)
+            )
+            if "\n" in text:
+                text = text.replace("\n", "\n" + _INDENT * level)
+            self.write(_escape(text))
+
+    def members(self, pairs: Iterable[tuple[str, Any]], path: str, level: int) -> None:
+        inner = "\n" + _INDENT * (level + 1)
+        opened = False
+        for key, value in pairs:
+            self.write(("," if opened else "{") + inner + _escape(_encode_string(key)) + ": ")
+            opened = True
+            self.value(value, f"{path}.{key}", level + 1)
+        self.write("\n" + _INDENT * level + "}" if opened else "{}")
+
+    def items(self, values: Iterable[Any], path: str, level: int) -> None:
+        inner = "\n" + _INDENT * (level + 1)
+        count = 0
+        for value in values:
+            self.write(("," if count else "[") + inner)
+            self.value(value, f"{path}[{count}]", level + 1)
+            count += 1
+        self.write("\n" + _INDENT * level + "]" if count else "[]")
 
 
 def write_json(document: Mapping[str, Any], stream: IO[str]) -> None:
-    """Write one JSON document and a newline to ``stream``."""
-    stream.write(dumps_strict(document))
+    """Write one JSON document and a newline to ``stream``, piece by piece.
+
+    Non-finite numbers become null and their paths are listed in a last ``non_finite`` key
+    (only when there are any). A failure while a :class:`JsonStream` is being produced leaves
+    an incomplete document on ``stream``: the exit code says so.
+    """
+    writer = _Writer(stream)
+
+    def members() -> Iterator[tuple[str, Any]]:
+        yield from ((str(k), v) for k, v in document.items())
+        if writer.non_finite:
+            yield "non_finite", list(writer.non_finite)
+
+    writer.members(members(), "$", 0)
     stream.write("\n")
     stream.flush()
+
+
+def dumps_strict(document: Mapping[str, Any]) -> str:
+    """Serialise a JSON document; non-finite numbers become null, listed in ``non_finite``."""
+    buffer = io.StringIO()
+    write_json(document, buffer)
+    return buffer.getvalue()[:-1]
 
 
 def labelled_matrix(matrix: Any, rows: Sequence[str], cols: Sequence[str]) -> dict[str, Any]:

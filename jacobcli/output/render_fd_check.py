@@ -2,19 +2,20 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Any
 
-from jacobcli.commands.fd_check import CheckSummary, FdCheckResult
-from jacobcli.commands.fd_cross_check import CrossParserSummary
+from jacobcli.commands.fd_check import CheckSummary, ConfigurationSummary, FdCheckResult
 from jacobcli.numerics.finite_difference import EpsSweep, ScalarWorst, WorstCase
-from jacobcli.output.jsonable import to_jsonable
+from jacobcli.output.jsonable import JsonObjectStream, JsonStream
 from jacobcli.output.tables import key_value_table, number
 from jacobcli.output.text import safe
 
 if TYPE_CHECKING:
     from rich.console import Console
     from rich.table import Table
+
+    from jacobcli.commands.fd_cross_check import CrossParserSummary
 
 
 def _label(labels: Sequence[str], column: int | None) -> str | None:
@@ -87,41 +88,64 @@ def _sweep_json(sweep: EpsSweep) -> dict[str, Any]:
     }
 
 
+def _summary_json(result: FdCheckResult) -> dict[str, Any]:
+    labels = result.column_labels
+    return {
+        "passed": result.passed,
+        "fd_passed": result.fd_passed,
+        "eps": result.eps,
+        "atol": result.atol,
+        "rtol": result.rtol,
+        "seed": result.seed,
+        "tolerance_rule": "max |J - J_fd| <= atol + rtol * max |J| at each configuration",
+        "supporting_columns": [labels[c] for c in result.support_columns],
+        "finite_difference": _worst_case_json(result.worst, labels),
+        "worst_q": result.worst_q,
+        "world_comparison": result.world_comparison,
+        "checks": [_check_json(c) for c in result.checks],
+        "cross_parser": _cross_json(result.cross_parser, labels) if result.cross_parser else None,
+        "eps_sweep": _sweep_json(result.eps_sweep) if result.eps_sweep else None,
+    }
+
+
+def configuration_json(summary: ConfigurationSummary, labels: Sequence[str]) -> dict[str, Any]:
+    """One configuration's record in ``result.configurations``."""
+    return {
+        "label": summary.label,
+        "max_abs_error": summary.max_abs,
+        "max_linear_error": summary.max_linear,
+        "max_angular_error": summary.max_angular,
+        "worst_column": _label(labels, summary.worst_column),
+        "allowed": summary.allowed,
+        "passed": summary.passed,
+    }
+
+
 def fd_check_json(result: FdCheckResult) -> dict[str, Any]:
     """The ``result`` block of the JSON envelope: every number, per-configuration summaries."""
     labels = result.column_labels
-    return to_jsonable(
-        {
-            "passed": result.passed,
-            "fd_passed": result.fd_passed,
-            "eps": result.eps,
-            "atol": result.atol,
-            "rtol": result.rtol,
-            "seed": result.seed,
-            "tolerance_rule": "max |J - J_fd| <= atol + rtol * max |J| at each configuration",
-            "supporting_columns": [labels[c] for c in result.support_columns],
-            "finite_difference": _worst_case_json(result.worst, labels),
-            "worst_q": result.worst_q,
-            "world_comparison": result.world_comparison,
-            "checks": [_check_json(c) for c in result.checks],
-            "cross_parser": _cross_json(result.cross_parser, labels)
-            if result.cross_parser
-            else None,
-            "eps_sweep": _sweep_json(result.eps_sweep) if result.eps_sweep else None,
-            "configurations": [
-                {
-                    "label": c.label,
-                    "max_abs_error": c.max_abs,
-                    "max_linear_error": c.max_linear,
-                    "max_angular_error": c.max_angular,
-                    "worst_column": _label(labels, c.worst_column),
-                    "allowed": c.allowed,
-                    "passed": c.passed,
-                }
-                for c in result.configurations
-            ],
-        }
-    )
+    return {
+        **_summary_json(result),
+        "configurations": [configuration_json(c, labels) for c in result.configurations],
+    }
+
+
+def fd_check_json_stream(
+    summaries: Iterable[ConfigurationSummary],
+    labels: Sequence[str],
+    finish: Callable[[], FdCheckResult],
+) -> JsonObjectStream:
+    """The same block, written while the configurations are checked (nothing kept).
+
+    ``configurations`` comes first, one record per summary as ``summaries`` yields it; the
+    summary keys follow, from ``finish()`` called after the last configuration.
+    """
+
+    def members() -> Iterator[tuple[str, Any]]:
+        yield "configurations", JsonStream(configuration_json(c, labels) for c in summaries)
+        yield from _summary_json(finish()).items()
+
+    return JsonObjectStream(members())
 
 
 def _verdict(passed: bool) -> str:

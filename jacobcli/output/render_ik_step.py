@@ -10,7 +10,7 @@ from jacobcli.commands.joint_columns import JointColumns
 from jacobcli.kinematics.reference import ROW_LABELS, Reference
 from jacobcli.kinematics.robot import FrameRef
 from jacobcli.numerics.tasks import TaskSpec
-from jacobcli.output.jsonable import to_jsonable
+from jacobcli.output.jsonable import JsonStream
 from jacobcli.output.tables import key_value_table, number, vector
 from jacobcli.output.text import safe
 
@@ -56,34 +56,33 @@ def _step_json(step: IkStep, task: TaskSpec, columns: JointColumns) -> dict[str,
     }
 
 
+def _run_json(run: IkRun, task: TaskSpec, columns: JointColumns) -> dict[str, Any]:
+    return {
+        "label": run.label,
+        "q": run.q,
+        "step": _step_json(run.step, task, columns),
+        "target": (
+            {"translation": run.target_translation, "rotation": run.target_rotation}
+            if run.target_translation is not None
+            else None
+        ),
+        "trace": list(run.trace),
+        "iterations": run.iterations,
+        "converged": run.converged,
+        "q_final": run.q_final,
+        "q_final_text": comma_list(run.q_final),
+        "outside_limits": list(run.outside_limits),
+    }
+
+
 def ik_json(
     runs: Sequence[IkRun], task: TaskSpec, columns: JointColumns, reference: Reference
 ) -> dict[str, Any]:
     """The ``result`` block: the frame the twists are in, one run per configuration."""
-    return to_jsonable(
-        {
-            "expressed_in": reference.value,
-            "runs": [
-                {
-                    "label": run.label,
-                    "q": run.q,
-                    "step": _step_json(run.step, task, columns),
-                    "target": (
-                        {"translation": run.target_translation, "rotation": run.target_rotation}
-                        if run.target_translation is not None
-                        else None
-                    ),
-                    "trace": list(run.trace),
-                    "iterations": run.iterations,
-                    "converged": run.converged,
-                    "q_final": run.q_final,
-                    "q_final_text": comma_list(run.q_final),
-                    "outside_limits": list(run.outside_limits),
-                }
-                for run in runs
-            ],
-        }
-    )
+    return {
+        "expressed_in": reference.value,
+        "runs": JsonStream(_run_json(run, task, columns) for run in runs),
+    }
 
 
 def _joint_table(step: IkStep, columns: JointColumns) -> Table:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.svd import SvdEvaluation, SvdReport
-from jacobcli.output.jsonable import labelled_matrix, to_jsonable
+from jacobcli.output.jsonable import JsonStream, labelled_matrix
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
 from jacobcli.output.text import safe
 
@@ -40,19 +40,17 @@ def _evaluation_json(report: SvdReport, e: SvdEvaluation) -> dict[str, Any]:
 
 def svd_json(report: SvdReport) -> dict[str, Any]:
     """The ``result`` block: task, generic rank, one evaluation per configuration, statistics."""
-    return to_jsonable(
-        {
-            "task": {
-                "rows": list(report.task.labels),
-                "weights": list(report.task.weights),
-                "length_scale": report.task.length_scale,
-            },
-            "mixed_units": report.task.mixed_units,
-            "generic_rank": report.generic_rank,
-            "evaluations": [_evaluation_json(report, e) for e in report.evaluations],
-            "statistics": report.statistics,
-        }
-    )
+    return {
+        "task": {
+            "rows": list(report.task.labels),
+            "weights": list(report.task.weights),
+            "length_scale": report.task.length_scale,
+        },
+        "mixed_units": report.task.mixed_units,
+        "generic_rank": report.generic_rank,
+        "evaluations": JsonStream(_evaluation_json(report, e) for e in report.evaluations),
+        "statistics": report.statistics,
+    }
 
 
 def _dominant(vector_values: Any, labels: tuple[str, ...]) -> str:

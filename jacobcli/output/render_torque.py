@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.torque import TorqueEvaluation, TorqueReport
-from jacobcli.output.jsonable import to_jsonable
+from jacobcli.output.jsonable import JsonStream
 from jacobcli.output.tables import number, vector
 from jacobcli.output.text import safe
 
@@ -35,19 +35,17 @@ def _evaluation_json(report: TorqueReport, e: TorqueEvaluation) -> dict[str, Any
 
 def torque_json(report: TorqueReport) -> dict[str, Any]:
     """The ``result`` block: wrench, convention, one evaluation per configuration, worst case."""
-    return to_jsonable(
-        {
-            "wrench": report.wrench,
-            "expressed_in": report.reference.value,
-            "convention": "wrench exerted by the robot on the environment; "
-            "tau = J^T w" + (" + g(q)" if report.gravity else ""),
-            "gravity": report.gravity,
-            "missing_inertia": list(report.missing_inertia),
-            "any_over_limit": report.any_over_limit,
-            "evaluations": [_evaluation_json(report, e) for e in report.evaluations],
-            "worst": report.worst,
-        }
-    )
+    return {
+        "wrench": report.wrench,
+        "expressed_in": report.reference.value,
+        "convention": "wrench exerted by the robot on the environment; "
+        "tau = J^T w" + (" + g(q)" if report.gravity else ""),
+        "gravity": report.gravity,
+        "missing_inertia": list(report.missing_inertia),
+        "any_over_limit": report.any_over_limit,
+        "evaluations": JsonStream(_evaluation_json(report, e) for e in report.evaluations),
+        "worst": report.worst,
+    }
 
 
 def _table(report: TorqueReport, e: TorqueEvaluation) -> Table:
