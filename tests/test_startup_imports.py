@@ -150,3 +150,29 @@ def test_jacob_owns_its_process_with_one_openblas_thread_unless_told() -> None:
     env["OPENBLAS_NUM_THREADS"] = "2"
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, env=env)
     assert done.stdout.splitlines()[-1] == "2"
+
+
+def test_fd_check_loads_neither_the_cross_check_nor_numpy_ma_unless_asked() -> None:
+    probe = _PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
+    args = ["fd-check", str(SAMPLES / "arm7.urdf"), "-f", "tcp", "--samples", "0", "--json"]
+    done = subprocess.run(
+        [sys.executable, "-c", probe, *args], capture_output=True, text=True, timeout=120
+    )
+    line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
+    modules = set(json.loads(line.split(" ", 1)[1]))
+    assert "jacobcli.commands.fd_check" in modules
+    assert not modules & {"numpy.ma", "jacobcli.commands.fd_cross_check", "yourdfpy"}
+
+
+def test_help_lists_the_commands_without_building_them_and_as_built() -> None:
+    import typer
+
+    from jacobcli.cli.app import COMMANDS, build_app
+
+    group = typer.main.get_command(build_app())
+    lazy = group.get_help(typer.Context(group, info_name="jacob"))
+    assert not group.commands._built  # type: ignore[attr-defined]  # nothing was built
+    for name in COMMANDS:
+        group.commands[name]  # build every command, as before the lazy listing
+    built = group.get_help(typer.Context(group, info_name="jacob"))
+    assert lazy == built and all(name in lazy for name in COMMANDS)

@@ -1,8 +1,9 @@
 """The Typer application: global options and the list of subcommands.
 
 Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer at import time,
-and is imported and built only when used: ``jacob inspect`` builds one command, not nine
-(``jacob --help`` still lists them all).
+and is imported and built only when used: ``jacob inspect`` builds one command, not nine.
+``jacob --help`` lists them all from what each module registers (name and help), without
+building any (Typer's introspection of nine signatures is most of the cost of ``--help``).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from collections.abc import Iterator, Mapping, MutableMapping
 from typing import Annotated, Any
 
 import typer
-from typer.core import TyperGroup
+from typer.core import TyperCommand, TyperGroup
 
 from jacobcli import __version__
 from jacobcli.cli import plain_params
@@ -45,6 +46,32 @@ def build_command(name: str) -> Any:
     return command
 
 
+class _Registration:
+    """Stands in for the Typer app in ``register(app)``: records the command's name and help."""
+
+    def __init__(self) -> None:
+        self.name: str | None = None
+        self.settings: dict[str, Any] = {}
+
+    def command(self, name: str | None = None, **settings: Any) -> Any:
+        self.name, self.settings = name, settings
+        return lambda function: function
+
+
+def command_summary(name: str) -> TyperCommand:
+    """A parameterless stand-in for ``name`` carrying its help, to list it in ``--help``."""
+    registration = _Registration()
+    importlib.import_module(f"jacobcli.cli.{COMMANDS[name]}").register(registration)
+    settings = registration.settings
+    return TyperCommand(
+        registration.name,
+        help=settings.get("help"),
+        short_help=settings.get("short_help"),
+        hidden=bool(settings.get("hidden", False)),
+        deprecated=bool(settings.get("deprecated", False)),
+    )
+
+
 class LazyCommands(MutableMapping[str, Any]):
     """The group's subcommands by name, each built on first access."""
 
@@ -71,6 +98,12 @@ class LazyCommands(MutableMapping[str, Any]):
     def __iter__(self) -> Iterator[str]:
         return iter(list(self._names))
 
+    def summary(self, name: str) -> Any:
+        """The built command, or a stand-in with its help (nothing is built)."""
+        if name in self._built:
+            return self._built[name]
+        return command_summary(name) if name in self._names else None
+
     def __len__(self) -> int:
         return len(self._names)
 
@@ -83,8 +116,28 @@ class JacobGroup(TyperGroup):
 
     def __init__(self, **attrs: Any) -> None:
         super().__init__(**attrs)
+        self._listing = False
         plain_params.install([self])
         self.commands = LazyCommands(COMMANDS, self.commands)
+
+    def list_commands(self, ctx: Any) -> list[str]:
+        """The subcommand names, in registration order (none is built)."""
+        return list(self.commands)
+
+    def format_commands(self, ctx: Any, formatter: Any) -> None:
+        """The command list of ``--help``, from each command's registered help."""
+        self._listing = True
+        try:
+            super().format_commands(ctx, formatter)
+        finally:
+            self._listing = False
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        """The subcommand (while ``--help`` lists them: a summary, nothing built)."""
+        commands = self.commands
+        if self._listing and isinstance(commands, LazyCommands):
+            return commands.summary(cmd_name)
+        return super().get_command(ctx, cmd_name)
 
     def get_help_option(self, ctx: Any) -> Any:
         """The group's ``--help``, with plain coercion."""
