@@ -149,7 +149,7 @@ def _every_frame(repetitions: int, calls: int) -> list[Row]:
             f"{slow * 1e3:.2f} ms",
         ),
         Row(
-            "Tiago dual: every frame, perturbations shared per joint",
+            "Tiago dual: every frame, one perturbation per column for all (FramesFiniteDifference)",
             f"{fast * 1e3:.2f} ms",
             anchor="per frame",
             ratio=fast / slow,

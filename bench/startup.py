@@ -35,6 +35,13 @@ PINOCCHIO_ONLY = {
     "jacob ik-step panda": [JACOB, "ik-step", *_PANDA, "--twist", "0 0 0.05 0 0 0"],
     "jacob torque panda": [JACOB, "torque", *_PANDA, "--wrench", "0,0,-10,0,0,0"],
     "jacob fd-check panda (25 configurations)": [JACOB, "fd-check", *_PANDA],
+    "jacob fd-check panda --samples 0 (1 configuration)": [
+        JACOB,
+        "fd-check",
+        *_PANDA,
+        "--samples",
+        "0",
+    ],
 }
 MAX_LIGHT_RATIO = 1.5
 MAX_COMMAND_RATIO = 1.3

@@ -1,4 +1,4 @@
-"""The benchmark suite still runs (quick mode: one repetition, a few configurations).
+"""The benchmark suite still runs (quick mode: one repetition, a few configurations; ~5 s).
 
 Nothing here asserts a time: CI machines are noisy. It checks the tables come out.
 """
@@ -26,4 +26,5 @@ def test_bench_runs_in_quick_mode() -> None:
         assert title in done.stdout
     assert "import pinocchio" in done.stdout
     assert "jacob fd-check tiago dual" in done.stdout
-    assert "MiB" in done.stdout
+    assert "--samples 0" in done.stdout and "FramesFiniteDifference" in done.stdout
+    assert "peak RSS growth (json)" in done.stdout and "MiB" in done.stdout

@@ -133,8 +133,8 @@ class FrameKernelView:
 class _PerColumn:
     """Each column perturbed once (full forward kinematics), transported to every frame it moves.
 
-    Forward kinematics runs over the whole model (Tiago dual: 4 us a run), so building this
-    costs nothing: no reduced model per joint.
+    Forward kinematics runs over the whole model (Tiago dual: 4 us a run, with ``integrate``),
+    so building this costs nothing: no reduced model per joint.
     """
 
     def __init__(self, robot: Robot, frames: Sequence[FrameRef], columns: list[np.ndarray]):

@@ -96,7 +96,7 @@ def supporting_chain(
     forward kinematics over the chain only: Tiago dual's arm, 8 of 101 joints). Exact: no
     mimic joint (Pinocchio's reduction does not keep their coupling) and the reduced frame
     placement equals the full one, to the bit, at two configurations (computed in ``data``,
-    the full model's, when given: a new ``Data`` of a 100-joint model costs 25 ms).
+    the full model's, when given: a new ``Data`` of Tiago dual costs 30 ms and 67 MiB).
     """
     if columns.size == 0 or 2 * columns.size > model.nv:
         return None

@@ -124,6 +124,7 @@ class _Writer:
     def __init__(self, stream: IO[str]) -> None:
         self.write = stream.write
         self.non_finite: list[str] = []
+        self._names: dict[str, str] = {}  # key -> its escaped text and ": " (records repeat keys)
 
     def value(self, value: Any, path: str, level: int) -> None:
         if isinstance(value, Mapping):
@@ -133,20 +134,27 @@ class _Writer:
         elif _is_container(value):
             self.items(value, path, level)
         else:
-            text = _encode_scalar(value) or _ENCODER.encode(
-                to_jsonable(value, self.non_finite, path)
-            )
+            text = _ENCODER.encode(to_jsonable(value, self.non_finite, path))
             if "\n" in text:
                 text = text.replace("\n", "\n" + _INDENT * level)
             self.write(_escape(text))
 
     def members(self, pairs: Iterable[tuple[str, Any]], path: str, level: int) -> None:
         inner = "\n" + _INDENT * (level + 1)
+        names = self._names
         opened = False
         for key, value in pairs:
-            self.write(("," if opened else "{") + inner + _escape(_encode_string(key)) + ": ")
+            name = names.get(key)
+            if name is None:
+                name = names[key] = _escape(_encode_string(key)) + ": "
+            head = ("," if opened else "{") + inner + name
             opened = True
-            self.value(value, f"{path}.{key}", level + 1)
+            text = _encode_scalar(value)  # the common case, written with its key at once
+            if text is None:
+                self.write(head)
+                self.value(value, f"{path}.{key}", level + 1)
+            else:
+                self.write(head + (_escape(text) if type(value) is str else text))
         self.write("\n" + _INDENT * level + "}" if opened else "{}")
 
     def items(self, values: Iterable[Any], path: str, level: int) -> None:
