@@ -168,4 +168,5 @@ def register(app: typer.Typer) -> None:
     app.command(
         "check",
         help="Check robot descriptions and their Jacobians (the CI gate): exit 1 on findings.",
+        short_help="Check robot descriptions and their Jacobians (the CI gate).",
     )(check_command)

@@ -242,5 +242,7 @@ def _compare(
 def register(app: typer.Typer) -> None:
     """Add ``compare`` to the app."""
     app.command(
-        "compare", help="Check a Jacobian computed elsewhere; diagnose its convention mistakes."
+        "compare",
+        help="Check a Jacobian computed elsewhere; diagnose its convention mistakes.",
+        short_help="Check a Jacobian computed elsewhere; diagnose its mistakes.",
     )(compare_command)

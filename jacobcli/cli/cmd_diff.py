@@ -185,5 +185,7 @@ def diff_command(
 def register(app: typer.Typer) -> None:
     """Add ``diff`` to the app."""
     app.command(
-        "diff", help="Kinematic regression between two descriptions (files or git:REV:path)."
+        "diff",
+        help="Kinematic regression between two descriptions (files or git:REV:path).",
+        short_help="Kinematic regression between two revisions of a robot.",
     )(diff_command)

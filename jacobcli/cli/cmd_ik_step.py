@@ -226,5 +226,7 @@ def ik_step_command(
 def register(app: typer.Typer) -> None:
     """Add ``ik-step`` to the app."""
     app.command(
-        "ik-step", help="One damped least-squares velocity IK step toward a twist or pose."
+        "ik-step",
+        help="One damped least-squares velocity IK step toward a twist or pose.",
+        short_help="One damped least-squares IK step toward a twist or pose.",
     )(ik_step_command)

@@ -107,6 +107,8 @@ def svd_command(
 
 def register(app: typer.Typer) -> None:
     """Add ``svd`` to the app."""
-    app.command("svd", help="Where is the robot singular? SVD, rank, conditioning, directions.")(
-        svd_command
-    )
+    app.command(
+        "svd",
+        help="Where is the robot singular? SVD, rank, conditioning, directions.",
+        short_help="Where is the robot singular? SVD, rank and conditioning.",
+    )(svd_command)
