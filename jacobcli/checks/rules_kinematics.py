@@ -3,7 +3,11 @@
 One :func:`jacobcli.commands.fd_check.fd_check` run per file, frame and options (with the
 yourdfpy cross-check and the identity checks) serves every rule here through
 ``context.cache``, so ``jacob check`` and ``jacob fd-check`` can never disagree. The
-configurations are the neutral one and ``samples`` seeded random ones inside the limits.
+configurations are the neutral one and ``samples`` seeded random ones inside the limits. When
+several frames are checked, their finite differences come from one
+:class:`jacobcli.kinematics.fd_frames.FramesFiniteDifference` (each column perturbed once for
+all of them), equal to fd-check's per-frame kernel to rounding (1e-9 in the tests); the
+comparison, tolerances and verdicts are fd-check's own.
 """
 
 from __future__ import annotations

@@ -292,7 +292,7 @@ class FdChecker:
         self.identity_limit = identity_limit
         self.analytic = analytic
         self._jacobian_of = analytic or pinocchio_jacobian(robot, frame, reference)
-        self._kernel = kernel or FrameFiniteDifference(robot, frame)
+        self._kernel = kernel if kernel is not None else FrameFiniteDifference(robot, frame)
         self.columns = self._kernel.columns
         outside = np.ones(robot.nv, dtype=bool)
         outside[self.columns] = False
