@@ -82,3 +82,20 @@ def test_table_with_sweep_and_usage_errors(jacob) -> None:
     assert "best step 1e-05" in run.stdout and "U-shaped" in run.stdout
     assert jacob(["fd-check", SAMPLES / "planar_2r.urdf", "-f", "tip", "--eps", "0"]).code == 2
     assert jacob(["fd-check", SAMPLES / "planar_2r.urdf", "-f", "nope"]).code == 2
+
+
+def test_explicit_configurations_get_no_default_random_samples(jacob, tmp_path) -> None:
+    """The default samples are for "no configuration given"; --samples still adds them."""
+    q_file = tmp_path / "qs.json"
+    q_file.write_text("[[0.1, 0.2], [0.3, -0.4], [1.0, 2.0]]")
+    base = ["fd-check", SAMPLES / "planar_2r.urdf", "--frame", "tip", "--json"]
+    given = jacob([*base, "--q-file", q_file]).json()
+    assert [c["label"] for c in given["result"]["configurations"]] == [
+        "qs.json[0]",
+        "qs.json[1]",
+        "qs.json[2]",
+    ]
+    added = jacob([*base, "--q-file", q_file, "--samples", "2"]).json()
+    assert len(added["result"]["configurations"]) == 5
+    default = jacob(base).json()
+    assert len(default["result"]["configurations"]) == 25  # neutral + 24 random

@@ -24,7 +24,7 @@ def _configuration_given(common: CommonArgs) -> bool:
         common.q is not None
         or common.joints
         or common.q_file is not None
-        or common.samples > 0
+        or (common.samples or 0) > 0
         or common.config != "neutral"
     )
 

@@ -33,7 +33,7 @@ class CommonArgs:
     joints: tuple[str, ...] = ()
     q_file: Path | None = None
     config: str = "neutral"
-    samples: int = 0
+    samples: int | None = None
     seed: int = 0
     degrees: bool = False
     strict_limits: bool = False
@@ -69,6 +69,13 @@ class CommonArgs:
             untrusted=untrusted,
         )
 
+    def _sample_count(self, default_samples: int) -> int:
+        """``--samples`` if given; else the command's default, unless configurations were given."""
+        if self.samples is not None:
+            return self.samples
+        explicit = self.q is not None or bool(self.joints) or self.q_file is not None
+        return 0 if explicit else default_samples
+
     def configuration_request(self, *, default_samples: int = 0) -> Any:
         """A :class:`jacobcli.kinematics.configuration.ConfigurationRequest`."""
         from jacobcli.kinematics.configuration import (
@@ -82,7 +89,7 @@ class CommonArgs:
             q_values=parse_q_text(self.q) if self.q is not None else None,
             joint_values=parse_joint_assignments(self.joints) if self.joints else None,
             q_file=self.q_file,
-            samples=self.samples if self.samples >= 0 else default_samples,
+            samples=self._sample_count(default_samples),
             seed=self.seed,
             degrees=self.degrees,
             strict_limits=self.strict_limits,
@@ -114,7 +121,7 @@ def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
     if fmt not in ("table", "json"):
         raise UsageError(f"--format must be table or json, got '{fmt}'")
     for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
-        if values.get(name, 0) < 0:
+        if (values.get(name) or 0) < 0:
             raise UsageError(f"--{name} must be >= 0, got {values[name]}")
     color = values.get("color", "auto")
     if color not in ("auto", "always", "never"):
@@ -134,7 +141,7 @@ def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
         joints=tuple(values.get("joint", ())),
         q_file=values.get("q_file"),
         config=values.get("config", "neutral"),
-        samples=values.get("samples", 0),
+        samples=values.get("samples"),
         seed=values.get("seed", 0),
         degrees=values.get("degrees", False),
         strict_limits=values.get("strict_limits", False),

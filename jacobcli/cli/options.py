@@ -209,15 +209,21 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
         _p(
             "samples",
             Annotated[
-                int,
+                int | None,
                 typer.Option(
                     "--samples",
                     "-n",
-                    help="Add N seeded random configurations inside the limits.",
+                    help="Add N seeded random configurations inside the limits"
+                    + (
+                        f" (default: {default_samples} when no --q, --joint or --q-file is given)."
+                        if default_samples
+                        else "."
+                    ),
                     rich_help_panel=CONFIG,
+                    show_default=False,
                 ),
             ],
-            default_samples,
+            None,
         ),
         _p(
             "seed",

@@ -364,13 +364,14 @@ def resolve_configurations(robot: Robot, request: ConfigurationRequest) -> Resol
             if request.strict_limits:
                 raise ConfigurationError(message, file=robot.description.display_name)
             warnings.append(message)
-    rng = np.random.default_rng(request.seed)
     count = (
         request.samples
         if request.samples > 0
         else (1 if request.keyword == "random" and not configurations else 0)
     )
-    plan = sampling_plan(robot) if count else None
+    if count:  # numpy.random costs ~5 ms to import: only when sampling
+        rng = np.random.default_rng(request.seed)
+        plan = sampling_plan(robot)
     for i in range(count):
         configurations.append(Configuration(f"random[{i}]", random_configuration(robot, rng, plan)))
     return ResolvedConfigurations(tuple(configurations), tuple(warnings), request.seed)
