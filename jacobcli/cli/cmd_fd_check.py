@@ -60,14 +60,9 @@ def fd_check_command(
         raise UsageError(f"--eps must be in (0, 1), got {step}")
     if absolute < 0 or relative < 0:
         raise UsageError("--atol and --rtol must be non-negative")
-    robot = runtime.load_robot(common)
-    frame = runtime.resolve_frame(robot, common)
-    assert frame is not None
-    reference = common.reference_frame()
-    resolved = runtime.configurations(robot, common, default_samples=DEFAULT_SAMPLES)
-    warnings = list(robot.warnings) + list(resolved.warnings)
-    if frame.note:
-        warnings.append(frame.note)
+    robot, frame, reference, resolved, warnings = runtime.frame_inputs(
+        common, default_samples=DEFAULT_SAMPLES
+    )
     runtime.warn(common, warnings, file=robot.description.display_name)
     checker = FdChecker(
         robot,

@@ -155,14 +155,7 @@ def ik_step_command(
         respect_velocity_limits=respect_velocity_limits,
         rank_tol=rank_tol,
     )
-    robot = runtime.load_robot(common)
-    frame = runtime.resolve_frame(robot, common)
-    assert frame is not None
-    reference = common.reference_frame()
-    resolved = runtime.configurations(robot, common)
-    warnings = list(robot.warnings) + list(resolved.warnings)
-    if frame.note:
-        warnings.append(frame.note)
+    robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     generic = generic_rank(robot, frame, reference, spec, seed=common.seed, rank_tol=rank_tol)
     runs = [
         ik_run(

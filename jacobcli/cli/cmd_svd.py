@@ -54,14 +54,7 @@ def svd_command(
     if generic_samples < 1:
         raise UsageError("--generic-samples must be at least 1")
     spec = make_task(task, parse_numbers(weights, "--weights") if weights else None, length_scale)
-    robot = runtime.load_robot(common)
-    frame = runtime.resolve_frame(robot, common)
-    assert frame is not None
-    reference = common.reference_frame()
-    resolved = runtime.configurations(robot, common)
-    warnings = list(robot.warnings) + list(resolved.warnings)
-    if frame.note:
-        warnings.append(frame.note)
+    robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     if spec.mixed_units:
         warnings.append(MIXED_UNITS_WARNING)
     runtime.warn(common, warnings, file=robot.description.display_name)

@@ -35,17 +35,10 @@ def torque_command(
     values = parse_numbers(wrench, "--wrench")
     if len(values) != 6:
         raise UsageError("--wrench expects 6 numbers: fx,fy,fz,tx,ty,tz")
-    robot = runtime.load_robot(common)
-    frame = runtime.resolve_frame(robot, common)
-    assert frame is not None
-    reference = common.reference_frame()
-    resolved = runtime.configurations(robot, common)
+    robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     report = torque_report(
         robot, frame, reference, resolved.configurations, values, gravity=gravity
     )
-    warnings = list(robot.warnings) + list(resolved.warnings)
-    if frame.note:
-        warnings.append(frame.note)
     if report.missing_inertia:
         warnings.append(
             "links without <inertial> contribute no gravity torque: "

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.cli.options import CommonArgs
 
@@ -76,6 +76,29 @@ def configurations(
         if error.file is None:
             error.file = robot.description.display_name
         raise
+
+
+class FrameInputs(NamedTuple):
+    """What a one-frame command works on: robot, frame, reference, configurations, warnings."""
+
+    robot: Robot
+    frame: FrameRef
+    reference: Any
+    resolved: ResolvedConfigurations
+    warnings: list[str]
+
+
+def frame_inputs(common: CommonArgs, *, default_samples: int = 0) -> FrameInputs:
+    """Load the robot, resolve the frame, reference and configurations; gather the warnings."""
+    robot = load_robot(common)
+    frame = resolve_frame(robot, common)
+    assert frame is not None  # required=True resolves or raises
+    reference = common.reference_frame()
+    resolved = configurations(robot, common, default_samples=default_samples)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    if frame.note:
+        warnings.append(frame.note)
+    return FrameInputs(robot, frame, reference, resolved, warnings)
 
 
 def stdout_console(common: CommonArgs) -> Console:
