@@ -6,10 +6,13 @@ SAMPLE ?= sample_urdfs/arm7.urdf
 
 .PHONY: install demo test test-fast lint format typecheck bench clean
 
+# An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
+# start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
 install:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --upgrade pip
 	$(BIN)/python -m pip install -e ".[test]"
+	$(BIN)/python -m compileall -q jacobcli
 
 demo:
 	$(BIN)/jacob check $(SAMPLE)
