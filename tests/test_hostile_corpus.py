@@ -9,18 +9,21 @@ test then checks one case's recorded outcome.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
 import shutil
 import subprocess
 import sys
+import threading
 import time
 import uuid
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO
 
 import pytest
 
@@ -30,6 +33,8 @@ from hostile.corpus import Case, all_cases
 JACOB = Path(sys.executable).with_name("jacob")
 TIMEOUT_SECONDS = 10.0
 ADDRESS_SPACE_BYTES = 1536 * 1024 * 1024
+PEAK_RSS_BYTES = 1024 * 1024 * 1024
+"""Each run must stay within 1 GiB of resident memory (its own and its waited children's)."""
 WORKERS = 3
 CASES = all_cases()
 SECRET_ENV = "JACOB_TEST_SECRET"
@@ -69,6 +74,7 @@ class Outcome:
     network: str
     created: list[str]
     timed_out: bool
+    peak_rss_bytes: int
 
 
 @dataclass(frozen=True)
@@ -144,13 +150,7 @@ def run_jacob(sandbox: Sandbox, case: Case, command: list[str], entry: Path) -> 
         stderr=subprocess.PIPE,
         start_new_session=True,
     )
-    timed_out = False
-    try:
-        out, err = process.communicate(timeout=TIMEOUT_SECONDS)
-    except subprocess.TimeoutExpired:
-        timed_out = True
-        os.killpg(process.pid, 9)
-        out, err = process.communicate()
+    returncode, peak_rss, out, err, timed_out = _wait_with_usage(process)
     seconds = time.monotonic() - started
     created = [f"home/{p}" for p in _listing(home)]
     created += [
@@ -159,14 +159,47 @@ def run_jacob(sandbox: Sandbox, case: Case, command: list[str], entry: Path) -> 
     network = log.read_text(encoding="utf-8") if log.exists() else ""
     return Outcome(
         args=args[3:],
-        returncode=process.returncode,
+        returncode=returncode,
         stdout=out.decode("utf-8", "replace"),
         stderr=err.decode("utf-8", "replace"),
         seconds=seconds,
         network=network,
         created=created,
         timed_out=timed_out,
+        peak_rss_bytes=peak_rss,
     )
+
+
+def _wait_with_usage(process: subprocess.Popen[bytes]) -> tuple[int, int, bytes, bytes, bool]:
+    """Collect output, kill the session after the timeout, and read the peak RSS (wait4)."""
+    output: dict[str, bytes] = {}
+
+    def drain(name: str, stream: IO[bytes]) -> None:
+        output[name] = stream.read()
+
+    readers = [
+        threading.Thread(target=drain, args=(name, stream))
+        for name, stream in (("out", process.stdout), ("err", process.stderr))
+        if stream is not None
+    ]
+    for reader in readers:
+        reader.start()
+    fired = threading.Event()
+
+    def kill() -> None:
+        fired.set()
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, 9)
+
+    timer = threading.Timer(TIMEOUT_SECONDS, kill)
+    timer.start()
+    _, status, usage = os.wait4(process.pid, 0)
+    timer.cancel()
+    for reader in readers:
+        reader.join()
+    process.returncode = os.waitstatus_to_exitcode(status)  # reaped here, not by Popen
+    peak = usage.ru_maxrss * 1024  # kilobytes on Linux
+    return process.returncode, peak, output.get("out", b""), output.get("err", b""), fired.is_set()
 
 
 @dataclass(frozen=True)
@@ -267,6 +300,8 @@ def _assert_contained(outcome: Outcome, sandbox: Sandbox) -> None:
     """The invariants of every run, whatever the input."""
     where = f"{' '.join(outcome.args)}\nstdout: {outcome.stdout[-2000:]}\nstderr: {outcome.stderr}"
     assert not outcome.timed_out, f"did not end within {TIMEOUT_SECONDS} s: {where}"
+    peak_mib = outcome.peak_rss_bytes / 2**20
+    assert outcome.peak_rss_bytes < PEAK_RSS_BYTES, f"peak RSS {peak_mib:.0f} MiB: {where}"
     assert outcome.returncode is not None and outcome.returncode >= 0, f"killed by signal: {where}"
     assert "Traceback" not in outcome.stderr, where
     for canary in (sandbox.secret_text, sandbox.secret_env):

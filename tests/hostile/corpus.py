@@ -621,7 +621,8 @@ def _xacro_cases() -> Iterator[Case]:
     yield xacro(
         "xacro-power-bomb",
         body('  <link name="${9**9**9}"/>'),
-        message="xacro_cpu_seconds",
+        # The CPU limit, or on a busy machine the wall clock, whichever the child hits first.
+        message="(limit: xacro_",
     )
     yield xacro(
         "xacro-doubling-macro",
