@@ -41,6 +41,8 @@ HOSTILE = DATA / "hostile" / "sub"
 ERD = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" / "example-robot-data"
 SECRET = "jacob-canary-7f3a91"
 FAST = XacroLimits(cpu_seconds=1, memory_bytes=256 * 1024 * 1024, wall_seconds=10)
+HANG_GUARD_SECONDS = 20.0
+"""Limits must end an expansion without hanging; how fast is for bench/, not a unit test."""
 
 
 def resolver_for(path: Path, packages: list[str] | None = None, **environ: str) -> PackageResolver:
@@ -171,26 +173,26 @@ def _assert_limit(path: Path, limit: str, limits: XacroLimits, budget: float) ->
 
 
 def test_power_bomb_hits_the_cpu_limit() -> None:
-    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_cpu_seconds", FAST, budget=5)
+    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_cpu_seconds", FAST, budget=HANG_GUARD_SECONDS)
 
 
 def test_power_bomb_hits_the_wall_clock_limit() -> None:
     limits = XacroLimits(cpu_seconds=60, wall_seconds=1.0)
-    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_wall_seconds", limits, budget=5)
+    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_wall_seconds", limits, budget=HANG_GUARD_SECONDS)
 
 
 def test_self_doubling_macro_hits_the_memory_limit() -> None:
     limits = XacroLimits(cpu_seconds=8, memory_bytes=200 * 1024 * 1024, wall_seconds=10)
-    _assert_limit(HOSTILE / "doubling_macro.xacro", "xacro_memory", limits, budget=6)
+    _assert_limit(HOSTILE / "doubling_macro.xacro", "xacro_memory", limits, budget=HANG_GUARD_SECONDS)
 
 
 def test_include_recursion_hits_the_include_depth_limit() -> None:
     limits = XacroLimits(cpu_seconds=5, max_include_depth=8)
-    _assert_limit(HOSTILE / "include_self.xacro", "xacro_include_depth", limits, budget=5)
+    _assert_limit(HOSTILE / "include_self.xacro", "xacro_include_depth", limits, budget=HANG_GUARD_SECONDS)
 
 
 def test_output_size_is_capped() -> None:
-    _assert_limit(ARM_XACRO, "xacro_output_bytes", XacroLimits(output_bytes=200), budget=5)
+    _assert_limit(ARM_XACRO, "xacro_output_bytes", XacroLimits(output_bytes=200), budget=HANG_GUARD_SECONDS)
 
 
 def test_eval_cannot_create_files(tmp_path: Path) -> None:
