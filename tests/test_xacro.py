@@ -164,7 +164,9 @@ def test_home_is_not_inherited(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) 
     assert links_of(expand(robot)) == ["home_unset"]
 
 
-def _assert_limit(path: Path, limit: str, limits: XacroLimits, budget: float) -> None:
+def _assert_limit(
+    path: Path, limit: str, limits: XacroLimits, budget: float = HANG_GUARD_SECONDS
+) -> None:
     started = time.monotonic()
     with pytest.raises(ResourceLimitError) as caught:
         expand(path, limits=limits)
@@ -173,26 +175,26 @@ def _assert_limit(path: Path, limit: str, limits: XacroLimits, budget: float) ->
 
 
 def test_power_bomb_hits_the_cpu_limit() -> None:
-    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_cpu_seconds", FAST, budget=HANG_GUARD_SECONDS)
+    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_cpu_seconds", FAST)
 
 
 def test_power_bomb_hits_the_wall_clock_limit() -> None:
     limits = XacroLimits(cpu_seconds=60, wall_seconds=1.0)
-    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_wall_seconds", limits, budget=HANG_GUARD_SECONDS)
+    _assert_limit(HOSTILE / "power_bomb.xacro", "xacro_wall_seconds", limits)
 
 
 def test_self_doubling_macro_hits_the_memory_limit() -> None:
     limits = XacroLimits(cpu_seconds=8, memory_bytes=200 * 1024 * 1024, wall_seconds=10)
-    _assert_limit(HOSTILE / "doubling_macro.xacro", "xacro_memory", limits, budget=HANG_GUARD_SECONDS)
+    _assert_limit(HOSTILE / "doubling_macro.xacro", "xacro_memory", limits)
 
 
 def test_include_recursion_hits_the_include_depth_limit() -> None:
     limits = XacroLimits(cpu_seconds=5, max_include_depth=8)
-    _assert_limit(HOSTILE / "include_self.xacro", "xacro_include_depth", limits, budget=HANG_GUARD_SECONDS)
+    _assert_limit(HOSTILE / "include_self.xacro", "xacro_include_depth", limits)
 
 
 def test_output_size_is_capped() -> None:
-    _assert_limit(ARM_XACRO, "xacro_output_bytes", XacroLimits(output_bytes=200), budget=HANG_GUARD_SECONDS)
+    _assert_limit(ARM_XACRO, "xacro_output_bytes", XacroLimits(output_bytes=200))
 
 
 def test_eval_cannot_create_files(tmp_path: Path) -> None:
