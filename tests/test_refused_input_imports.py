@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs"
 PROBE = """
 import json, sys
@@ -29,8 +31,11 @@ def run_probe(*args: str) -> tuple[int, set[str]]:
     return int(code.split()[1]), set(json.loads(modules.split(" ", 1)[1]))
 
 
-def test_inspect_refuses_a_broken_tree_without_importing_pinocchio() -> None:
-    code, modules = run_probe("inspect", str(SAMPLES / "broken" / "cycle.urdf"))
+@pytest.mark.parametrize(
+    "command", [["inspect"], ["svd"], ["torque", "--wrench", "1,0,0,0,0,0"]], ids=lambda c: c[0]
+)
+def test_a_broken_tree_is_refused_without_importing_pinocchio(command: list[str]) -> None:
+    code, modules = run_probe(*command, str(SAMPLES / "broken" / "cycle.urdf"))
     assert code == 2
     assert "lxml" in modules  # it was parsed and validated...
     # ...and no kinematics library was loaded (numpy may be: the inertia checks use it)

@@ -46,15 +46,17 @@ def svd_command(
     ] = None,
 ) -> int:
     """Singular values of the task Jacobian, rank against the generic rank, directions."""
-    from jacobcli.commands.svd import svd_report
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import MIXED_UNITS_WARNING, make_task, parse_numbers
-    from jacobcli.output.render_svd import render_svd, svd_json
 
     if generic_samples < 1:
         raise UsageError("--generic-samples must be at least 1")
     spec = make_task(task, parse_numbers(weights, "--weights") if weights else None, length_scale)
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
+    # Imported after loading: a refused file costs no Pinocchio import.
+    from jacobcli.commands.svd import svd_report
+    from jacobcli.output.render_svd import render_svd, svd_json
+
     if spec.mixed_units:
         warnings.append(MIXED_UNITS_WARNING)
     runtime.warn(common, warnings, file=robot.description.display_name)

@@ -27,15 +27,17 @@ def torque_command(
     ] = False,
 ) -> int:
     """Joint torques tau = J^T w (+ g(q)) per joint, with effort-limit ratios."""
-    from jacobcli.commands.torque import torque_report
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import parse_numbers
-    from jacobcli.output.render_torque import render_torque, torque_json
 
     values = parse_numbers(wrench, "--wrench")
     if len(values) != 6:
         raise UsageError("--wrench expects 6 numbers: fx,fy,fz,tx,ty,tz")
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
+    # Imported after loading: a refused file costs no Pinocchio import.
+    from jacobcli.commands.torque import torque_report
+    from jacobcli.output.render_torque import render_torque, torque_json
+
     report = torque_report(
         robot, frame, reference, resolved.configurations, values, gravity=gravity
     )
