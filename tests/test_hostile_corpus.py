@@ -212,13 +212,6 @@ class CaseRuns:
     check: Outcome | None
 
 
-def _check_available() -> bool:
-    result = subprocess.run(
-        [str(JACOB), "check", "--help"], capture_output=True, timeout=60, check=False
-    )
-    return result.returncode == 0
-
-
 def _checkable(case: Case) -> bool:
     """Budget options are process-wide: under ``check`` they end the run (exit 2) by design.
 
@@ -267,12 +260,6 @@ def sandbox(tmp_path_factory: pytest.TempPathFactory) -> Sandbox:
     return made
 
 
-@pytest.fixture(scope="session")
-def check_available() -> bool:
-    """Whether the installed jacob has the ``check`` command."""
-    return _check_available()
-
-
 def _run_all(
     sandbox: Sandbox, cases: list[Case], check: bool, inspect: bool = True
 ) -> dict[str, CaseRuns]:
@@ -288,11 +275,11 @@ def _run_all(
 
 
 @pytest.fixture(scope="session")
-def corpus_runs(sandbox: Sandbox, check_available: bool) -> dict[str, CaseRuns]:
+def corpus_runs(sandbox: Sandbox) -> dict[str, CaseRuns]:
     """Run inspect on every case (and check on the sample), in parallel; name -> runs."""
     runs = _run_all(sandbox, [c for c in CASES if c.name not in CHECK_SAMPLE], check=False)
     sample = [c for c in CASES if c.name in CHECK_SAMPLE]
-    runs.update(_run_all(sandbox, sample, check=check_available))
+    runs.update(_run_all(sandbox, sample, check=True))
     return runs
 
 
@@ -397,12 +384,8 @@ SAMPLED = [c for c in CASES if c.name in CHECK_SAMPLE]
 
 
 @pytest.mark.parametrize("case", SAMPLED, ids=[c.name for c in SAMPLED])
-def test_check(
-    case: Case, corpus_runs: dict[str, CaseRuns], sandbox: Sandbox, check_available: bool
-) -> None:
+def test_check(case: Case, corpus_runs: dict[str, CaseRuns], sandbox: Sandbox) -> None:
     """``jacob check``: contained, and refused input is a finding (exit 1), not exit 2."""
-    if not check_available:
-        pytest.skip("jacob check is not registered yet")
     _assert_check(case, corpus_runs[case.name].check, sandbox)
 
 
@@ -411,10 +394,8 @@ CHECK_BIG = ("chain-200-dof", "star-9000-fixed", "chain-1000-fixed")
 
 
 @pytest.mark.slow
-def test_check_big_valid_models(sandbox: Sandbox, check_available: bool) -> None:
+def test_check_big_valid_models(sandbox: Sandbox) -> None:
     """``jacob check`` on the big valid robots within the corpus's 10 s per run."""
-    if not check_available:
-        pytest.skip("jacob check is not registered yet")
     cases = [c for c in CASES if c.name in CHECK_BIG]
     runs = _run_all(sandbox, cases, check=True, inspect=False)
     for case in cases:
@@ -436,10 +417,8 @@ def test_fd_check_cross_parser_on_big_chains(name: str, frame: str, sandbox: San
 
 
 @pytest.mark.slow
-def test_check_everything(sandbox: Sandbox, check_available: bool) -> None:
+def test_check_everything(sandbox: Sandbox) -> None:
     """``jacob check`` on every other checkable case of the corpus."""
-    if not check_available:
-        pytest.skip("jacob check is not registered yet")
     rest = [
         c for c in CASES if c.name not in CHECK_SAMPLE and c.name not in CHECK_BIG and _checkable(c)
     ]
@@ -473,12 +452,8 @@ UNTRUSTED_MESHES = "".join(
 
 
 @pytest.mark.parametrize("command", ["inspect", "check"])
-def test_untrusted_opens_nothing_outside_the_input_tree(
-    command: str, sandbox: Sandbox, check_available: bool
-) -> None:
+def test_untrusted_opens_nothing_outside_the_input_tree(command: str, sandbox: Sandbox) -> None:
     """With ``--untrusted`` jacob opens (or lists) only the input's tree and Python's own files."""
-    if command == "check" and not check_available:
-        pytest.skip("jacob check is not registered yet")
     case = Case(
         name=f"untrusted-{command}",
         files={
