@@ -39,17 +39,43 @@ def _find_erd_robots() -> Path | None:
 ERD_ROBOTS: Path | None = _find_erd_robots()
 """``.../cmeel.prefix/share/example-robot-data/robots`` or None when not installed."""
 
-requires_erd = pytest.mark.skipif(ERD_ROBOTS is None, reason="example-robot-data not installed")
-
 
 def erd(relative: str) -> Path:
-    """A file under example-robot-data's robots directory (skips the test if absent)."""
+    """A file under example-robot-data's robots directory.
+
+    example-robot-data is a declared test dependency: when it (or the file) is missing the test
+    fails, so a broken test environment never passes green by skipping the real robots.
+    """
     if ERD_ROBOTS is None:
-        pytest.skip("example-robot-data not installed")
+        pytest.fail("example-robot-data is not installed (pip install -e '.[test]')")
     path = ERD_ROBOTS / relative
     if not path.exists():
-        pytest.skip(f"{relative} not in this example-robot-data")
+        pytest.fail(f"{relative} is not in this example-robot-data")
     return path
+
+
+IMPORT_PROBE = """
+import json, sys
+from jacobcli.cli.main import main
+code = main(sys.argv[1:])
+sys.stdout.flush()
+sys.stderr.write("\\nMODULES " + json.dumps(sorted({m.split('.')[0] for m in sys.modules})) + "\\n")
+sys.stderr.write("CODE " + str(code) + "\\n")
+"""
+
+
+def run_import_probe(*args: str) -> tuple[int, set[str]]:
+    """Run jacob in a fresh interpreter; its exit code and the top-level modules it imported."""
+    import json
+    import subprocess
+
+    done = subprocess.run(
+        [sys.executable, "-c", IMPORT_PROBE, *args], capture_output=True, text=True, timeout=120
+    )
+    lines = done.stderr.splitlines()
+    modules = next(line for line in lines if line.startswith("MODULES "))
+    code = next(line for line in lines if line.startswith("CODE "))
+    return int(code.split()[1]), set(json.loads(modules.split(" ", 1)[1]))
 
 
 @pytest.fixture

@@ -241,7 +241,7 @@ CHECK_SAMPLE = (
 def sandbox(tmp_path_factory: pytest.TempPathFactory) -> Sandbox:
     """The canaries, the audit hook and the empty corpus directory."""
     if shutil.which("prlimit") is None:
-        pytest.skip("prlimit (util-linux) is needed to bound the address space")
+        pytest.fail("prlimit (util-linux) is needed to bound the address space")
     root = tmp_path_factory.mktemp("hostile")
     secret_text = f"CANARY-FILE-{uuid.uuid4().hex}"
     made = Sandbox(

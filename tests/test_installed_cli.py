@@ -23,7 +23,7 @@ def jacob_executable() -> Path:
     for candidate in (beside, Path(found) if found else None):
         if candidate is not None and candidate.exists():
             return candidate
-    pytest.skip("the jacob console script is not installed")
+    pytest.fail("the jacob console script is not installed next to this Python (make install)")
 
 
 def clean_environ() -> dict[str, str]:

@@ -7,13 +7,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import erd, requires_erd, run_jacob
+from conftest import erd, run_jacob
 from lxml import etree
 
 from jacobcli.kinematics.reference import Reference
 from jacobcli.loading.loader import LoadOptions, load_robot
 
-pytestmark = [requires_erd, pytest.mark.usefixtures("clean_env")]
+pytestmark = [pytest.mark.usefixtures("clean_env")]
 
 # URDF joint type -> (nq, nv) in Pinocchio's layout.
 DIMS = {

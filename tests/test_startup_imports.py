@@ -14,31 +14,12 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import IMPORT_PROBE, run_import_probe
 
 from jacobcli.cli import plain_params
 
 SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs"
 HEAVY = ("pinocchio", "yourdfpy", "numpy", "trimesh", "scipy", "pydantic", "rich", "lxml")
-
-_PROBE = """
-import json, sys
-from jacobcli.cli.main import main
-code = main(sys.argv[1:])
-sys.stdout.flush()
-sys.stderr.write("\\nMODULES " + json.dumps(sorted({m.split('.')[0] for m in sys.modules})) + "\\n")
-sys.stderr.write("CODE " + str(code) + "\\n")
-"""
-
-
-def _run(*args: str) -> tuple[int, set[str]]:
-    """Run jacob in a fresh interpreter; its exit code and the top-level modules it imported."""
-    done = subprocess.run(
-        [sys.executable, "-c", _PROBE, *args], capture_output=True, text=True, timeout=120
-    )
-    lines = done.stderr.splitlines()
-    modules = next(line for line in lines if line.startswith("MODULES "))
-    code = next(line for line in lines if line.startswith("CODE "))
-    return int(code.split()[1]), set(json.loads(modules.split(" ", 1)[1]))
 
 
 @pytest.mark.parametrize(
@@ -54,7 +35,7 @@ def _run(*args: str) -> tuple[int, set[str]]:
     ],
 )
 def test_help_version_and_usage_errors_import_nothing_heavy(args: tuple[str, ...]) -> None:
-    code, modules = _run(*args)
+    code, modules = run_import_probe(*args)
     assert code in (0, 2)
     assert "typer" in modules  # the probe did run jacob
     assert not modules & set(HEAVY), sorted(modules & set(HEAVY))
@@ -67,7 +48,7 @@ def test_help_version_and_usage_errors_import_nothing_heavy(args: tuple[str, ...
 def test_pinocchio_command_with_json_imports_neither_yourdfpy_nor_pydantic_nor_rich(
     command: str,
 ) -> None:
-    code, modules = _run(
+    code, modules = run_import_probe(
         *command.split(), str(SAMPLES / "arm7.urdf"), "-f", "tcp", "--samples", "2", "--json"
     )
     assert code in (0, 1)
@@ -76,7 +57,7 @@ def test_pinocchio_command_with_json_imports_neither_yourdfpy_nor_pydantic_nor_r
 
 
 def test_table_output_still_uses_rich() -> None:
-    code, modules = _run("inspect", str(SAMPLES / "arm7.urdf"))
+    code, modules = run_import_probe("inspect", str(SAMPLES / "arm7.urdf"))
     assert code == 0
     assert "rich" in modules
     assert "pydantic" not in modules
@@ -153,7 +134,7 @@ def test_jacob_owns_its_process_with_one_openblas_thread_unless_told() -> None:
 
 
 def test_fd_check_loads_neither_the_cross_check_nor_numpy_ma_unless_asked() -> None:
-    probe = _PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
+    probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
     args = ["fd-check", str(SAMPLES / "arm7.urdf"), "-f", "tcp", "--samples", "0", "--json"]
     done = subprocess.run(
         [sys.executable, "-c", probe, *args], capture_output=True, text=True, timeout=120
