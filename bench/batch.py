@@ -16,7 +16,6 @@ from common import JACOB, TIAGO_DUAL, TIAGO_TOOL, Row, measure_processes, mebiby
 from jacobcli.kinematics.configuration import random_configuration, sampling_plan
 from jacobcli.loading.loader import LoadOptions, load_robot
 
-
 MAX_GROWTH_KIB = 16 * 1024
 """Peak RSS growth allowed from the smaller to the larger batch, beyond the larger input."""
 

@@ -86,7 +86,7 @@ def _one_frame(
 ) -> list[Row]:
     robot = load_robot(LoadOptions(location=str(path)))
     frame = robot.frame(frame_name)
-    model, data, index = robot.model, robot.data, frame.index
+    model, data, index = robot.model, robot.data, frame.frame_id
     configurations = _configurations(robot, max(calls, 2))
     kernel = FrameFiniteDifference(robot, frame)
     _assert_outside_support_zero(robot, frame, kernel, configurations)

@@ -102,7 +102,7 @@ def test_real_robots_pass_every_check(path, frame, options, reference) -> None:
     failed = [c.name for c in result.checks if not c.passed]
     assert result.passed, (result.worst, failed)
     assert result.worst.max_abs < 1e-8
-    assert result.worst.count == 5 and len(result.configurations) == 5
+    assert result.worst.configurations == 5 and len(result.configurations) == 5
     names = [c.name for c in result.checks]
     assert names == [
         "support-columns-zero",
@@ -196,8 +196,10 @@ def test_identity_checks_can_be_limited_and_say_so(planar) -> None:
     configs = samples(planar, 5)
     result = fd_check(planar, planar.frame("tip"), Reference.LOCAL, configs, identity_limit=2)
     velocity = next(c for c in result.checks if c.name == "jacobian-velocity")
-    assert velocity.worst.count == 2 and velocity.note == "at the first 2 of 6 configurations"
-    assert result.worst.count == 6
+    assert (
+        velocity.worst.configurations == 2 and velocity.note == "at the first 2 of 6 configurations"
+    )
+    assert result.worst.configurations == 6
     off = fd_check(planar, planar.frame("tip"), Reference.LOCAL, configs, extra_checks=False)
     assert [c.name for c in off.checks] == ["support-columns-zero"]
 

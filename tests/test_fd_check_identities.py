@@ -63,7 +63,7 @@ def test_reference_frame_identity_fails_on_a_corrupted_jacobian(panda_state) -> 
 def test_velocity_identity_fails_on_a_wrong_twist(panda_state) -> None:
     robot, frame, q, v, jac, _ = panda_state
     pin.forwardKinematics(robot.model, robot.data, q, v)
-    twist = pin.getFrameVelocity(robot.model, robot.data, frame.index, pin.LOCAL).vector
+    twist = pin.getFrameVelocity(robot.model, robot.data, frame.frame_id, pin.LOCAL).vector
     assert velocity_error(jac[Reference.LOCAL], v, twist) < 1e-12
     assert velocity_error(jac[Reference.LOCAL_WORLD_ALIGNED], v, twist) > 1e-2
 
@@ -72,14 +72,14 @@ def test_time_variation_identity_fails_on_a_wrong_derivative(panda_state) -> Non
     robot, frame, q, v, _, _ = panda_state
     model, data = robot.model, robot.data
     pin.computeJointJacobiansTimeVariation(model, data, q, v)
-    dj = pin.getFrameJacobianTimeVariation(model, data, frame.index, pin.WORLD)
+    dj = pin.getFrameJacobianTimeVariation(model, data, frame.frame_id, pin.WORLD)
     eps = 1e-5
     fd = (
         pin.computeFrameJacobian(
-            model, data, pin.integrate(model, q, eps * v), frame.index, pin.WORLD
+            model, data, pin.integrate(model, q, eps * v), frame.frame_id, pin.WORLD
         )
         - pin.computeFrameJacobian(
-            model, data, pin.integrate(model, q, -eps * v), frame.index, pin.WORLD
+            model, data, pin.integrate(model, q, -eps * v), frame.frame_id, pin.WORLD
         )
     ) / (2 * eps)
     assert time_variation_error(dj, fd) < 1e-8

@@ -48,5 +48,5 @@ def test_mimic_models_and_wide_supports_keep_the_full_model() -> None:
     panda = load_robot(LoadOptions(location=str(erd("panda_description/urdf/panda.urdf"))))
     hand = panda.frame("panda_hand")
     columns = panda.supporting_velocity_indices(hand)
-    assert supporting_chain(panda.model, hand.index, columns) is None
+    assert supporting_chain(panda.model, hand.frame_id, columns) is None
     assert FrameFiniteDifference(panda, hand).model is panda.model

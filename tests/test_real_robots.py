@@ -106,7 +106,7 @@ def test_ur5_tool0_jacobian() -> None:
     # Every UR joint is revolute: each angular column is that joint's world axis (unit length),
     # and the linear column is axis x (tool0 - joint origin).
     for joint in robot.joints:
-        oMi = robot.data.oMi[joint.index]
+        oMi = robot.data.oMi[joint.joint_id]
         axis = oMi.rotation @ np.array(joint.axis)
         np.testing.assert_allclose(jac[3:, joint.idx_v], axis, atol=1e-9)
         lever = placement.translation - oMi.translation

@@ -69,7 +69,7 @@ def test_frames_by_link_fixed_joint_and_joint_name() -> None:
     assert robot.frame("tip_joint").kind == "fixed-joint"
     joint = robot.frame("joint2")
     assert (joint.kind, joint.parent_joint, joint.note) == ("joint", "joint2", None)
-    assert robot.model.frames[joint.index].name == "joint2"
+    assert robot.model.frames[joint.frame_id].name == "joint2"
     # The fixed joint frame and the child link frame coincide.
     q = np.array([0.4, -0.9])
     a = robot.frame_placement(q, robot.frame("tip_joint"))
@@ -86,7 +86,7 @@ def test_link_and_joint_sharing_a_name_prefer_the_link(tmp_path) -> None:
     robot = robot_from(tmp_path, body)
     frame = robot.frame("elbow")
     assert frame.kind == "link"
-    assert robot.model.frames[frame.index].type.name == "BODY"
+    assert robot.model.frames[frame.frame_id].type.name == "BODY"
     assert frame.note is not None and "link" in frame.note and "joint" in frame.note
 
 

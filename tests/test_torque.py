@@ -51,7 +51,7 @@ def _rnea_with_wrench(robot, frame, reference, q, wrench):
         local = pin.SE3(placement.rotation, np.zeros(3)).actInv(force)
     else:
         local = placement.actInv(force)
-    frame_model = model.frames[frame.index]
+    frame_model = model.frames[frame.frame_id]
     fext = [pin.Force.Zero() for _ in range(model.njoints)]
     fext[frame_model.parentJoint] = -frame_model.placement.act(local)
     zeros = np.zeros(model.nv)

@@ -21,7 +21,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
-from typing import Any
+from typing import Any, NamedTuple
 
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file, internal_finding
 from jacobcli.checks.report import FileResult
@@ -33,8 +33,7 @@ Done = Callable[[int, int, str], None]
 """Progress callback: (files done, total, path just finished)."""
 
 
-@dataclass(frozen=True)
-class Budget:
+class Budget(NamedTuple):
     """Per-file wall-clock seconds and address-space bytes (None: unlimited)."""
 
     seconds: float | None = DEFAULT_FILE_TIMEOUT

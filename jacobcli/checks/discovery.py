@@ -15,8 +15,8 @@ import fnmatch
 import glob
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from lxml import etree
 
@@ -29,8 +29,7 @@ _XACRO_DIRECTIVES = frozenset(
 _MAX_SNIFF_BYTES = 32 * 1024 * 1024
 
 
-@dataclass(frozen=True)
-class Discovery:
+class Discovery(NamedTuple):
     """The robot files found, and the notes about what was skipped or matched nothing."""
 
     files: tuple[str, ...]

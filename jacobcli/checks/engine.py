@@ -13,9 +13,10 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field, fields, is_dataclass
+from dataclasses import fields, is_dataclass
 from enum import Enum
-from typing import Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 from jacobcli.checks.model import CheckContext, Finding, Location, Rule, Severity, Stage
 from jacobcli.checks.report import FileResult, RuleRun, RunStatus
@@ -29,21 +30,19 @@ Progress = Callable[[str], None]
 """Told what is about to run (``"running rule J201 (jacobian-fd-mismatch)"``), to name a crash."""
 
 
-@dataclass(frozen=True)
-class FileRequest:
+class FileRequest(NamedTuple):
     """One file to check: how to load it, which frames, and the settings rules see."""
 
     load_options: LoadOptions
     frames: tuple[str, ...] = ()
-    settings: Mapping[str, Any] = field(default_factory=dict)
+    settings: Mapping[str, Any] = MappingProxyType({})
 
 
-@dataclass(frozen=True)
-class CheckPlan:
+class CheckPlan(NamedTuple):
     """The candidate rules and the selection that filters them per file."""
 
     rules: tuple[Rule, ...]
-    selection: RuleSelection = field(default_factory=RuleSelection)
+    selection: RuleSelection = RuleSelection()
 
     def internal_rule(self) -> Rule:
         """The rule internal errors are reported under (``J009 internal-error``)."""
@@ -257,6 +256,8 @@ def _plain(value: Any) -> Any:
         return _plain(value.value)
     if hasattr(value, "tolist") and hasattr(value, "dtype"):
         return _plain(value.tolist())
+    if isinstance(value, tuple) and hasattr(value, "_fields"):  # a NamedTuple record
+        return {name: _plain(item) for name, item in zip(value._fields, value, strict=True)}
     if is_dataclass(value) and not isinstance(value, type):
         return {f.name: _plain(getattr(value, f.name)) for f in fields(value)}
     if isinstance(value, Mapping):

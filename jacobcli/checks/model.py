@@ -10,7 +10,8 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import TYPE_CHECKING, Any
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 if TYPE_CHECKING:
     from jacobcli.errors import JacobError
@@ -40,8 +41,7 @@ class Stage(str, Enum):
     MODEL = "model"
 
 
-@dataclass(frozen=True)
-class Location:
+class Location(NamedTuple):
     """Where a finding points: file, line (1-based, when known), element kind and name."""
 
     file: str
@@ -50,8 +50,7 @@ class Location:
     name: str | None = None
 
 
-@dataclass(frozen=True)
-class Finding:
+class Finding(NamedTuple):
     """One problem found by one rule, with machine-readable detail in ``data``."""
 
     rule_id: str
@@ -59,7 +58,7 @@ class Finding:
     severity: Severity
     message: str
     location: Location
-    data: Mapping[str, Any] = field(default_factory=dict)
+    data: Mapping[str, Any] = MappingProxyType({})
 
 
 @dataclass
@@ -81,8 +80,7 @@ class CheckContext:
 CheckFunction = Callable[[CheckContext, Mapping[str, Any]], Iterable[Finding]]
 
 
-@dataclass(frozen=True)
-class Rule:
+class Rule(NamedTuple):
     """A registered check: stable id and name, default severity, options, documentation."""
 
     id: str

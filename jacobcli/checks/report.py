@@ -7,9 +7,9 @@ Computed by :mod:`jacobcli.checks.engine` and :mod:`jacobcli.checks.batch`; rend
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from enum import Enum
-from typing import Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 from jacobcli.checks.model import Finding, Rule, Severity, Stage
 from jacobcli.errors import ExitCode
@@ -28,8 +28,7 @@ class RunStatus(str, Enum):
     """The rule's stage was not reached (the file did not load, or its tree is invalid)."""
 
 
-@dataclass(frozen=True)
-class RuleRun:
+class RuleRun(NamedTuple):
     """One rule applied (or not) to one file; ``reason`` says why it was skipped."""
 
     rule_id: str
@@ -38,8 +37,7 @@ class RuleRun:
     reason: str | None = None
 
 
-@dataclass(frozen=True)
-class FileResult:
+class FileResult(NamedTuple):
     """Everything ``jacob check`` found about one file."""
 
     path: str
@@ -56,8 +54,7 @@ class FileResult:
         return max((f.severity for f in self.findings), key=lambda s: s.rank)
 
 
-@dataclass(frozen=True)
-class Summary:
+class Summary(NamedTuple):
     """Counts over the whole run."""
 
     files: int
@@ -73,8 +70,7 @@ class Summary:
         return self.errors + self.warnings + self.infos
 
 
-@dataclass(frozen=True)
-class JUnitCase:
+class JUnitCase(NamedTuple):
     """One JUnit test case: one rule on one subject (the file, or a frame/joint/link in it)."""
 
     classname: str
@@ -85,15 +81,14 @@ class JUnitCase:
     skipped: str | None = None
 
 
-@dataclass(frozen=True)
-class CheckReport:
+class CheckReport(NamedTuple):
     """The report of one ``jacob check`` run, in input order."""
 
     files: tuple[FileResult, ...]
     rules: tuple[Rule, ...]
     fail_on: Severity = Severity.ERROR
     exit_zero: bool = False
-    settings: Mapping[str, Any] = field(default_factory=dict)
+    settings: Mapping[str, Any] = MappingProxyType({})
 
     def findings(self) -> list[Finding]:
         """Every finding, file by file."""

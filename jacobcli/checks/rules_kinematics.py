@@ -13,8 +13,7 @@ comparison, tolerances and verdicts are fd-check's own.
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -52,8 +51,7 @@ FD_OPTIONS: Mapping[str, Any] = {
 }
 
 
-@dataclass(frozen=True)
-class FrameKinematics:
+class FrameKinematics(NamedTuple):
     """One fd-check run for a frame, plus the largest |analytic column| over the samples."""
 
     result: FdCheckResult
@@ -67,7 +65,7 @@ def frame_kinematics(
 ) -> FrameKinematics:
     """The shared fd-check run for ``frame`` under ``options`` (cached per file)."""
     values = tuple(options[key] for key in FD_OPTIONS)
-    key = f"fd:{frame.index}:{values}"
+    key = f"fd:{frame.frame_id}:{values}"
     if key not in context.cache:
         context.cache[key] = _run_fd_check(context, frame, options)
     cached: FrameKinematics = context.cache[key]
@@ -170,8 +168,8 @@ def _column_findings(
         message = (
             f"joint '{label}': column of frame '{run.result.frame.name}' differs from {against} "
             f"by {error:.3g} (allowed {allowed:.3g}: atol {run.result.atol:g} + rtol "
-            f"{run.result.rtol:g} x max|J|); {worst.failures} of {worst.count} configurations "
-            f"fail, worst at {worst.worst_label}"
+            f"{run.result.rtol:g} x max|J|); {worst.failures} of {worst.configurations} "
+            f"configurations fail, worst at {worst.worst_label}"
         )
         lost = _step_lost_in_rounding(robot, label, q, run.result.eps)
         if lost is not None:
@@ -319,7 +317,7 @@ def cross_parser_fk_mismatch(
                 message = (
                     f"frame '{frame.name}': yourdfpy's {what} differs from Pinocchio's by "
                     f"{worst.max_error:.3g} {unit} (atol {worst.allowed:g}) at {worst.worst_label}"
-                    f" ({worst.failures} of {worst.count} configurations)"
+                    f" ({worst.failures} of {worst.configurations} configurations)"
                 )
                 yield found.finding(
                     message,
@@ -355,8 +353,8 @@ def _identity_findings(
         worst: ScalarWorst = check.worst
         message = (
             f"frame '{frame.name}': {what} differs by {worst.max_error:.3g} (allowed "
-            f"{worst.allowed:.3g}) at {worst.worst_label} ({worst.failures} of {worst.count} "
-            "configurations)"
+            f"{worst.allowed:.3g}) at {worst.worst_label} ({worst.failures} of "
+            f"{worst.configurations} configurations)"
         )
         yield found.finding(
             message,

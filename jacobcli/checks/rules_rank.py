@@ -11,8 +11,7 @@ reference frame and of row weights; conditioning is not, see J303.
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -39,8 +38,7 @@ MIN_LENGTH_SCALE = 0.01
 """Metres; the automatic length scale never goes below this (a frame on its last joint)."""
 
 
-@dataclass(frozen=True)
-class FrameRank:
+class FrameRank(NamedTuple):
     """What J301-J303 share for one frame: support, expected and generic rank, a full-rank q."""
 
     support: np.ndarray
@@ -55,7 +53,7 @@ def frame_rank(
     context: CheckContext, frame: FrameRef, samples: int, seed: int, rank_tol: float
 ) -> FrameRank:
     """The shared rank facts of ``frame`` (computed once per options and kept in the cache)."""
-    key = f"rank:{frame.index}:{samples}:{seed}:{rank_tol}"
+    key = f"rank:{frame.frame_id}:{samples}:{seed}:{rank_tol}"
     if key not in context.cache:
         assert context.robot is not None
         context.cache[key] = _frame_rank(context.robot, frame, samples, seed, rank_tol)
@@ -286,7 +284,7 @@ def ill_conditioned_at_neutral(
 def reach(robot: Robot, frame: FrameRef, q: np.ndarray) -> float:
     """Largest distance from the frame origin to a supporting joint origin at ``q`` (>= 0.01 m)."""
     frame_origin = robot.frame_placement(q, frame).translation
-    joint_id = int(robot.model.frames[frame.index].parentJoint)
+    joint_id = int(robot.model.frames[frame.frame_id].parentJoint)
     distances = [
         float(np.linalg.norm(robot.data.oMi[int(j)].translation - frame_origin))
         for j in robot.model.supports[joint_id]

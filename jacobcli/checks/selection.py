@@ -13,8 +13,9 @@ import contextlib
 import fnmatch
 import re
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
 from pathlib import Path, PurePath
+from types import MappingProxyType
+from typing import NamedTuple
 
 from jacobcli.checks.model import Finding, Rule, Severity
 
@@ -63,13 +64,12 @@ def _specificity(key: str) -> int:
     return 10  # a full id or a name
 
 
-@dataclass(frozen=True)
-class RuleSelection:
+class RuleSelection(NamedTuple):
     """Selection, ignores, per-file ignores and severity overrides, already validated."""
 
     select: tuple[str, ...] = ()
     ignore: tuple[str, ...] = ()
-    severity: Mapping[str, Severity] = field(default_factory=dict)
+    severity: Mapping[str, Severity] = MappingProxyType({})
     per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] = ()
     """(glob, selectors) pairs; globs are matched against the path relative to ``root``."""
     root: str | None = None
@@ -116,7 +116,7 @@ class RuleSelection:
         level = self.severity_of(finding.rule_id, finding.rule_name)
         if level is None or level == finding.severity:
             return finding
-        return replace(finding, severity=level)
+        return finding._replace(severity=level)
 
 
 def _path_forms(path: str, root: str | None) -> list[str]:

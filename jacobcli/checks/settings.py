@@ -14,7 +14,6 @@ import from.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import fields, replace
 from typing import Any
 
 from jacobcli.checks.settings_model import RobotEntry, Settings
@@ -81,13 +80,13 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
 def resolve(*layers: Settings) -> Settings:
     """Merge settings, earlier layers winning (command line, environment, file)."""
     merged: dict[str, Any] = {}
-    for spec in fields(Settings):
+    for name in Settings._fields:
         for layer in layers:
-            value = getattr(layer, spec.name)
+            value = getattr(layer, name)
             if value is not None and value != ():
-                merged[spec.name] = value
+                merged[name] = value
                 break
-    return replace(Settings(), **merged)
+    return Settings(**merged)
 
 
 def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Settings:
@@ -117,8 +116,7 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
         )
     for key in layer.rules or {}:
         fix([key], "rules")
-    return replace(
-        layer,
+    return layer._replace(
         select=fix(layer.select, "select"),
         ignore=fix(layer.ignore, "ignore"),
         severity=severity,

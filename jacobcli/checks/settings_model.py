@@ -3,20 +3,19 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 from jacobcli.checks.model import Severity
 
 
-@dataclass(frozen=True)
-class RobotEntry:
+class RobotEntry(NamedTuple):
     """A robot listed in the configuration; ``path`` may be a glob (absolute once loaded)."""
 
     path: str
     frames: tuple[str, ...] = ()
-    xacro_args: Mapping[str, str] = field(default_factory=dict)
+    xacro_args: Mapping[str, str] = MappingProxyType({})
     packages: tuple[str, ...] = ()
     """``NAME=DIR`` items, DIR made absolute against the configuration's directory."""
     root_joint: str | None = None
@@ -32,8 +31,7 @@ class RobotEntry:
         return target == str(Path(self.path).resolve())
 
 
-@dataclass(frozen=True)
-class Settings:
+class Settings(NamedTuple):
     """Every setting of a run; None means "not given" until :func:`resolve` fills defaults."""
 
     select: tuple[str, ...] | None = None

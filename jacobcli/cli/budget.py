@@ -29,8 +29,8 @@ import signal
 import threading
 import time
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass
 from types import FrameType
+from typing import NamedTuple
 
 from jacobcli.errors import ResourceLimitError, UsageError
 
@@ -48,8 +48,7 @@ MIN_MEMORY_LIMIT_MIB = 256
 """Below this, numpy and Pinocchio cannot even be imported (OpenBLAS then fails oddly)."""
 
 
-@dataclass(frozen=True)
-class Budget:
+class Budget(NamedTuple):
     """Limits for one jacob run.
 
     Attributes:

@@ -9,9 +9,8 @@ import glob
 import os
 import sys
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
+from typing import NamedTuple, TextIO
 
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
 from jacobcli.checks.discovery import Exclusions, discover, fixed_prefix
@@ -38,8 +37,7 @@ from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, rep
 from jacobcli.output.text import plain
 
 
-@dataclass(frozen=True)
-class CheckArgs:
+class CheckArgs(NamedTuple):
     """``jacob check``'s command line as parsed (None: not given)."""
 
     inputs: tuple[str, ...] = ()

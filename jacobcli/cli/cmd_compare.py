@@ -33,7 +33,6 @@ def _with_configurations(
     robot: Robot, common: CommonArgs, jacobians: UserJacobianSet
 ) -> tuple[UserJacobianSet, list[str]]:
     """Fill in q from the command line for files without configurations (.npy)."""
-    from dataclasses import replace
 
     from jacobcli.errors import UsageError
 
@@ -55,10 +54,10 @@ def _with_configurations(
             "configurations were given (--q, --joint, --q-file, --config, --samples)"
         )
     samples = tuple(
-        replace(s, label=c.label, q_vector=tuple(float(v) for v in c.q))
+        s._replace(label=c.label, q_vector=tuple(float(v) for v in c.q))
         for s, c in zip(jacobians.samples, configs, strict=True)
     )
-    return replace(jacobians, samples=samples), list(resolved.warnings)
+    return jacobians._replace(samples=samples), list(resolved.warnings)
 
 
 def _export(

@@ -21,16 +21,15 @@ FORMATS = ("table", "json", "concise", "github")
 def _load(location: str, common: CommonArgs) -> Robot:
     """Load a path, or a ``git:REV:path`` written to a temporary copy first."""
     import tempfile
-    from dataclasses import replace
     from pathlib import Path
 
     from jacobcli.loading.revisions import is_revision, materialize
 
     if not is_revision(location):
-        return runtime.load_robot(replace(common, location=location))
+        return runtime.load_robot(common._replace(location=location))
     with tempfile.TemporaryDirectory(prefix="jacob-diff-") as directory:
         path = materialize(location, Path(directory))
-        return runtime.load_robot(replace(common, location=str(path)))
+        return runtime.load_robot(common._replace(location=str(path)))
 
 
 def diff_command(

@@ -7,16 +7,14 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from jacobcli.cli import budget
 from jacobcli.errors import UsageError
 
 
-@dataclass(frozen=True)
-class CommonArgs:
+class CommonArgs(NamedTuple):
     """The shared options as parsed; turned into library requests by the helpers below."""
 
     location: str | None = None

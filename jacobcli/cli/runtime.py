@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import sys
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import replace
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.cli.options import CommonArgs
@@ -51,7 +50,7 @@ def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) ->
     if robot.supporting_velocity_indices(frame).size:
         return frame
     unmoved = NO_DEGREES_OF_FREEDOM.format(name=frame.name)
-    return replace(frame, note=f"{frame.note}; {unmoved}" if frame.note else unmoved)
+    return frame._replace(note=f"{frame.note}; {unmoved}" if frame.note else unmoved)
 
 
 def resolve_frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -33,8 +33,7 @@ DEFAULT_RTOL = 1e-6
 JOINT_ORDERS = ("pinocchio", "urdf")
 
 
-@dataclass(frozen=True)
-class SampleResult:
+class SampleResult(NamedTuple):
     """One sample read in the declared convention: its error against jacob's Jacobian.
 
     ``user`` is the user's matrix in jacob's layout (rows ``[v; w]``, one column per velocity
@@ -50,8 +49,7 @@ class SampleResult:
     jacob: np.ndarray
 
 
-@dataclass(frozen=True)
-class CompareResult:
+class CompareResult(NamedTuple):
     """Per-sample errors, the overall verdict and, on failure, the diagnosis."""
 
     frame: FrameRef
@@ -214,7 +212,7 @@ def compare_jacobians(
     qs = [sample_configuration(robot, s, degrees) for s in samples]
     bank = ReferenceBank(robot, tuple(qs))
     declared = Declared(
-        frame=frame_ref.index,
+        frame=frame_ref.frame_id,
         frame_name=frame_ref.name,
         reference=ref,
         rows=rows,

@@ -12,7 +12,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 
@@ -33,8 +33,7 @@ OFFSET_MIN = 1e-6
 """An offset point closer than this (m) to the frame's origin is no offset."""
 
 
-@dataclass(frozen=True)
-class Declared:
+class Declared(NamedTuple):
     """What the user says their matrices are, and how their columns map to jacob's."""
 
     frame: int
@@ -45,8 +44,7 @@ class Declared:
     """For a user matrix with n columns, the jacob velocity index of each (None: no mapping)."""
 
 
-@dataclass(frozen=True)
-class RobotFacts:
+class RobotFacts(NamedTuple):
     """What the descriptions need: labels, URDF column order, angular columns, frame names."""
 
     labels: tuple[str, ...]
@@ -62,8 +60,7 @@ class RobotFacts:
         return tuple(sorted(names, key=lambda n: kind.get(n) != "link"))
 
 
-@dataclass(frozen=True)
-class Hypothesis:
+class Hypothesis(NamedTuple):
     """One combination of mistakes (defaults: none)."""
 
     transposed: bool = False
@@ -89,8 +86,7 @@ class Hypothesis:
         )
 
 
-@dataclass(frozen=True)
-class Explanation:
+class Explanation(NamedTuple):
     """A hypothesis scored on every sample: residual (max abs error) and what it says."""
 
     messages: tuple[str, ...]
@@ -107,8 +103,7 @@ class Explanation:
     column_map: tuple[int, ...] | None = None
 
 
-@dataclass(frozen=True)
-class Scored:
+class Scored(NamedTuple):
     """Internal: the prediction and the transformed user matrices of one hypothesis."""
 
     hypothesis: Hypothesis
@@ -375,11 +370,9 @@ class Diagnoser:
 def _merge(a: Hypothesis, b: Hypothesis) -> Hypothesis:
     default = Hypothesis()
     changes = {
-        name: getattr(b, name)
-        for name in a.__dataclass_fields__
-        if getattr(b, name) != getattr(default, name)
+        name: getattr(b, name) for name in a._fields if getattr(b, name) != getattr(default, name)
     }
-    return replace(a, **changes)
+    return a._replace(**changes)
 
 
 def _drop_frames_explained_by_offset(found: list[Explanation]) -> tuple[Explanation, ...]:

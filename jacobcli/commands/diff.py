@@ -10,7 +10,7 @@ absolute entry, columns matched by joint) and of its singular values and manipul
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -26,8 +26,7 @@ UNCHANGED = 1e-12
 """Changes at or below this (m, rad or Jacobian units) are reported as none."""
 
 
-@dataclass(frozen=True)
-class FrameChange:
+class FrameChange(NamedTuple):
     """How one frame present in both models moved over the configurations (max over them).
 
     Positions in m, rotations in rad (the angle of ``R_old^T R_new``), Jacobian entries in m/rad
@@ -51,8 +50,7 @@ class FrameChange:
         return max(self.max_position, self.max_rotation, self.max_jacobian) > UNCHANGED
 
 
-@dataclass(frozen=True)
-class DiffResult:
+class DiffResult(NamedTuple):
     """The structural diff, the per-frame kinematic changes and the frames in only one model."""
 
     old_label: str
@@ -215,8 +213,7 @@ def diff_robots(
     )
 
 
-@dataclass(frozen=True)
-class Gates:
+class Gates(NamedTuple):
     """CI thresholds: None disables one. Metres, radians, Jacobian units (m/rad or 1)."""
 
     max_pose_change: float | None = None
@@ -224,8 +221,7 @@ class Gates:
     max_jacobian_change: float | None = None
 
 
-@dataclass(frozen=True)
-class GateViolation:
+class GateViolation(NamedTuple):
     """A frame whose change exceeds a gate."""
 
     frame: str

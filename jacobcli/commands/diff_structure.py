@@ -8,8 +8,7 @@ and an added link are when a matched joint connects them in the same place.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
-from typing import Any
+from typing import Any, NamedTuple
 
 from jacobcli.loading.description import Description, UrdfJoint, UrdfLink
 
@@ -30,8 +29,7 @@ LINK_FIELDS = ("mass", "inertia")
 VALUE_TOLERANCE = 1e-12
 
 
-@dataclass(frozen=True)
-class FieldChange:
+class FieldChange(NamedTuple):
     """One changed value of a joint or link (``name`` is the new name), with the new line."""
 
     element: str
@@ -42,8 +40,7 @@ class FieldChange:
     line: int | None
 
 
-@dataclass(frozen=True)
-class Rename:
+class Rename(NamedTuple):
     """A removed + added pair that looks like a rename."""
 
     element: str
@@ -52,8 +49,7 @@ class Rename:
     line: int | None
 
 
-@dataclass(frozen=True)
-class StructureDiff:
+class StructureDiff(NamedTuple):
     """Added, removed and likely renamed joints and links, and every changed value."""
 
     added_joints: tuple[str, ...]
@@ -67,7 +63,7 @@ class StructureDiff:
     @property
     def identical(self) -> bool:
         """Nothing added, removed, renamed or changed."""
-        return not any(getattr(self, f.name) for f in fields(self))
+        return not any(getattr(self, name) for name in self._fields)
 
     def joint_map(self) -> dict[str, str]:
         """Old joint name -> new name for kept and renamed joints."""

@@ -19,8 +19,7 @@ identity checks use the same rule with their own magnitudes, the placement cross
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 import numpy as np
 
@@ -72,8 +71,7 @@ class FiniteDifferenceKernel(Protocol):
         ...
 
 
-@dataclass(frozen=True)
-class JacobianComparison:
+class JacobianComparison(NamedTuple):
     """One analytic Jacobian judged against a reference: statistics, threshold, verdict."""
 
     stats: ErrorStats
@@ -91,8 +89,7 @@ def compare_jacobian(
     return JacobianComparison(stats=stats, allowed=allowed, passed=bool(stats.max_abs <= allowed))
 
 
-@dataclass(frozen=True)
-class CheckSummary:
+class CheckSummary(NamedTuple):
     """One named check over every configuration: worst residual, threshold, verdict."""
 
     name: str
@@ -107,8 +104,7 @@ class CheckSummary:
         return not self.applicable or self.worst.passed
 
 
-@dataclass(frozen=True)
-class ConfigurationSummary:
+class ConfigurationSummary(NamedTuple):
     """Summary numbers of the finite-difference comparison at one configuration."""
 
     label: str
@@ -120,8 +116,7 @@ class ConfigurationSummary:
     passed: bool
 
 
-@dataclass(frozen=True)
-class FdCheckResult:
+class FdCheckResult(NamedTuple):
     """Everything ``jacob fd-check`` found for one frame.
 
     ``column_max`` has one entry per velocity index (nv); non-supporting columns are 0 by
@@ -375,7 +370,7 @@ class FdChecker:
         ]
         if self._identities is not None:
             checks.extend(
-                self._identities.summaries(self.reference, int(columns.size), worst.count)
+                self._identities.summaries(self.reference, int(columns.size), worst.configurations)
             )
         sweep = None
         if sweep_over:

@@ -8,7 +8,7 @@ analytic Jacobian (``atol + rtol max|J|``), on the columns yourdfpy models.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -31,8 +31,7 @@ from jacobcli.numerics.finite_difference import (
 )
 
 
-@dataclass(frozen=True)
-class CrossParserSummary:
+class CrossParserSummary(NamedTuple):
     """What the second parser agreed with, over every configuration.
 
     ``compared_columns`` are velocity indices; ``skipped`` lists what yourdfpy cannot model.
@@ -97,7 +96,7 @@ class CrossParserTracker:
         if chain is None:
             return
         anchor = self._pin_placement(q, chain.anchor_frame_id)
-        p_pin, r_pin = self._pin_placement(q, self.frame.index)
+        p_pin, r_pin = self._pin_placement(q, self.frame.frame_id)
         p_second, r_second = self.second.placement(chain, q, anchor)
         self.position.add(label, float(np.linalg.norm(p_second - p_pin)))
         self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ r_second))))

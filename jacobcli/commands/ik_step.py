@@ -9,8 +9,7 @@ null-space term; ``q_next = integrate(q, qdot dt)``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -37,16 +36,14 @@ from jacobcli.numerics.tasks import TaskSpec, task_matrix, task_vector
 NULLSPACE_TASKS = ("mid-range",)
 
 
-@dataclass(frozen=True)
-class PoseTarget:
+class PoseTarget(NamedTuple):
     """A desired world placement; ``None`` parts are kept from the frame's initial placement."""
 
     translation: np.ndarray | None = None
     rotation: np.ndarray | None = None
 
 
-@dataclass(frozen=True)
-class IkSettings:
+class IkSettings(NamedTuple):
     """How a step is computed: task rows/weights, damping, gain (1/s), dt (s), null space."""
 
     task: TaskSpec
@@ -63,8 +60,7 @@ class IkSettings:
     abs_tol: float = DEFAULT_ABS_TOL
 
 
-@dataclass(frozen=True)
-class IkStep:
+class IkStep(NamedTuple):
     """One step at ``q``.
 
     ``desired`` and ``achieved`` are task-row twists (m/s, rad/s, unweighted) in the reference
@@ -92,8 +88,7 @@ class IkStep:
     velocity_scale: float
 
 
-@dataclass(frozen=True)
-class IkRun:
+class IkRun(NamedTuple):
     """The first step at a configuration and, for a pose target, the loop's convergence trace.
 
     ``trace`` holds the error norm at q_0, q_1, ... (the last at ``q_final``);

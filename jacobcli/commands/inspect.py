@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -14,8 +14,7 @@ from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 
 
-@dataclass(frozen=True)
-class TreeNode:
+class TreeNode(NamedTuple):
     """A link and the joints (with their child subtrees) hanging from it."""
 
     link: str
@@ -24,8 +23,7 @@ class TreeNode:
     children: tuple[TreeNode, ...]
 
 
-@dataclass(frozen=True)
-class FrameAtConfiguration:
+class FrameAtConfiguration(NamedTuple):
     """A frame's placement and Jacobian at one configuration."""
 
     label: str
@@ -34,8 +32,7 @@ class FrameAtConfiguration:
     jacobian: np.ndarray
 
 
-@dataclass(frozen=True)
-class FrameReport:
+class FrameReport(NamedTuple):
     """The frame, the joints that move it, and its kinematics at each configuration."""
 
     frame: FrameRef
@@ -45,8 +42,7 @@ class FrameReport:
     evaluations: tuple[FrameAtConfiguration, ...]
 
 
-@dataclass(frozen=True)
-class InspectResult:
+class InspectResult(NamedTuple):
     """Everything ``jacob inspect`` reports."""
 
     model: ModelSummary
@@ -80,7 +76,7 @@ def kinematic_tree(robot: Robot) -> TreeNode:
 
 def supporting_chain(robot: Robot, frame: FrameRef) -> tuple[str, ...]:
     """Names of the joints from the root to the frame's parent joint (universe excluded)."""
-    joint_id = int(robot.model.frames[frame.index].parentJoint)
+    joint_id = int(robot.model.frames[frame.frame_id].parentJoint)
     return tuple(
         str(robot.model.names[int(j)]) for j in robot.model.supports[joint_id] if int(j) > 0
     )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -11,8 +11,7 @@ from jacobcli.kinematics.robot import Robot
 _LINEAR_SUFFIXES = (":vx", ":vy", ":vz")
 
 
-@dataclass(frozen=True)
-class JointColumns:
+class JointColumns(NamedTuple):
     """One entry per Jacobian column: label, velocity and effort units, limits (inf if none)."""
 
     labels: tuple[str, ...]

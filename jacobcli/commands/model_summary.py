@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from jacobcli.kinematics.robot import Robot
 
 
-@dataclass(frozen=True)
-class MimicSummary:
+class MimicSummary(NamedTuple):
     """One mimic joint: ``q = multiplier * q_target + offset``, and whether it was honoured."""
 
     joint: str
@@ -18,8 +17,7 @@ class MimicSummary:
     honoured: bool
 
 
-@dataclass(frozen=True)
-class ModelSummary:
+class ModelSummary(NamedTuple):
     """What was loaded: dimensions, root, floating base and mimic treatment."""
 
     name: str

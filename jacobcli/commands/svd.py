@@ -9,7 +9,7 @@ deficient for a 6-D task". A configuration is singular when its rank is below th
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -32,8 +32,7 @@ DEFAULT_NEAR_SINGULAR = 1e-2
 """A configuration is near-singular when its minimum singular value is below this."""
 
 
-@dataclass(frozen=True)
-class SvdEvaluation:
+class SvdEvaluation(NamedTuple):
     """The SVD of the task Jacobian at one configuration.
 
     ``left_vectors`` (task rows x k) say which end-effector directions are weak or lost;
@@ -57,11 +56,10 @@ class SvdEvaluation:
     right_vectors: np.ndarray
 
 
-@dataclass(frozen=True)
-class SvdStatistics:
+class SvdStatistics(NamedTuple):
     """Workspace statistics over every evaluated configuration."""
 
-    count: int
+    configurations: int
     min_sigma_min: float
     median_sigma_min: float
     max_sigma_min: float
@@ -74,8 +72,7 @@ class SvdStatistics:
     worst_index: int
 
 
-@dataclass(frozen=True)
-class SvdReport:
+class SvdReport(NamedTuple):
     """Everything ``jacob svd`` reports for one frame and task."""
 
     frame: FrameRef
@@ -139,8 +136,7 @@ def _best_sample(
     return best, best_q
 
 
-@dataclass(frozen=True)
-class StructuralRank:
+class StructuralRank(NamedTuple):
     """Whether a task is rank deficient everywhere, and which joints are to blame.
 
     ``expected_rank`` is ``min(task rows, joints moving the frame)``; the task is
@@ -240,7 +236,7 @@ def svd_statistics(
     ranked = np.nan_to_num(sigma, nan=np.inf)
     worst = int(np.argmin(ranked))
     return SvdStatistics(
-        count=len(evaluations),
+        configurations=len(evaluations),
         min_sigma_min=float(np.nanmin(sigma)) if np.any(np.isfinite(sigma)) else float("nan"),
         median_sigma_min=float(np.nanmedian(sigma)) if np.any(np.isfinite(sigma)) else float("nan"),
         max_sigma_min=float(np.nanmax(sigma)) if np.any(np.isfinite(sigma)) else float("nan"),

@@ -9,7 +9,7 @@ for the wrench ``w_ext = -w`` the environment applies to the robot, as in Pinocc
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -21,8 +21,7 @@ from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics import statics
 
 
-@dataclass(frozen=True)
-class TorqueEvaluation:
+class TorqueEvaluation(NamedTuple):
     """Torques at one configuration, one entry per velocity coordinate (N m or N).
 
     ``from_wrench`` is ``J^T w``; ``gravity`` is ``g(q)`` (None without ``--gravity``);
@@ -38,8 +37,7 @@ class TorqueEvaluation:
     over_limit: tuple[str, ...]
 
 
-@dataclass(frozen=True)
-class JointWorstCase:
+class JointWorstCase(NamedTuple):
     """The largest ``|total torque|`` a joint sees over the evaluated configurations."""
 
     joint: str
@@ -50,8 +48,7 @@ class JointWorstCase:
     label: str
 
 
-@dataclass(frozen=True)
-class TorqueReport:
+class TorqueReport(NamedTuple):
     """Everything ``jacob torque`` reports for one frame and wrench."""
 
     frame: FrameRef

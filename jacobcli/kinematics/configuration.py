@@ -10,9 +10,8 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -27,16 +26,14 @@ UNBOUNDED_TRANSLATION_BOX = 1.0
 """Random configurations draw unbounded translations uniformly in [-1, 1] m."""
 
 
-@dataclass(frozen=True)
-class Configuration:
+class Configuration(NamedTuple):
     """A labelled configuration ``q`` (length nq)."""
 
     label: str
     q: np.ndarray
 
 
-@dataclass(frozen=True)
-class ConfigurationRequest:
+class ConfigurationRequest(NamedTuple):
     """What the user asked for; resolved against a robot by :func:`resolve_configurations`."""
 
     keyword: str = "neutral"
@@ -49,8 +46,7 @@ class ConfigurationRequest:
     strict_limits: bool = False
 
 
-@dataclass(frozen=True)
-class ResolvedConfigurations:
+class ResolvedConfigurations(NamedTuple):
     """The configurations to evaluate, plus warnings (e.g. outside limits)."""
 
     configurations: tuple[Configuration, ...]
@@ -97,8 +93,7 @@ def mid_range(robot: Robot) -> np.ndarray:
     return q
 
 
-@dataclass(frozen=True)
-class SamplingPlan:
+class SamplingPlan(NamedTuple):
     """What :func:`random_configuration` draws for one robot, worked out once.
 
     ``low``/``high`` bound the draws for unbounded coordinates in joint order; ``is_translation``

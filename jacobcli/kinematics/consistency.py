@@ -13,8 +13,7 @@ The comparison functions take plain matrices, so a corrupted input can be fed to
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -68,8 +67,7 @@ def time_variation_error(dj_analytic: np.ndarray, dj_reference: np.ndarray) -> f
     return float(np.abs(dj_analytic - dj_reference).max(initial=0.0))
 
 
-@dataclass(frozen=True)
-class NullSpaceErrors:
+class NullSpaceErrors(NamedTuple):
     """Projector identities for one Jacobian: ``rank`` of J, and the two residuals."""
 
     rank: int
@@ -99,8 +97,7 @@ def null_space_errors(jacobian: np.ndarray, projector: np.ndarray | None = None)
     )
 
 
-@dataclass(frozen=True)
-class IdentityErrors:
+class IdentityErrors(NamedTuple):
     """Residuals of (a)-(d) at one configuration, with the magnitudes they are relative to."""
 
     velocity: float
@@ -128,7 +125,7 @@ class IdentityEvaluator:
         self.model = robot.model
         self.data = robot.data
         self.nv = robot.nv
-        self.frame_id = frame.index
+        self.frame_id = frame.frame_id
         self.reference = reference
         self.columns = columns
         self._pin_references = {ref: ref.to_pin() for ref in Reference}

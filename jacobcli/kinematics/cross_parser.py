@@ -23,8 +23,7 @@ from __future__ import annotations
 
 import functools
 import math
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -41,8 +40,7 @@ class CrossParserUnsupported(JacobError):
     """The frame cannot be located in yourdfpy's model (e.g. an operational frame)."""
 
 
-@dataclass(frozen=True)
-class JointValueMap:
+class JointValueMap(NamedTuple):
     """How one yourdfpy actuated joint reads its value from a Pinocchio configuration."""
 
     name: str
@@ -50,8 +48,7 @@ class JointValueMap:
     continuous: bool
 
 
-@dataclass(frozen=True)
-class CrossChain:
+class CrossChain(NamedTuple):
     """What the second parser compares for one frame.
 
     ``frame_link`` is the URDF link coinciding with the frame; ``anchor_link`` the link the
@@ -225,7 +222,7 @@ class SecondParserKinematics:
         return CrossChain(
             frame_link=link,
             anchor_link=anchor,
-            anchor_frame_id=anchor_ref.index,
+            anchor_frame_id=anchor_ref.frame_id,
             values=values,
             columns=compared.astype(int),
             skipped=tuple(skipped),

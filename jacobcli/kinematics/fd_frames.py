@@ -140,7 +140,7 @@ class _PerColumn:
     def __init__(self, robot: Robot, frames: Sequence[FrameRef], columns: list[np.ndarray]):
         model = robot.model
         self.model, self.data = model, robot.data
-        self.frame_ids = [frame.index for frame in frames]
+        self.frame_ids = [frame.frame_id for frame in frames]
         joint_of = np.zeros(robot.nv, dtype=int)
         for j in range(1, model.njoints):
             joint = model.joints[j]
@@ -225,11 +225,11 @@ class _PerJoint:
         self._joints: dict[int, _JointDifferences] = {}
         self._offsets: list[tuple[int, np.ndarray, np.ndarray]] = []
         for frame in frames:
-            joint = int(model.frames[frame.index].parentJoint)
+            joint = int(model.frames[frame.frame_id].parentJoint)
             if joint not in self._joints:
                 joint_frame = robot.frame_at(_joint_frame_index(model, joint))
                 self._joints[joint] = _JointDifferences(robot, joint_frame)
-            offset = model.frames[frame.index].placement
+            offset = model.frames[frame.frame_id].placement
             self._offsets.append((joint, offset.rotation.copy(), offset.translation.copy()))
 
     def blocks(self, q: np.ndarray, reference: Reference, eps: float) -> list[np.ndarray]:

@@ -23,8 +23,7 @@ move the frame, over the model reduced to them (:func:`supporting_chain`).
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -73,8 +72,7 @@ def express_twists(
     return out
 
 
-@dataclass(frozen=True)
-class SupportingChain:
+class SupportingChain(NamedTuple):
     """The model reduced to the joints that move one frame, for cheaper forward kinematics.
 
     ``q_index`` picks the reduced configuration out of the full one; ``columns`` are the
@@ -155,9 +153,9 @@ class FrameFiniteDifference:
         chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
         self.columns = np.asarray(chosen, dtype=int).reshape(-1)
         self.nv = robot.nv
-        chain = supporting_chain(robot.model, frame.index, self.columns, robot.data)
+        chain = supporting_chain(robot.model, frame.frame_id, self.columns, robot.data)
         if chain is None:
-            self.model, self.data, self.frame_id = robot.model, robot.data, frame.index
+            self.model, self.data, self.frame_id = robot.model, robot.data, frame.frame_id
             self._q_index: np.ndarray | None = None
             self._steps = self.columns
         else:

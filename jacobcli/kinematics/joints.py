@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -22,15 +21,14 @@ _TRANSLATION = ("translation", ("x", "y", "z"), ("vx", "vy", "vz"))
 _AXIS_TYPES = ("revolute", "continuous", "prismatic")
 
 
-@dataclass(frozen=True)
-class JointInfo:
+class JointInfo(NamedTuple):
     """One Pinocchio joint (the universe excluded) with its URDF limits.
 
     ``lower``/``upper`` are per configuration coordinate and ``effort``/``velocity`` per
     velocity coordinate, in SI units (rad, m, N m, N, rad/s, m/s); ``None`` where not set.
     """
 
-    index: int
+    joint_id: int
     name: str
     kind: str
     urdf_type: str | None
@@ -116,7 +114,7 @@ def describe_joints(model: Any, description: Description) -> tuple[JointInfo, ..
         mimic = urdf.mimic if urdf is not None and kind == "mimic" else None
         records.append(
             JointInfo(
-                index=index,
+                joint_id=index,
                 name=name,
                 kind=kind,
                 urdf_type=urdf.type if urdf is not None else None,

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 
-@dataclass(frozen=True)
-class Placement:
+class Placement(NamedTuple):
     """A frame placement in the world: metres and radians.
 
     ``rpy`` is roll-pitch-yaw (URDF convention, R = Rz(yaw) Ry(pitch) Rx(roll));

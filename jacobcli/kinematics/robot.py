@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -36,11 +36,10 @@ _LOOKUP_ORDER = (
 )
 
 
-@dataclass(frozen=True)
-class FrameRef:
+class FrameRef(NamedTuple):
     """A resolved frame: Pinocchio index, name, kind and a note on how it was chosen."""
 
-    index: int
+    frame_id: int
     name: str
     kind: str
     parent_joint: str
@@ -144,7 +143,7 @@ class Robot:
             raise FrameNotFoundError(str(index), [], self.leaf_links())
         frame = self.model.frames[index]
         return FrameRef(
-            index=index,
+            frame_id=index,
             name=str(frame.name),
             kind=FRAME_TYPE_NAMES.get(frame.type, str(frame.type)),
             parent_joint=str(self.model.names[frame.parentJoint]),
@@ -164,7 +163,7 @@ class Robot:
 
     def supporting_velocity_indices(self, frame: FrameRef) -> np.ndarray:
         """Velocity indices of the joints that move ``frame`` (others give zero columns)."""
-        joint_id = int(self.model.frames[frame.index].parentJoint)
+        joint_id = int(self.model.frames[frame.frame_id].parentJoint)
         indices: set[int] = set()
         for support in self.model.supports[joint_id]:
             if int(support) == 0:  # the universe: a dummy joint with idx_v = -1
@@ -190,13 +189,13 @@ class Robot:
         """Frame Jacobian at ``q``: 6 x nv, rows [v; w], expressed in ``reference``."""
         if self.nv == 0:
             return np.zeros((6, 0))
-        jac = pin.computeFrameJacobian(self.model, self.data, q, frame.index, reference.to_pin())
+        jac = pin.computeFrameJacobian(self.model, self.data, q, frame.frame_id, reference.to_pin())
         return np.array(jac, dtype=float).reshape(6, self.nv)
 
     def frame_placement(self, q: np.ndarray, frame: FrameRef) -> Any:
         """World placement ``oMf`` of ``frame`` at ``q`` (a copy of a ``pin.SE3``)."""
         pin.forwardKinematics(self.model, self.data, q)
-        return pin.updateFramePlacement(self.model, self.data, frame.index).copy()
+        return pin.updateFramePlacement(self.model, self.data, frame.frame_id).copy()
 
     def integrate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Move ``q`` along the tangent vector ``v`` on the configuration manifold."""

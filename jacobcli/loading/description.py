@@ -7,15 +7,15 @@ here because :mod:`jacobcli.loading.structure` has already reported malformed on
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from types import MappingProxyType
+from typing import Any, NamedTuple
 
 MOVING_TYPES = frozenset({"revolute", "continuous", "prismatic", "floating", "planar"})
 
 
-@dataclass(frozen=True)
-class UrdfMimic:
+class UrdfMimic(NamedTuple):
     """A ``<mimic>`` element: ``q = multiplier * q_target + offset``."""
 
     joint: str
@@ -23,8 +23,7 @@ class UrdfMimic:
     offset: float
 
 
-@dataclass(frozen=True)
-class UrdfJoint:
+class UrdfJoint(NamedTuple):
     """A ``<joint>`` as written in the URDF (no Pinocchio involved)."""
 
     name: str
@@ -42,8 +41,7 @@ class UrdfJoint:
     mimic: UrdfMimic | None = None
 
 
-@dataclass(frozen=True)
-class UrdfLink:
+class UrdfLink(NamedTuple):
     """A ``<link>`` as written in the URDF, with its own (unmerged) inertial data."""
 
     name: str
@@ -54,8 +52,7 @@ class UrdfLink:
     )
 
 
-@dataclass(frozen=True)
-class Description:
+class Description(NamedTuple):
     """A validated robot description, ready to hand to Pinocchio or yourdfpy."""
 
     display_name: str
@@ -68,7 +65,7 @@ class Description:
     leaf_links: tuple[str, ...]
     path: Path | None = None
     from_xacro: bool = False
-    xacro_args: dict[str, str] = field(default_factory=dict)
+    xacro_args: Mapping[str, str] = MappingProxyType({})
     problems: tuple[Any, ...] = ()
 
     @property

@@ -7,9 +7,9 @@ parse -> structural validation -> only then Pinocchio (and, on demand, yourdfpy)
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.errors import ResourceLimitError, UrdfStructureError, UsageError
 from jacobcli.loading.description import Description, read_joints, read_links, tree_roots_and_leaves
@@ -34,13 +34,12 @@ refusing the file (``jacob check`` still reports them as errors)."""
 NON_BLOCKING_RULES = NON_KINEMATIC_RULES | MIMIC_RULES
 
 
-@dataclass(frozen=True)
-class LoadOptions:
+class LoadOptions(NamedTuple):
     """Everything that decides how an input becomes a model."""
 
     location: str
     xacro: bool | None = None
-    xacro_args: Mapping[str, str] = field(default_factory=dict)
+    xacro_args: Mapping[str, str] = MappingProxyType({})
     packages: Sequence[str] = ()
     package_paths: Sequence[str] = ()
     root_joint: str = "fixed"

@@ -11,16 +11,14 @@ import contextlib
 import os
 import tempfile
 from collections.abc import Iterator
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from jacobcli.errors import ModelBuildError
 
 ROOT_JOINTS = ("fixed", "free-flyer", "planar")
 
 
-@dataclass(frozen=True)
-class BuiltModel:
+class BuiltModel(NamedTuple):
     """A Pinocchio model plus how mimic joints were treated and what the parser said."""
 
     model: Any

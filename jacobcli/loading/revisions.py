@@ -10,8 +10,8 @@ materialised: xacro includes and meshes of that revision are not.
 from __future__ import annotations
 
 import subprocess
-from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
+from typing import NamedTuple
 
 from jacobcli.errors import InputError, UsageError
 
@@ -20,8 +20,7 @@ GIT_TIMEOUT_S = 30.0
 MAX_BLOB_BYTES = 64 * 1024 * 1024
 
 
-@dataclass(frozen=True)
-class Revision:
+class Revision(NamedTuple):
     """A parsed ``git:REV:path``: the revision and the path inside the repository."""
 
     rev: str

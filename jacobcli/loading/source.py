@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import hashlib
 import sys
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from jacobcli.errors import InputError, ResourceLimitError
 
 
-@dataclass(frozen=True)
-class SourceBytes:
+class SourceBytes(NamedTuple):
     """Raw input: its bytes, the name to show in messages, and its path (None for stdin)."""
 
     data: bytes

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from types import MappingProxyType
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from jacobcli.errors import UrdfStructureError
 
@@ -43,8 +42,7 @@ RULES: Mapping[str, str] = MappingProxyType(
 """Rule id -> kebab-case rule name; ids are stable (``jacob check`` uses them)."""
 
 
-@dataclass(frozen=True)
-class StructureProblem:
+class StructureProblem(NamedTuple):
     """One finding about the robot description.
 
     ``line`` is the source line of the offending element, ``element`` its tag and
@@ -64,8 +62,7 @@ class StructureProblem:
         return UrdfStructureError(self.message, file=file, line=self.line, rule_id=self.rule_id)
 
 
-@dataclass(frozen=True)
-class StructureReport:
+class StructureReport(NamedTuple):
     """All problems plus the basic tree, so callers need not walk the XML again.
 
     ``problems`` are in line order, except that a problem caused by another one comes after

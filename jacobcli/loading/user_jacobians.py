@@ -24,9 +24,8 @@ import io
 import json
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -37,8 +36,7 @@ ROW_ORDERS = ("vw", "wv")
 MAX_FILE_BYTES = 64 * 1024 * 1024
 
 
-@dataclass(frozen=True)
-class UserSample:
+class UserSample(NamedTuple):
     """One user Jacobian: its configuration as given, the matrix, and the claimed column names.
 
     Exactly one of ``q_vector`` (raw Pinocchio layout, length nq) and ``q_joints`` (joint name to
@@ -52,8 +50,7 @@ class UserSample:
     joints: tuple[str, ...] | None = None
 
 
-@dataclass(frozen=True)
-class UserJacobianSet:
+class UserJacobianSet(NamedTuple):
     """The samples of a file and what the file declares (frame, reference, row order)."""
 
     path: str | None

@@ -60,9 +60,9 @@ import subprocess
 import sys
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import Any, NamedTuple, NoReturn
 
 import jacobcli
 from jacobcli.errors import (
@@ -84,8 +84,7 @@ _STDERR_TAIL_BYTES = 64 * 1024
 _CHUNK = 64 * 1024
 
 
-@dataclass(frozen=True)
-class XacroLimits:
+class XacroLimits(NamedTuple):
     """Resource caps for one xacro expansion.
 
     Attributes:
@@ -126,8 +125,8 @@ def xacro_limits_from_environment(environ: Mapping[str, str] | None = None) -> X
         seconds = float("nan")
     if not 0 < seconds < float("inf"):
         raise UsageError(f"{XACRO_TIMEOUT_ENV} expects a positive number of seconds, got {text!r}")
-    return replace(
-        DEFAULT_XACRO_LIMITS, cpu_seconds=max(1, math.ceil(seconds)), wall_seconds=seconds
+    return DEFAULT_XACRO_LIMITS._replace(
+        cpu_seconds=max(1, math.ceil(seconds)), wall_seconds=seconds
     )
 
 

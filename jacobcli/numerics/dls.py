@@ -6,7 +6,7 @@ DLS: ``qdot = J^T (J J^T + lambda^2 I)^-1 xi = sum_i sigma_i / (sigma_i^2 + lamb
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -24,8 +24,7 @@ DEFAULT_LAMBDA_MAX = 0.1
 """Extra damping reached at sigma_min = 0 with adaptive damping."""
 
 
-@dataclass(frozen=True)
-class DlsSolution:
+class DlsSolution(NamedTuple):
     """A damped least-squares solve of ``J qdot = xi``.
 
     ``inverse`` is the n x m damped inverse; ``gains`` are sigma/(sigma^2 + lambda^2) per
@@ -40,8 +39,7 @@ class DlsSolution:
     pinv_gains: np.ndarray
 
 
-@dataclass(frozen=True)
-class NullSpaceTerm:
+class NullSpaceTerm(NamedTuple):
     """A secondary joint velocity ``z`` projected by ``N = I - J^# J``.
 
     ``projected`` is ``N_damped z`` (what is added to qdot); ``leakage`` is

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -42,8 +42,7 @@ def allowed_error(atol: float, rtol: float, scale: float) -> float:
     return float(atol + rtol * scale)
 
 
-@dataclass(frozen=True)
-class ErrorStats:
+class ErrorStats(NamedTuple):
     """How far a candidate matrix is from a reference, element-wise (absolute values).
 
     ``column_max`` has one entry per column; ``worst_row``/``worst_column`` locate ``max_abs``;
@@ -82,8 +81,7 @@ def error_stats(candidate: np.ndarray, reference: np.ndarray) -> ErrorStats:
     )
 
 
-@dataclass(frozen=True)
-class WorstCase:
+class WorstCase(NamedTuple):
     """The worst of many comparisons, keeping only summary numbers (no per-sample arrays)."""
 
     max_abs: float
@@ -96,7 +94,7 @@ class WorstCase:
     worst_margin: float
     """Largest ``error / allowed`` seen (> 1 means a failure)."""
     failures: int
-    count: int
+    configurations: int
 
 
 class WorstCaseAccumulator:
@@ -145,20 +143,18 @@ class WorstCaseAccumulator:
             worst_column=self._worst_column,
             worst_margin=self._worst_margin,
             failures=self._failures,
-            count=self._count,
+            configurations=self._count,
         )
 
 
-@dataclass(frozen=True)
-class SweepPoint:
+class SweepPoint(NamedTuple):
     """The worst finite-difference error over all sampled configurations at one step."""
 
     eps: float
     max_error: float
 
 
-@dataclass(frozen=True)
-class EpsSweep:
+class EpsSweep(NamedTuple):
     """Error against step size: truncation dominates at large steps, rounding at small ones."""
 
     points: tuple[SweepPoint, ...]
@@ -187,8 +183,7 @@ def summarize_sweep(steps: Sequence[float], errors: Sequence[float]) -> EpsSweep
     )
 
 
-@dataclass(frozen=True)
-class ScalarWorst:
+class ScalarWorst(NamedTuple):
     """The worst of many scalar residuals: value, its threshold and where it happened."""
 
     max_error: float
@@ -196,7 +191,7 @@ class ScalarWorst:
     worst_label: str | None
     worst_margin: float
     failures: int
-    count: int
+    configurations: int
 
     @property
     def passed(self) -> bool:
@@ -237,5 +232,5 @@ class ScalarWorstTracker:
             worst_label=self._label,
             worst_margin=self._margin,
             failures=self._failures,
-            count=self._count,
+            configurations=self._count,
         )

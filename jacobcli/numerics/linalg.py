@@ -8,7 +8,7 @@ floor so that an all-zero matrix has rank 0 rather than noise-level rank).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -19,8 +19,7 @@ DEFAULT_ABS_TOL = 1e-10
 """Absolute floor of the rank threshold (in the units of the matrix entries)."""
 
 
-@dataclass(frozen=True)
-class SvdAnalysis:
+class SvdAnalysis(NamedTuple):
     """Thin SVD ``A = U diag(s) V^T`` of an m x n matrix, with its numerical rank.
 
     ``left`` is m x k and ``right`` is n x k with k = min(m, n); ``singular_values`` are in

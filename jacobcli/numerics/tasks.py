@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -29,8 +29,7 @@ MIXED_UNITS_WARNING = (
 )
 
 
-@dataclass(frozen=True)
-class TaskSpec:
+class TaskSpec(NamedTuple):
     """Selected rows (indices into ``[vx..wz]``), their labels and weights.
 
     ``weights`` has one positive entry per selected row; ``weighted`` is True when the user

@@ -40,7 +40,7 @@ def frame_block(frame: FrameRef | None) -> dict[str, Any] | None:
         return None
     return {
         "name": frame.name,
-        "index": frame.index,
+        "index": frame.frame_id,
         "kind": frame.kind,
         "parent_joint": frame.parent_joint,
         "note": frame.note,

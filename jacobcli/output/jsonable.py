@@ -41,6 +41,11 @@ def to_jsonable(value: Any, non_finite: list[str] | None = None, path: str = "$"
         return str(value)
     if hasattr(value, "tolist") and hasattr(value, "dtype"):  # numpy arrays and scalars
         return to_jsonable(value.tolist(), non_finite, path)
+    if isinstance(value, tuple) and hasattr(value, "_fields"):  # a NamedTuple record
+        return {
+            name: to_jsonable(item, non_finite, f"{path}.{name}")
+            for name, item in zip(value._fields, value, strict=True)
+        }
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {
             f.name: to_jsonable(getattr(value, f.name), non_finite, f"{path}.{f.name}")
@@ -115,6 +120,8 @@ def _is_container(value: Any) -> bool:
     """Written piece by piece: objects, streams, and arrays of objects (records)."""
     if isinstance(value, Mapping | JsonStream):
         return True
+    if isinstance(value, tuple) and hasattr(value, "_fields"):  # a record, not an array
+        return False
     return isinstance(value, list | tuple) and bool(value) and isinstance(value[0], Mapping)
 
 

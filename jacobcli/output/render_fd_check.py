@@ -35,7 +35,7 @@ def _worst_case_json(worst: WorstCase, labels: Sequence[str]) -> dict[str, Any]:
         "worst_column": _label(labels, worst.worst_column),
         "worst_error_over_allowed": worst.worst_margin,
         "failures": worst.failures,
-        "count": worst.count,
+        "count": worst.configurations,
     }
 
 
@@ -239,7 +239,7 @@ def render_fd_check(console: Console, result: FdCheckResult) -> None:
             [
                 ("frame", f"{safe(result.frame.name)} ({result.frame.kind})"),
                 ("reference", result.reference.value),
-                ("configurations", str(worst.count)),
+                ("configurations", str(worst.configurations)),
                 ("eps / atol / rtol", f"{result.eps:g} / {result.atol:g} / {result.rtol:g}"),
                 ("seed", str(result.seed)),
                 ("max |J - J_fd|", number(worst.max_abs, 3)),
@@ -252,7 +252,7 @@ def render_fd_check(console: Console, result: FdCheckResult) -> None:
                     f"configuration {safe(worst.worst_label or '-')}, column "
                     f"{safe(_label(labels, worst.worst_column) or '-')}",
                 ),
-                ("failed configurations", f"{worst.failures} of {worst.count}"),
+                ("failed configurations", f"{worst.failures} of {worst.configurations}"),
             ],
             title="Finite-difference check",
         )

@@ -15,14 +15,29 @@ if TYPE_CHECKING:
     from rich.table import Table
     from rich.tree import Tree
 
+    from jacobcli.kinematics.joints import JointInfo
+    from jacobcli.kinematics.robot import FrameRef
+
+
+def _joint_json(joint: JointInfo) -> dict[str, Any]:
+    """One joint's record; its Pinocchio joint id is ``index`` in the schema."""
+    fields = to_jsonable(joint._asdict())
+    return {"index": fields.pop("joint_id"), **fields}
+
+
+def _frame_json(frame: FrameRef) -> dict[str, Any]:
+    """One frame's record; its Pinocchio frame id is ``index`` in the schema."""
+    fields = to_jsonable(frame._asdict())
+    return {"index": fields.pop("frame_id"), **fields}
+
 
 def inspect_json(result: InspectResult) -> dict[str, Any]:
     """The ``result`` block of the JSON envelope."""
-    document: dict[str, Any] = {"joints": to_jsonable(result.joints)}
+    document: dict[str, Any] = {"joints": [_joint_json(j) for j in result.joints]}
     if result.tree is not None:
         document["tree"] = tree_rows(result.tree)
     if result.frames is not None:
-        document["frames"] = to_jsonable(result.frames)
+        document["frames"] = [_frame_json(f) for f in result.frames]
     report = result.frame_report
     if report is not None:
         document["chain"] = list(report.chain)

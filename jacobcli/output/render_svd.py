@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from jacobcli.commands.svd import SvdEvaluation, SvdReport
-from jacobcli.output.jsonable import JsonStream, labelled_matrix
+from jacobcli.commands.svd import SvdEvaluation, SvdReport, SvdStatistics
+from jacobcli.output.jsonable import JsonStream, labelled_matrix, to_jsonable
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
 from jacobcli.output.text import safe
 
@@ -49,8 +49,16 @@ def svd_json(report: SvdReport) -> dict[str, Any]:
         "mixed_units": report.task.mixed_units,
         "generic_rank": report.generic_rank,
         "evaluations": JsonStream(_evaluation_json(report, e) for e in report.evaluations),
-        "statistics": report.statistics,
+        "statistics": _statistics_json(report.statistics),
     }
+
+
+def _statistics_json(statistics: SvdStatistics | None) -> dict[str, Any] | None:
+    """Workspace statistics; the number of configurations is ``count`` in the schema."""
+    if statistics is None:
+        return None
+    fields = to_jsonable(statistics._asdict())
+    return {"count": fields.pop("configurations"), **fields}
 
 
 def _dominant(vector_values: Any, labels: tuple[str, ...]) -> str:
@@ -135,7 +143,7 @@ def render_svd(console: Console, report: SvdReport) -> None:
     console.print(
         key_value_table(
             [
-                ("configurations", str(stats.count)),
+                ("configurations", str(stats.configurations)),
                 (
                     "min singular value (min / median / max)",
                     f"{number(stats.min_sigma_min)} / {number(stats.median_sigma_min)} / "

@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING, NamedTuple, TextIO
 
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport
@@ -19,8 +18,7 @@ MACHINE_FORMATS = frozenset({"json", "junit", "sarif"})
 """Formats whose output is one document (no summary line is appended to them)."""
 
 
-@dataclass(frozen=True)
-class ReportStyle:
+class ReportStyle(NamedTuple):
     """Presentation switches: colour for the table, and how much the human formats say."""
 
     color: str = "auto"
