@@ -36,6 +36,7 @@ typecheck:
 
 # Timings against their anchors, measured side by side (see README, Performance); never fails.
 bench:
+	$(BIN)/python -m compileall -q jacobcli
 	$(BIN)/python bench/run.py
 
 clean:

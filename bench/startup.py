@@ -21,7 +21,15 @@ ANCHORS = {
     "import typer": [PYTHON, "-c", "import typer"],
     "import pinocchio": [PYTHON, "-c", "import pinocchio"],
     "import typer, rich, pinocchio": [PYTHON, "-c", "import typer, rich, pinocchio"],
+    "the same, garbage collection off": [
+        PYTHON,
+        "-c",
+        "import gc; gc.disable(); import typer, rich, pinocchio",
+    ],
 }
+"""The last anchor shows what jacob's start-up gains from pausing the cyclic collector
+(:mod:`jacobcli.cli.collector`) on the imports alone; the targets are against ``import
+pinocchio`` as Python runs it by default."""
 USAGE_ERROR = "jacob inspect --bogus (usage error)"
 LIGHT = {
     "jacob --help": [JACOB, "--help"],

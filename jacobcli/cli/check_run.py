@@ -31,6 +31,7 @@ from jacobcli.checks.settings import (
     split_list,
     validate_rule_keys,
 )
+from jacobcli.cli import collector
 from jacobcli.errors import UsageError
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
 from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
@@ -221,6 +222,7 @@ def run(args: CheckArgs) -> int:
         memory=settings.file_memory or DEFAULT_FILE_MEMORY,
     )
     show_progress = len(requests) > 1 and sys.stderr.isatty() and not args.quiet
+    collector.resume()  # start-up is over: the files are the work
     results = check_files(
         requests,
         plan,

@@ -100,11 +100,15 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def own_process() -> None:
-    """Settings for a process jacob owns: one OpenBLAS thread (unless the user chose).
+    """Settings for a process jacob owns: one OpenBLAS thread (unless the user chose), and
+    cyclic garbage collection paused until the robot is loaded (:mod:`jacobcli.cli.collector`).
 
     Set before numpy loads: jacob's matrices are 6 x nv, where BLAS threads only cost start-up
     and contend with ``jacob check --jobs``.
     """
+    from jacobcli.cli import collector
+
+    collector.pause()
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 

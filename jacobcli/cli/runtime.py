@@ -27,11 +27,14 @@ def load_robot(common: CommonArgs) -> Robot:
     the model of a valid one, so refused input costs no Pinocchio import. Commands should call
     this before importing their numerical modules.
     """
+    from jacobcli.cli import collector
     from jacobcli.loading.loader import load_description, robot_from_description
 
     options = common.load_options()
     description = load_description(options)
-    return robot_from_description(description, options)
+    robot = robot_from_description(description, options)
+    collector.resume()
+    return robot
 
 
 def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) -> FrameRef | None:
