@@ -5,6 +5,8 @@ Regenerate the golden files: ``JACOB_UPDATE_GOLDEN=1 .venv/bin/pytest tests/test
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import xml.etree.ElementTree as ET
@@ -225,3 +227,25 @@ def test_readme_rules_table_matches_the_registry() -> None:
         "README rules table is stale: run .venv/bin/python -m jacobcli.checks.rules_table "
         "--write README.md"
     )
+
+
+def test_verbose_table_says_why_frames_were_left_out(tmp_path: Path, clean_env: object) -> None:
+    """A rule that ran carries the engine's note (leaf links no joint moves) in --verbose."""
+    urdf = tmp_path / "camera_on_arm.urdf"
+    urdf.write_text(
+        """<robot name="r">
+  <link name="base"/><link name="arm"/><link name="camera"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="mount" type="fixed"><parent link="base"/><child link="camera"/></joint>
+</robot>
+""",
+        encoding="utf-8",
+    )
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = main(["check", str(urdf), "--format", "table", "--verbose", "--color", "never"])
+    text = " ".join(out.getvalue().split())
+    assert code == 0, text
+    assert "(frames: arm)" in text
+    assert "J201 jacobian-fd-mismatch: ran (1 leaf link(s) moved by no joint not checked" in text

@@ -343,3 +343,21 @@ def test_mimic_treatment_in_the_table(clean_env) -> None:
     assert "mimic of left_finger_joint" in honoured
     independent = run_jacob(["inspect", SAMPLES / "gripper_mimic.urdf", "--no-mimic"]).stdout
     assert "(treated as independent joints)" in independent
+
+
+@pytest.mark.parametrize("memfd", [True, False], ids=["memfd", "temporary-file"])
+def test_parser_output_on_descriptor_2_is_captured_and_the_descriptor_restored(
+    memfd: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import os
+
+    from jacobcli.loading.pinocchio_build import captured_stderr_fd
+
+    if not memfd:
+        monkeypatch.delattr(os, "memfd_create", raising=False)
+    before = os.fstat(2)
+    with captured_stderr_fd() as lines:
+        os.write(2, b"Error: joint 'j1' has no parent\n\n  second line  \n")
+    assert lines == ["Error: joint 'j1' has no parent", "second line"]
+    after = os.fstat(2)
+    assert (after.st_dev, after.st_ino) == (before.st_dev, before.st_ino)

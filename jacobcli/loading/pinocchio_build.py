@@ -9,9 +9,8 @@ from __future__ import annotations
 
 import contextlib
 import os
-import tempfile
 from collections.abc import Iterator
-from typing import Any, NamedTuple
+from typing import IO, Any, NamedTuple
 
 from jacobcli.errors import ModelBuildError
 
@@ -26,11 +25,20 @@ class BuiltModel(NamedTuple):
     warnings: tuple[str, ...]
 
 
+def _scratch_file() -> IO[bytes]:
+    """An anonymous read-write file: in memory where Linux offers it, else a temporary file."""
+    if hasattr(os, "memfd_create"):
+        return open(os.memfd_create("jacob-stderr"), "w+b")
+    import tempfile  # imports random: only where memfd is missing
+
+    return tempfile.TemporaryFile(mode="w+b")
+
+
 @contextlib.contextmanager
 def captured_stderr_fd() -> Iterator[list[str]]:
-    """Redirect file descriptor 2 to a temporary file; yield a list filled with its lines."""
+    """Redirect file descriptor 2 to a scratch file; yield a list filled with its lines."""
     lines: list[str] = []
-    with tempfile.TemporaryFile(mode="w+b") as sink:
+    with _scratch_file() as sink:
         saved = os.dup(2)
         try:
             os.dup2(sink.fileno(), 2)

@@ -13,7 +13,7 @@ from jacobcli.output.reporters import ReportStyle, summary_line
 from jacobcli.output.text import safe
 
 if TYPE_CHECKING:
-    from jacobcli.checks.report import CheckReport, FileResult
+    from jacobcli.checks.report import CheckReport, FileResult, RuleRun
 
 STYLES = {Severity.ERROR: "bold red", Severity.WARNING: "yellow", Severity.INFO: "cyan"}
 
@@ -35,6 +35,13 @@ def _findings_table(result: FileResult) -> Table:
     return table
 
 
+def _run_state(run: RuleRun) -> str:
+    """``ran``, ``ran (note)`` or ``skipped: reason``."""
+    if run.status is RunStatus.RAN:
+        return f"ran ({run.reason})" if run.reason else "ran"
+    return f"skipped: {run.reason}"
+
+
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
     """Write one block per file (files without findings as one line unless quiet)."""
     console = make_console(style.color, file=stream)
@@ -48,7 +55,7 @@ def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
             console.print(_findings_table(result))
         if style.verbose:
             for run in result.runs:
-                state = "ran" if run.status is RunStatus.RAN else f"skipped: {run.reason}"
+                state = _run_state(run)
                 console.print(f"  [dim]{run.rule_id} {safe(run.rule_name)}: {safe(state)}[/]")
     summary = report.summary()
     colour = "red" if report.exit_code() else "green"
