@@ -8,9 +8,9 @@ import sys
 import numpy as np
 from rules_support import RULE_SAMPLES, SAMPLES_ROOT, make_context, run_all
 
+from jacobcli.checks.frame_kinematics import FD_OPTIONS, frame_kinematics
 from jacobcli.checks.model import Severity
 from jacobcli.checks.rules_common import run_rule
-from jacobcli.checks.rules_kinematics import FD_OPTIONS, frame_kinematics
 
 SETTINGS = {"samples": 4}
 

@@ -21,6 +21,7 @@ RULE_MODULES: tuple[str, ...] = (
     "rules_limits",
     "rules_dynamics",
     "rules_kinematics",
+    "rules_identities",
     "rules_rank",
 )
 """Modules under ``jacobcli.checks`` that define rules (imported by :func:`all_rules`)."""

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING, NamedTuple, Protocol
 
 import numpy as np
 
+from jacobcli.commands.fd_identities import CheckSummary, IdentityTrackers
 from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.consistency import IdentityEvaluator
 from jacobcli.kinematics.fd_kernel import WORLD_COMPARISON, FrameFiniteDifference
@@ -33,7 +34,6 @@ from jacobcli.numerics.finite_difference import (
     SWEEP_STEPS,
     EpsSweep,
     ErrorStats,
-    ScalarWorst,
     ScalarWorstTracker,
     WorstCase,
     WorstCaseAccumulator,
@@ -87,21 +87,6 @@ def compare_jacobian(
     scale = float(np.max(np.abs(analytic), initial=0.0))
     allowed = allowed_error(atol, rtol, scale)
     return JacobianComparison(stats=stats, allowed=allowed, passed=bool(stats.max_abs <= allowed))
-
-
-class CheckSummary(NamedTuple):
-    """One named check over every configuration: worst residual, threshold, verdict."""
-
-    name: str
-    description: str
-    applicable: bool
-    worst: ScalarWorst
-    note: str | None = None
-
-    @property
-    def passed(self) -> bool:
-        """True when not applicable or no configuration failed."""
-        return not self.applicable or self.worst.passed
 
 
 class ConfigurationSummary(NamedTuple):
@@ -182,81 +167,6 @@ def jacobian_fd_sweep(
     return summarize_sweep(steps, errors)
 
 
-class _IdentityTrackers:
-    """Worst cases of checks (a)-(d) over the configurations."""
-
-    def __init__(self, atol: float, rtol: float) -> None:
-        self.velocity = ScalarWorstTracker(atol, rtol)
-        self.frames = ScalarWorstTracker(atol, rtol)
-        self.time_variation = ScalarWorstTracker(atol, rtol)
-        self.null_space = ScalarWorstTracker(atol, rtol)
-        self.redundant = 0
-        self.rank_min: int | None = None
-        self.count = 0
-
-    def wants_more(self, limit: int | None) -> bool:
-        """True while fewer than ``limit`` configurations were checked."""
-        return limit is None or self.count < limit
-
-    def add(
-        self, evaluator: IdentityEvaluator, label: str, q: np.ndarray, v: np.ndarray, eps: float
-    ) -> None:
-        errors = evaluator.evaluate(q, v, eps)
-        self.count += 1
-        self.velocity.add(label, errors.velocity, errors.velocity_scale)
-        self.frames.add(label, errors.reference_frames, errors.reference_frames_scale)
-        self.time_variation.add(label, errors.time_variation, errors.time_variation_scale)
-        null = errors.null_space
-        self.rank_min = null.rank if self.rank_min is None else min(self.rank_min, null.rank)
-        if null.redundant:
-            self.redundant += 1
-            self.null_space.add(label, max(null.jn_error, null.idempotence_error), 1.0)
-
-    def summaries(self, reference: Reference, ncols: int, total: int) -> list[CheckSummary]:
-        ref = reference.value
-        subset = (
-            None if self.count == total else f"at the first {self.count} of {total} configurations"
-        )
-        rank_note = f"rank of J over the {ncols} supporting columns: min {self.rank_min}"
-        return [
-            CheckSummary(
-                "jacobian-velocity",
-                f"J q̇ against Pinocchio's frame velocity ({ref}) at random joint velocities",
-                True,
-                self.velocity.result(),
-                note=subset,
-            ),
-            CheckSummary(
-                "reference-frames",
-                "J_world = Ad(oMf) J_local and J_lwa = blockdiag(R, R) J_local",
-                True,
-                self.frames.result(),
-                note=subset,
-            ),
-            CheckSummary(
-                "time-variation",
-                f"dJ/dt ({ref}) against central differences of J along q̇",
-                True,
-                self.time_variation.result(),
-                note=subset,
-            ),
-            CheckSummary(
-                "null-space",
-                "N = I - J⁺J satisfies J N = 0 and N N = N (redundant configurations)",
-                self.redundant > 0,
-                self.null_space.result(),
-                note="; ".join(
-                    part
-                    for part in (
-                        rank_note if self.redundant else f"not redundant anywhere; {rank_note}",
-                        subset,
-                    )
-                    if part
-                ),
-            ),
-        ]
-
-
 class FdChecker:
     """:func:`fd_check` one configuration at a time, keeping worst cases and counts only.
 
@@ -294,7 +204,7 @@ class FdChecker:
         self._others = np.flatnonzero(outside)
         self._accumulator = WorstCaseAccumulator(robot.nv)
         self._zero_columns = ScalarWorstTracker(0.0, 0.0)
-        self._identities = _IdentityTrackers(atol, rtol) if extra_checks and robot.nv else None
+        self._identities = IdentityTrackers(atol, rtol) if extra_checks and robot.nv else None
         self._evaluator: IdentityEvaluator | None = None
         self._velocity_rng: np.random.Generator | None = None
         if self._identities is not None:

@@ -5,7 +5,8 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Any
 
-from jacobcli.commands.fd_check import CheckSummary, ConfigurationSummary, FdCheckResult
+from jacobcli.commands.fd_check import ConfigurationSummary, FdCheckResult
+from jacobcli.commands.fd_identities import CheckSummary
 from jacobcli.numerics.finite_difference import EpsSweep, ScalarWorst, WorstCase
 from jacobcli.output.jsonable import JsonObjectStream, JsonStream
 from jacobcli.output.tables import key_value_table, number
