@@ -159,3 +159,14 @@ def test_cli_runner_on_build_app() -> None:
     assert '"nv": 2' in result.stdout
     helped = runner.invoke(app, ["--help"])
     assert helped.exit_code == 0 and "inspect" in helped.stdout
+
+
+@pytest.mark.parametrize("command", ["inspect", "svd", "ik-step", "torque", "fd-check", "check"])
+def test_help_names_what_each_value_option_takes(jacob, command: str) -> None:
+    """Repeatable and vector options show what to type (NAME=DIR, X,Y,Z), not a Python type."""
+    run = jacob([command, "--help"])
+    assert run.code == 0
+    text = " ".join(run.stdout.split())
+    assert not re.search(r"--[a-z-]+ <list\[", text)
+    assert "--package NAME=DIR" in text and "--xacro-arg NAME:=VALUE" in text
+    assert re.search(r"-f, --frame\s+FRAME", text)

@@ -11,7 +11,17 @@ SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs"
 
 
 @pytest.mark.parametrize(
-    "command", [["inspect"], ["svd"], ["torque", "--wrench", "1,0,0,0,0,0"]], ids=lambda c: c[0]
+    "command",
+    [
+        ["inspect"],
+        ["svd"],
+        ["torque", "--wrench", "1,0,0,0,0,0"],
+        ["fd-check"],
+        ["ik-step", "--twist", "0 0 0.01 0 0 0"],
+        ["ik-step", "--target-xyz", "0.1,0,0.2", "--target-rpy", "0,0,1"],
+        ["compare", "--jacobian", "not-read.json"],
+    ],
+    ids=lambda c: " ".join(c[:2]) if c[0] == "ik-step" else c[0],
 )
 def test_a_broken_tree_is_refused_without_importing_pinocchio(command: list[str]) -> None:
     code, modules = run_import_probe(*command, str(SAMPLES / "broken" / "cycle.urdf"))

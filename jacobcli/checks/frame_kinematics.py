@@ -19,8 +19,6 @@ import numpy as np
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import as_list, sample_configurations
 from jacobcli.commands.fd_check import (
-    DEFAULT_ATOL,
-    DEFAULT_RTOL,
     FdCheckResult,
     FiniteDifferenceKernel,
     fd_check,
@@ -30,7 +28,7 @@ from jacobcli.kinematics.configuration import Configuration
 from jacobcli.kinematics.fd_frames import CACHED_CONFIGURATIONS, FramesFiniteDifference
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef
-from jacobcli.numerics.finite_difference import DEFAULT_EPS
+from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
 FD_OPTIONS: Mapping[str, Any] = {
     "samples": 8,

@@ -22,14 +22,22 @@ def check_command(
     files: Annotated[
         list[str] | None,
         typer.Argument(
+            metavar="FILES",
             help="URDF/xacro files, directories or globs (default: the robots in the config).",
             show_default=False,
         ),
     ] = None,
-    urdf: Annotated[str | None, input_option("--urdf", help="A URDF or xacro file.")] = None,
+    urdf: Annotated[
+        str | None, input_option("--urdf", metavar="FILE", help="A URDF or xacro file.")
+    ] = None,
     frame: Annotated[
         list[str],
-        typer.Option("--frame", "-f", help="Frame to check (repeatable; default every leaf link)."),
+        typer.Option(
+            "--frame",
+            "-f",
+            metavar="FRAME",
+            help="Frame to check (repeatable; default every leaf link).",
+        ),
     ] = [],  # noqa: B006 - Typer needs a list default
     xacro: Annotated[
         bool | None,
@@ -37,15 +45,15 @@ def check_command(
     ] = None,
     xacro_arg: Annotated[
         list[str],
-        input_option("--xacro-arg", help="xacro argument name:=value."),
+        input_option("--xacro-arg", metavar="NAME:=VALUE", help="xacro argument name:=value."),
     ] = [],  # noqa: B006
     package: Annotated[
         list[str],
-        input_option("--package", help="Package location NAME=DIR."),
+        input_option("--package", metavar="NAME=DIR", help="Package location NAME=DIR."),
     ] = [],  # noqa: B006
     package_path: Annotated[
         list[str],
-        input_option("--package-path", help="Directory searched for packages."),
+        input_option("--package-path", metavar="DIR", help="Directory searched for packages."),
     ] = [],  # noqa: B006
     root_joint: Annotated[
         str | None,
@@ -58,7 +66,9 @@ def check_command(
     exclude: Annotated[
         list[str],
         input_option(
-            "--exclude", help="Glob of paths skipped in directories and globs (repeatable)."
+            "--exclude",
+            metavar="GLOB",
+            help="Glob of paths skipped in directories and globs (repeatable).",
         ),
     ] = [],  # noqa: B006
     untrusted: Annotated[
@@ -67,15 +77,19 @@ def check_command(
     ] = False,
     select: Annotated[
         list[str],
-        rules_option("--select", help="Rules to run: ids, prefixes (J2) or names."),
+        rules_option(
+            "--select", metavar="RULES", help="Rules to run: ids, prefixes (J2) or names."
+        ),
     ] = [],  # noqa: B006
     ignore: Annotated[
         list[str],
-        rules_option("--ignore", help="Rules not to run: ids, prefixes or names."),
+        rules_option("--ignore", metavar="RULES", help="Rules not to run: ids, prefixes or names."),
     ] = [],  # noqa: B006
     severity: Annotated[
         list[str],
-        rules_option("--severity", help="Override a rule's severity: J112=error."),
+        rules_option(
+            "--severity", metavar="RULE=LEVEL", help="Override a rule's severity: J112=error."
+        ),
     ] = [],  # noqa: B006
     fail_on: Annotated[
         str | None,

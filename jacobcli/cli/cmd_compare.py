@@ -141,7 +141,12 @@ def compare_command(
     ] = None,
     frame_name: Annotated[
         str | None,
-        compare_option("--frame", "-f", help="Frame (default: the file's, else the leaf link)."),
+        compare_option(
+            "--frame",
+            "-f",
+            metavar="FRAME",
+            help="Frame (default: the file's, else the leaf link).",
+        ),
     ] = None,
     reference_text: Annotated[
         str | None,

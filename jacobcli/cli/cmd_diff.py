@@ -41,15 +41,30 @@ def diff_command(
     ] = None,
     xacro_arg: Annotated[
         list[str] | None,
-        typer.Option("--xacro-arg", help="xacro argument name:=value.", rich_help_panel=INPUT),
+        typer.Option(
+            "--xacro-arg",
+            metavar="NAME:=VALUE",
+            help="xacro argument name:=value.",
+            rich_help_panel=INPUT,
+        ),
     ] = None,
     package: Annotated[
         list[str] | None,
-        typer.Option("--package", help="Package location NAME=DIR.", rich_help_panel=INPUT),
+        typer.Option(
+            "--package",
+            metavar="NAME=DIR",
+            help="Package location NAME=DIR.",
+            rich_help_panel=INPUT,
+        ),
     ] = None,
     package_path: Annotated[
         list[str] | None,
-        typer.Option("--package-path", help="Directory with package.xml.", rich_help_panel=INPUT),
+        typer.Option(
+            "--package-path",
+            metavar="DIR",
+            help="Directory with package.xml.",
+            rich_help_panel=INPUT,
+        ),
     ] = None,
     root_joint: Annotated[
         str,
@@ -63,7 +78,13 @@ def diff_command(
     ] = False,
     frame: Annotated[
         list[str] | None,
-        typer.Option("--frame", "-f", help="Only these frames (repeatable).", rich_help_panel=DIFF),
+        typer.Option(
+            "--frame",
+            "-f",
+            metavar="FRAME",
+            help="Only these frames (repeatable).",
+            rich_help_panel=DIFF,
+        ),
     ] = None,
     reference: Annotated[
         str,

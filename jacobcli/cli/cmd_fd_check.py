@@ -47,11 +47,8 @@ def fd_check_command(
     ] = True,
 ) -> int:
     """Check a frame Jacobian against finite differences; exit 1 when it is wrong."""
-    from jacobcli.commands.fd_check import DEFAULT_ATOL, DEFAULT_RTOL, FdChecker
     from jacobcli.errors import UsageError
-    from jacobcli.numerics.finite_difference import DEFAULT_EPS
-    from jacobcli.output.envelope import make_envelope
-    from jacobcli.output.render_fd_check import fd_check_json_stream, render_fd_check
+    from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
     step = DEFAULT_EPS if eps is None else eps
     absolute = DEFAULT_ATOL if atol is None else atol
@@ -64,6 +61,11 @@ def fd_check_command(
         common, default_samples=DEFAULT_SAMPLES
     )
     runtime.warn(common, warnings, file=robot.description.display_name)
+    # Pinocchio's kinematics only for a file that loaded
+    from jacobcli.commands.fd_check import FdChecker
+    from jacobcli.output.envelope import make_envelope
+    from jacobcli.output.render_fd_check import fd_check_json_stream, render_fd_check
+
     checker = FdChecker(
         robot,
         frame,

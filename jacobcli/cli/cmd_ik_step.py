@@ -22,20 +22,26 @@ def ik_step_command(
     twist: Annotated[
         str | None,
         target_option(
-            "--twist", help="Desired twist 'vx vy vz wx wy wz' (m/s, rad/s) in --reference."
+            "--twist",
+            metavar="'VX VY VZ WX WY WZ'",
+            help="Desired twist 'vx vy vz wx wy wz' (m/s, rad/s) in --reference.",
         ),
     ] = None,
     target_xyz: Annotated[
         str | None,
-        target_option("--target-xyz", help="Target position x,y,z (m, world)."),
+        target_option("--target-xyz", metavar="X,Y,Z", help="Target position x,y,z (m, world)."),
     ] = None,
     target_rpy: Annotated[
         str | None,
-        target_option("--target-rpy", help="Target orientation r,p,y (rad, world)."),
+        target_option(
+            "--target-rpy", metavar="R,P,Y", help="Target orientation r,p,y (rad, world)."
+        ),
     ] = None,
     target_quat: Annotated[
         str | None,
-        target_option("--target-quat", help="Target orientation quaternion x,y,z,w."),
+        target_option(
+            "--target-quat", metavar="X,Y,Z,W", help="Target orientation quaternion x,y,z,w."
+        ),
     ] = None,
     gain: Annotated[float, solver_option("--gain", help="Pose error gain (1/s).")] = 1.0,
     task: Annotated[
@@ -49,7 +55,7 @@ def ik_step_command(
     ] = None,
     task_weights: Annotated[
         str | None,
-        solver_option("--task-weights", help="One weight per task row."),
+        solver_option("--task-weights", metavar="W1,W2,...", help="One weight per task row."),
     ] = None,
     length_scale: Annotated[
         float | None,
@@ -104,12 +110,8 @@ def ik_step_command(
     """One velocity IK step toward a twist or pose: qdot, q_next, tracking, gains, limits."""
     import numpy as np
 
-    from jacobcli.commands.ik_step import IkSettings, PoseTarget, ik_run, rotation_from
-    from jacobcli.commands.joint_columns import joint_columns
-    from jacobcli.commands.svd import generic_rank
     from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import make_task, parse_numbers
-    from jacobcli.output.render_ik_step import ik_json, render_ik
 
     pose_given = target_xyz is not None or target_rpy is not None or target_quat is not None
     if (twist is None) == (not pose_given):
@@ -125,8 +127,7 @@ def ik_step_command(
     spec = make_task(
         task, parse_numbers(task_weights, "--task-weights") if task_weights else None, length_scale
     )
-    twist_values = None
-    target = None
+    twist_values = xyz = rpy = quat = None
     if twist is not None:
         twist_values = np.asarray(parse_numbers(twist, "--twist"))
         if twist_values.shape != (6,):
@@ -135,12 +136,20 @@ def ik_step_command(
         xyz = parse_numbers(target_xyz, "--target-xyz") if target_xyz else None
         if xyz is not None and len(xyz) != 3:
             raise UsageError("--target-xyz expects 3 numbers x,y,z")
-        rotation = rotation_from(
-            parse_numbers(target_rpy, "--target-rpy") if target_rpy else None,
-            parse_numbers(target_quat, "--target-quat") if target_quat else None,
-        )
+        rpy = parse_numbers(target_rpy, "--target-rpy") if target_rpy else None
+        quat = parse_numbers(target_quat, "--target-quat") if target_quat else None
+    robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
+    # Pinocchio (and the IK modules) only for a file that loaded
+    from jacobcli.commands.ik_step import IkSettings, PoseTarget, ik_run, rotation_from
+    from jacobcli.commands.joint_columns import joint_columns
+    from jacobcli.commands.svd import generic_rank
+    from jacobcli.output.render_ik_step import ik_json, render_ik
+
+    target = None
+    if twist_values is None:
         target = PoseTarget(
-            translation=np.asarray(xyz) if xyz is not None else None, rotation=rotation
+            translation=np.asarray(xyz) if xyz is not None else None,
+            rotation=rotation_from(rpy, quat),
         )
     settings = IkSettings(
         task=spec,
@@ -155,7 +164,6 @@ def ik_step_command(
         respect_velocity_limits=respect_velocity_limits,
         rank_tol=rank_tol,
     )
-    robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     generic = generic_rank(robot, frame, reference, spec, seed=common.seed, rank_tol=rank_tol)
     runs = [
         ik_run(

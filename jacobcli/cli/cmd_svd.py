@@ -17,7 +17,10 @@ def svd_command(
     common: CommonArgs,
     task: Annotated[str, typer.Option("--task", "-t", help=TASK_HELP)] = "all",
     weights: Annotated[
-        str | None, typer.Option("--weights", help="One positive weight per task row: w1,w2,...")
+        str | None,
+        typer.Option(
+            "--weights", metavar="W1,W2,...", help="One positive weight per task row: w1,w2,..."
+        ),
     ] = None,
     length_scale: Annotated[
         float | None,

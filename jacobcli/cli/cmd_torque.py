@@ -19,7 +19,9 @@ GRAVITY_HELP = "Add g(q), the torque holding the pose against gravity: tau = g(q
 @shared_options(frame=True, configuration=True)
 def torque_command(
     common: CommonArgs,
-    wrench: Annotated[str, typer.Option("--wrench", "-w", help=WRENCH_HELP)] = "0,0,0,0,0,0",
+    wrench: Annotated[
+        str, typer.Option("--wrench", "-w", metavar="FX,FY,FZ,TX,TY,TZ", help=WRENCH_HELP)
+    ] = "0,0,0,0,0,0",
     gravity: Annotated[bool, typer.Option("--gravity", help=GRAVITY_HELP)] = False,
     fail_over_limit: Annotated[
         bool,

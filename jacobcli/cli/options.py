@@ -39,7 +39,10 @@ def _input_parameters() -> list[inspect.Parameter]:
             Annotated[
                 str | None,
                 typer.Option(
-                    "--urdf", help="URDF or xacro file (or - for stdin).", rich_help_panel=INPUT
+                    "--urdf",
+                    metavar="FILE",
+                    help="URDF or xacro file (or - for stdin).",
+                    rich_help_panel=INPUT,
                 ),
             ],
             None,
@@ -62,6 +65,7 @@ def _input_parameters() -> list[inspect.Parameter]:
                 list[str],
                 typer.Option(
                     "--xacro-arg",
+                    metavar="NAME:=VALUE",
                     help="xacro argument name:=value (repeatable).",
                     rich_help_panel=INPUT,
                 ),
@@ -74,6 +78,7 @@ def _input_parameters() -> list[inspect.Parameter]:
                 list[str],
                 typer.Option(
                     "--package",
+                    metavar="NAME=DIR",
                     help="Package location NAME=DIR for package:// and $(find) (repeatable).",
                     rich_help_panel=INPUT,
                 ),
@@ -86,6 +91,7 @@ def _input_parameters() -> list[inspect.Parameter]:
                 list[str],
                 typer.Option(
                     "--package-path",
+                    metavar="DIR",
                     help="Directory searched for package.xml files (repeatable).",
                     rich_help_panel=INPUT,
                 ),
@@ -137,7 +143,10 @@ def _frame_parameters(multiple: bool) -> list[inspect.Parameter]:
         _p(
             "frame",
             Annotated[
-                list[str], typer.Option("--frame", "-f", help=frame_help, rich_help_panel=FRAME)
+                list[str],
+                typer.Option(
+                    "--frame", "-f", metavar="FRAME", help=frame_help, rich_help_panel=FRAME
+                ),
             ],
             [],
         ),
@@ -165,6 +174,7 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
                 str | None,
                 typer.Option(
                     "--q",
+                    metavar="Q1,Q2,...",
                     help="Raw Pinocchio configuration v1,v2,... (length nq).",
                     rich_help_panel=CONFIG,
                 ),
@@ -178,6 +188,7 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
                 typer.Option(
                     "--joint",
                     "-j",
+                    metavar="NAME=VALUE",
                     help="Joint value NAME=VALUE in rad or m (repeatable; the rest neutral).",
                     rich_help_panel=CONFIG,
                 ),
@@ -343,7 +354,9 @@ def shared_options(
             default=None,
             annotation=Annotated[
                 str | None,
-                typer.Argument(help="URDF or xacro file, or - for stdin.", show_default=False),
+                typer.Argument(
+                    metavar="FILE", help="URDF or xacro file, or - for stdin.", show_default=False
+                ),
             ],
         )
         shared = _input_parameters() + _output_parameters()

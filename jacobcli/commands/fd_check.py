@@ -30,7 +30,9 @@ from jacobcli.kinematics.fd_kernel import WORLD_COMPARISON, FrameFiniteDifferenc
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.finite_difference import (
+    DEFAULT_ATOL,
     DEFAULT_EPS,
+    DEFAULT_RTOL,
     SWEEP_STEPS,
     EpsSweep,
     ErrorStats,
@@ -45,8 +47,6 @@ from jacobcli.numerics.finite_difference import (
 if TYPE_CHECKING:  # the cross-check (and yourdfpy) is imported only when asked for
     from jacobcli.commands.fd_cross_check import CrossParserSummary, CrossParserTracker
 
-DEFAULT_ATOL = 1e-6
-DEFAULT_RTOL = 1e-5
 IDENTITY_CHECK_LIMIT = 200
 """The identity checks (a)-(d) run at the first this-many configurations (they test Pinocchio's
 algorithms, not the file, and cost ~2x the FD kernel); the FD comparison runs at all of them."""

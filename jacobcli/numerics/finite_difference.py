@@ -15,6 +15,10 @@ import numpy as np
 DEFAULT_EPS = 1e-5
 """Default central-difference step (rad or m per tangent direction): the sweep minimum on
 Panda, UR5 and the sample robots (error ~1e-11, against ~1e-10 at 1e-6)."""
+DEFAULT_ATOL = 1e-6
+DEFAULT_RTOL = 1e-5
+"""Default tolerances of the finite-difference check: a configuration passes when
+``max |J - J_fd| <= atol + rtol * max |J|``."""
 
 SWEEP_STEPS: tuple[float, ...] = tuple(10.0**-k for k in range(1, 11))
 """Steps of ``--eps-sweep``: 1e-1 down to 1e-10."""
