@@ -153,3 +153,75 @@ def test_new_joint_sits_at_neutral(tmp_path, old_robot):
     # The new column is the flange z axis in world axes (a unit vector, no linear part).
     assert 1 / np.sqrt(3) - 1e-9 <= tcp.max_jacobian <= 1 + 1e-9
     assert np.isfinite(tcp.manipulability_new[0])
+
+
+XACRO_MAIN = """<?xml version="1.0"?>
+<robot name="pkg_arm" xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:include filename="$(find my_arm)/urdf/arm.xacro"/>
+  <xacro:include filename="parts/tool.xacro"/>
+  <link name="base"/>
+  <xacro:arm parent="base"/>
+  <xacro:tool parent="link1"/>
+</robot>
+"""
+XACRO_ARM = """<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="arm" params="parent">
+    <joint name="joint1" type="revolute">
+      <parent link="${parent}"/><child link="link1"/>
+      <origin xyz="0 0 ${height}" rpy="0 0 0"/><axis xyz="0 0 1"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/>
+    </joint>
+    <link name="link1"/>
+  </xacro:macro>
+  <xacro:property name="height" value="0.15"/>
+</robot>
+"""
+XACRO_TOOL = """<?xml version="1.0"?>
+<robot xmlns:xacro="http://www.ros.org/wiki/xacro">
+  <xacro:macro name="tool" params="parent">
+    <joint name="tool_joint" type="fixed">
+      <parent link="${parent}"/><child link="tool"/><origin xyz="0.1 0 0" rpy="0 0 0"/>
+    </joint>
+    <link name="tool"/>
+  </xacro:macro>
+</robot>
+"""
+
+
+@pytest.mark.skipif(shutil.which("git") is None, reason="git not installed")
+def test_a_xacro_at_a_revision_brings_its_includes_and_packages(jacob, tmp_path, monkeypatch):
+    """Includes (relative and through $(find)) are read as they were at the revision."""
+    repo = tmp_path / "repo"
+    files = {
+        "my_arm/package.xml": "<package><name>my_arm</name></package>\n",
+        "my_arm/urdf/robot.urdf.xacro": XACRO_MAIN,
+        "my_arm/urdf/arm.xacro": XACRO_ARM,
+        "my_arm/urdf/parts/tool.xacro": XACRO_TOOL,
+    }
+    for relative, text in files.items():
+        (repo / relative).parent.mkdir(parents=True, exist_ok=True)
+        (repo / relative).write_text(text)
+
+    def git(*args: str) -> None:
+        subprocess.run(["git", *args], cwd=repo, check=True, capture_output=True)
+
+    git("init", "-q")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "-m", "one")
+    # The working copy raises joint1 by 2 cm and moves the tool out by 1 cm
+    (repo / "my_arm/urdf/arm.xacro").write_text(XACRO_ARM.replace('value="0.15"', 'value="0.17"'))
+    (repo / "my_arm/urdf/parts/tool.xacro").write_text(XACRO_TOOL.replace("0.1 0 0", "0.11 0 0"))
+    monkeypatch.chdir(repo / "my_arm" / "urdf")
+    old = "git:HEAD:my_arm/urdf/robot.urdf.xacro"
+    run = jacob(["diff", old, "robot.urdf.xacro", "--json", "--samples", "0"])
+    assert run.code == 0, run.stderr
+    result = run.json()["result"]
+    tool = next(f for f in result["frames"] if f["frame"] == "tool")
+    assert tool["max_position"] == pytest.approx(np.hypot(0.02, 0.01), abs=1e-12)
+    same = jacob(["diff", old, old, "--json", "--samples", "0"])
+    assert same.code == 0, same.stderr
+    assert same.json()["result"]["identical"] is True
+    monkeypatch.setattr("jacobcli.loading.revisions.MAX_TREE_FILES", 3)
+    capped = jacob(["diff", old, "robot.urdf.xacro", "--samples", "0"])
+    assert capped.code == 2 and "more than 3 description files" in capped.stderr
