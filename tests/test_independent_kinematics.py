@@ -98,10 +98,9 @@ def test_torque_from_a_wrench_is_the_transposed_second_jacobian(reference: str) 
     second = IndependentKinematics(path)
     values = _random_values(path, second.actuated(), 7)
     wrench = np.array([3.0, -2.0, 5.0, 0.4, -0.1, 0.25])
-    run = run_jacob(
-        ["torque", path, "-f", "panda_hand", *_joint_args(values), "-r", reference]
-        + ["--wrench", ",".join(str(float(v)) for v in wrench), "--json"]
-    )
+    wrench_text = ",".join(str(float(v)) for v in wrench)
+    options = ["-r", reference, "--wrench", wrench_text, "--json"]
+    run = run_jacob(["torque", path, "-f", "panda_hand", *_joint_args(values), *options])
     assert run.code == 0, run.stderr
     joints = run.json()["result"]["evaluations"][0]["joints"]
     columns = [j["joint"] for j in joints]
@@ -117,10 +116,9 @@ def test_ik_step_is_damped_least_squares_on_the_second_jacobian() -> None:
     values = _random_values(path, second.actuated(), 3)
     twist = np.array([0.05, -0.02, 0.03, 0.1, 0.0, -0.2])
     damping = 0.05
-    run = run_jacob(
-        ["ik-step", path, "-f", "tcp", *_joint_args(values), "--damping", str(damping)]
-        + ["--twist", ",".join(str(float(v)) for v in twist), "--json"]
-    )
+    twist_text = ",".join(str(float(v)) for v in twist)
+    options = ["--damping", str(damping), "--twist", twist_text, "--json"]
+    run = run_jacob(["ik-step", path, "-f", "tcp", *_joint_args(values), *options])
     assert run.code == 0, run.stderr
     qdot = run.json()["result"]["runs"][0]["step"]["qdot"]
     columns = [entry["joint"] for entry in qdot]
