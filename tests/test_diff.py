@@ -225,3 +225,16 @@ def test_a_xacro_at_a_revision_brings_its_includes_and_packages(jacob, tmp_path,
     monkeypatch.setattr("jacobcli.loading.revisions.MAX_TREE_FILES", 3)
     capped = jacob(["diff", old, "robot.urdf.xacro", "--samples", "0"])
     assert capped.code == 2 and "more than 3 description files" in capped.stderr
+
+
+def test_a_changed_mimic_reads_with_its_field_names(jacob, tmp_path):
+    changed = tmp_path / "gripper.urdf"
+    text = (SAMPLES / "gripper_mimic.urdf").read_text()
+    mimic = '<mimic joint="left_finger_joint" multiplier='
+    assert text.count(mimic + '"1"') == 1
+    changed.write_text(text.replace(mimic + '"1"', mimic + '"2"'))
+    run = jacob(["diff", SAMPLES / "gripper_mimic.urdf", changed, "--samples", "0"])
+    assert run.code == 0, run.stderr
+    line = " ".join(run.stdout.split())
+    assert "(joint=left_finger_joint, multiplier=1, offset=0) -> " in line
+    assert "(joint=left_finger_joint, multiplier=2, offset=0)" in line

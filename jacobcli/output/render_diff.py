@@ -22,6 +22,12 @@ UNITS = {"position": "m", "rotation": "rad", "jacobian": ""}
 def _value(value: Any) -> str:
     if isinstance(value, float):
         return number(value)
+    if isinstance(value, tuple) and hasattr(value, "_fields"):  # a record such as a mimic
+        return (
+            "("
+            + ", ".join(f"{k}={_value(v)}" for k, v in zip(value._fields, value, strict=True))
+            + ")"
+        )
     if isinstance(value, tuple):
         return "(" + ", ".join(_value(v) for v in value) + ")"
     return str(value)
