@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import run_import_probe
 
 from jacobcli.checks.batch import GIB, Budget, check_files
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file
@@ -274,3 +275,25 @@ def test_static_links_of_a_fixed_tree(tmp_path: Path) -> None:
     description = load_description(LoadOptions(location=str(path)))
     assert static_links(description, "fixed") == {"base_link", "cam"}
     assert static_links(description, "planar") == frozenset()
+
+
+def test_without_j202_the_second_parser_is_never_imported() -> None:
+    """yourdfpy (with trimesh and scipy, ~0.5 s) is imported only for the rule that uses it."""
+    files = [str(SAMPLES / "arm7.urdf"), str(SAMPLES / "planar_2r.urdf")]
+    code, modules = run_import_probe("check", *files, "--format", "concise")
+    assert code == 0 and "yourdfpy" in modules  # preloaded for the forked children
+    code, modules = run_import_probe("check", *files, "--ignore", "J202", "--format", "concise")
+    assert code == 0
+    assert "pinocchio" in modules and not {"yourdfpy", "trimesh", "scipy"} & modules
+
+
+def test_the_kinematics_rules_find_the_same_without_j202() -> None:
+    """Skipping the cross-check changes nothing but J202's own findings."""
+    from jacobcli.checks.registry import all_rules
+
+    broken = SAMPLES / "rules" / "J201_jacobian-fd-mismatch_fail.urdf"
+    request = FileRequest(LoadOptions(str(broken)))
+    every = check_file(request, CheckPlan(tuple(all_rules())))
+    without = check_file(request, CheckPlan(tuple(all_rules()), RuleSelection(ignore=("J202",))))
+    assert any(f.rule_id == "J201" for f in every.findings)
+    assert [f for f in every.findings if f.rule_id != "J202"] == list(without.findings)

@@ -40,17 +40,19 @@ class Budget(NamedTuple):
     memory: int | None = DEFAULT_FILE_MEMORY
 
 
-def preload() -> None:
-    """Import what every check needs once, in the parent, before forking."""
+def preload(plan: CheckPlan) -> None:
+    """Import what the checks of ``plan`` need once, in the parent, before forking."""
     import numpy  # noqa: F401
     import pinocchio  # noqa: F401
-    import yourdfpy  # noqa: F401  (the cross-parser rules; it brings trimesh and scipy)
 
     from jacobcli.checks import registry
+    from jacobcli.checks.frame_kinematics import SECOND_PARSER_RULE
     from jacobcli.kinematics import robot  # noqa: F401
     from jacobcli.loading import pinocchio_build  # noqa: F401
 
     registry.all_rules()
+    if any(rule.id == SECOND_PARSER_RULE for rule in plan.selection.selected(plan.rules)):
+        import yourdfpy  # noqa: F401  (it brings trimesh and scipy: ~0.5 s)
 
 
 def check_files(
@@ -72,7 +74,7 @@ def check_files(
             notify(index + 1, len(requests), request.load_options.location)
         return results
     if len(requests) > 1:
-        preload()  # once for every child; a single file's child imports only what it reaches
+        preload(plan)  # once for every child; a single file's child imports only what it reaches
     return _Pool(plan, budget, max(1, jobs), notify).run(requests)
 
 

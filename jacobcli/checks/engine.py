@@ -83,7 +83,10 @@ def check_file(
     rules = plan.selection.rules_for(plan.rules, location)
     internal = plan.internal_rule()
     context = CheckContext(
-        file=location, load_options=request.load_options, settings=request.settings
+        file=location,
+        load_options=request.load_options,
+        settings=request.settings,
+        rule_ids=frozenset(r.id for r in rules),
     )
     findings: list[Finding] = []
     skip_reason, frames_note = _load(context, request, internal, findings, tell)

@@ -30,6 +30,9 @@ from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef
 from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
+SECOND_PARSER_RULE = "J202"
+"""The one rule that needs the yourdfpy cross-check (and its ~0.5 s import)."""
+
 FD_OPTIONS: Mapping[str, Any] = {
     "samples": 8,
     "seed": 0,
@@ -88,7 +91,7 @@ def _run_fd_check(
         atol=float(options["atol"]),
         rtol=float(options["rtol"]),
         seed=seed,
-        cross_parser=True,
+        cross_parser=context.rule_ids is None or SECOND_PARSER_RULE in context.rule_ids,
         extra_checks=True,
         analytic=analytic,
         kernel=_shared_kernel(context, frame, len(configurations)),

@@ -75,6 +75,9 @@ class CheckContext:
     """The error that stopped loading (input-stage rules turn it into a finding)."""
     cache: dict[str, Any] = field(default_factory=dict)
     """Results shared between rules of one file (e.g. one fd-check run serving J201 and J203)."""
+    rule_ids: frozenset[str] | None = None
+    """Ids of the rules that run on this file (None: any), so shared work that only one rule
+    needs (the yourdfpy cross-check of J202) is skipped when that rule does not run."""
 
 
 CheckFunction = Callable[[CheckContext, Mapping[str, Any]], Iterable[Finding]]
