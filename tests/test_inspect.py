@@ -328,3 +328,92 @@ def test_a_shallow_tree_is_still_drawn_nested(clean_env) -> None:
     assert run.code == 0
     assert "└── root_joint (floating) -> base" in run.stdout
     assert "too deep to indent" not in run.stdout
+
+
+@pytest.mark.parametrize("q", CONFIGS, ids=str)
+def test_qdot_gives_the_planar_2r_twist_and_centripetal_bias_in_closed_form(clean_env, q) -> None:
+    """LWA: twist = J qdot and dJ/dt qdot = -(l1 c1 w1^2 + l2 c12 w12^2, l1 s1 w1^2 + ...)."""
+    qdot = np.array([0.7, -1.9])
+    joints = ["--joint", f"joint1={q[0]!r}", "--joint", f"joint2={q[1]!r}"]
+    velocity = ["--qdot", ",".join(str(v) for v in qdot)]
+    run = run_jacob(["inspect", PLANAR, "-f", "tip", *joints, *velocity, "--json"])
+    assert run.code == 0, run.stderr
+    motion = run.json()["result"]["evaluations"][0]["motion"]
+    (q1, q2), (w1, w2) = q, qdot
+    w12 = w1 + w2
+    bias = [
+        -L1 * math.cos(q1) * w1**2 - L2 * math.cos(q1 + q2) * w12**2,
+        -L1 * math.sin(q1) * w1**2 - L2 * math.sin(q1 + q2) * w12**2,
+        0,
+        0,
+        0,
+        0,
+    ]
+    np.testing.assert_allclose(motion["qdot"], qdot)
+    np.testing.assert_allclose(
+        motion["twist"], closed_form(q1, q2, Reference.LOCAL_WORLD_ALIGNED) @ qdot, atol=1e-12
+    )
+    np.testing.assert_allclose(motion["bias_acceleration"], bias, atol=1e-12)
+    djac = np.array(motion["jacobian_time_variation"]["data"])
+    np.testing.assert_allclose(djac @ qdot, bias, atol=1e-12)
+
+
+@pytest.mark.parametrize("reference", ["local-world-aligned", "local", "world"])
+def test_qdot_time_variation_is_the_derivative_of_an_independent_jacobian(
+    clean_env, reference
+) -> None:
+    """dJ/dt against central differences of the second implementation's J along qdot (UR5)."""
+    from conftest import erd
+    from independent_kinematics import IndependentKinematics, in_reference
+
+    path = erd("ur_description/urdf/ur5_robot.urdf")
+    second = IndependentKinematics(path)
+    names = second.actuated()
+    q = dict(zip(names, [0.3, -1.1, 1.4, -0.5, 0.9, 0.2], strict=True))
+    qdot = np.array([0.4, -0.8, 1.1, 0.6, -1.3, 0.9])
+    joints = [a for name, v in q.items() for a in ("--joint", f"{name}={v!r}")]
+    velocity = ["--qdot", ",".join(str(v) for v in qdot)]
+    run = run_jacob(["inspect", path, "-f", "tool0", *joints, *velocity, "-r", reference, "--json"])
+    assert run.code == 0, run.stderr
+    evaluation = run.json()["result"]["evaluations"][0]
+    columns = evaluation["jacobian"]["cols"]
+    assert columns == names
+
+    def jacobian(step: float) -> np.ndarray:
+        moved = {name: q[name] + step * v for name, v in zip(names, qdot, strict=True)}
+        rotation, position, lwa = second.placement_and_jacobian("tool0", moved, columns)
+        return in_reference(lwa, rotation, position, reference)
+
+    eps = 1e-6
+    expected = (jacobian(eps) - jacobian(-eps)) / (2 * eps)
+    motion = evaluation["motion"]
+    np.testing.assert_allclose(motion["jacobian_time_variation"]["data"], expected, atol=1e-7)
+    np.testing.assert_allclose(motion["twist"], jacobian(0.0) @ qdot, atol=1e-9)
+    np.testing.assert_allclose(motion["bias_acceleration"], expected @ qdot, atol=1e-6)
+
+
+def test_qdot_table_and_its_usage_errors(clean_env) -> None:
+    table = run_jacob(["inspect", PLANAR, "-f", "tip", "--qdot", "1 2"])
+    assert table.code == 0, table.stderr
+    assert (
+        "bias acceleration dJ/dt q̇" in table.stdout
+        and "dJ/dt (local-world-aligned)" in table.stdout
+    )
+    no_frame = run_jacob(["inspect", SAMPLES / "arm7.urdf", "--qdot", "1"])
+    assert no_frame.code == 2 and "--qdot needs a frame" in no_frame.stderr
+    wrong = run_jacob(["inspect", PLANAR, "-f", "tip", "--qdot", "1,2,3"])
+    assert wrong.code == 2
+    assert "--qdot expects nv = 2 values, one per Jacobian column (joint1, joint2); got 3" in (
+        wrong.stderr
+    )
+
+
+def test_qdot_on_a_model_with_honoured_mimic_joints_warns(clean_env) -> None:
+    gripper = SAMPLES / "gripper_mimic.urdf"
+    run = run_jacob(["inspect", gripper, "-f", "tcp", "--qdot", "0.1,0.2,0.3", "--json"])
+    assert run.code == 0, run.stderr
+    assert any("dJ/dt: Pinocchio computes a wrong" in w for w in run.json()["warnings"])
+    velocity = ["--qdot", "0.1,0.2,0.3,0.4"]
+    independent = run_jacob(["inspect", gripper, "-f", "tcp", *velocity, "--no-mimic", "--json"])
+    assert independent.code == 0, independent.stderr
+    assert not any("dJ/dt" in w for w in independent.json()["warnings"])

@@ -2,12 +2,41 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from jacobcli.cli import runtime
 from jacobcli.cli.options import CommonArgs, shared_options
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from jacobcli.kinematics.robot import Robot
+
+MIMIC_TIME_VARIATION = (
+    "dJ/dt: Pinocchio computes a wrong time variation when mimic joints are honoured (seen "
+    "with Pinocchio 4.1; jacob check's J206 tests it); --no-mimic treats them as independent"
+)
+
+
+def _joint_velocity(robot: Robot, text: str, has_frame: bool) -> np.ndarray:
+    """``--qdot`` as a vector of length nv, or a usage error naming what is expected."""
+    import numpy as np
+
+    from jacobcli.errors import UsageError
+    from jacobcli.numerics.tasks import parse_numbers
+
+    if not has_frame:
+        raise UsageError("--qdot needs a frame (--frame)")
+    values = parse_numbers(text, "--qdot")
+    if len(values) != robot.nv:
+        columns = ", ".join(robot.velocity_labels())
+        raise UsageError(
+            f"--qdot expects nv = {robot.nv} values, one per Jacobian column ({columns}); "
+            f"got {len(values)}"
+        )
+    return np.asarray(values, dtype=float)
 
 
 @shared_options(frame=True, configuration=True)
@@ -17,6 +46,15 @@ def inspect_command(
     frames: Annotated[
         bool, typer.Option("--frames", help="List every frame with its type and parent joint.")
     ] = False,
+    qdot: Annotated[
+        str | None,
+        typer.Option(
+            "--qdot",
+            metavar="V1,V2,...",
+            help="Joint velocities (nv values in rad/s or m/s, in Jacobian column order): also "
+            "show the frame twist J q̇, dJ/dt and the bias acceleration dJ/dt q̇.",
+        ),
+    ] = None,
 ) -> int:
     """Show the model, its joints, and a frame's placement and Jacobian at q."""
     # Load first: a refused file is refused by lxml alone, before numpy and Pinocchio import.
@@ -27,11 +65,14 @@ def inspect_command(
 
     frame = runtime.resolve_frame(robot, common, required=False)
     reference = common.reference_frame()
+    velocity = _joint_velocity(robot, qdot, frame is not None) if qdot is not None else None
     resolved = runtime.configurations(robot, common) if frame else None
     configs = resolved.configurations if resolved else ()
     warnings = list(robot.warnings) + (list(resolved.warnings) if resolved else [])
     if frame is not None and frame.note:
         warnings.append(frame.note)
+    if velocity is not None and any(j.kind == "mimic" for j in robot.joints):
+        warnings.append(MIMIC_TIME_VARIATION)
     runtime.warn(common, warnings, file=robot.description.display_name)
     result = inspect_robot(
         robot,
@@ -40,6 +81,7 @@ def inspect_command(
         configurations=configs,
         with_tree=tree,
         with_frames=frames,
+        qdot=velocity,
     )
     if common.json:
         runtime.emit_json(

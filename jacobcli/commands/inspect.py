@@ -23,13 +23,27 @@ class TreeNode(NamedTuple):
     children: tuple[TreeNode, ...]
 
 
+class FrameMotion(NamedTuple):
+    """The frame moving with joint velocity ``qdot``, all in the report's reference frame.
+
+    ``twist = J qdot``; ``bias_acceleration = dJ/dt qdot``, the part of the frame acceleration
+    ``J qddot + dJ/dt qdot`` that the joint accelerations do not cause.
+    """
+
+    qdot: np.ndarray
+    twist: np.ndarray
+    jacobian_time_variation: np.ndarray
+    bias_acceleration: np.ndarray
+
+
 class FrameAtConfiguration(NamedTuple):
-    """A frame's placement and Jacobian at one configuration."""
+    """A frame's placement and Jacobian at one configuration (and its motion, when asked)."""
 
     label: str
     q: np.ndarray
     placement: Placement
     jacobian: np.ndarray
+    motion: FrameMotion | None = None
 
 
 class FrameReport(NamedTuple):
@@ -82,19 +96,36 @@ def supporting_chain(robot: Robot, frame: FrameRef) -> tuple[str, ...]:
     )
 
 
+def frame_motion(
+    robot: Robot, frame: FrameRef, reference: Reference, q: np.ndarray, qdot: np.ndarray
+) -> FrameMotion:
+    """Twist, ``dJ/dt`` and bias acceleration of ``frame`` at ``q`` moving with ``qdot``."""
+    jacobian = robot.frame_jacobian(q, frame, reference)
+    djac = robot.frame_jacobian_time_variation(q, qdot, frame, reference)
+    return FrameMotion(
+        qdot=qdot,
+        twist=jacobian @ qdot,
+        jacobian_time_variation=djac,
+        bias_acceleration=djac @ qdot,
+    )
+
+
 def frame_report(
     robot: Robot,
     frame: FrameRef,
     reference: Reference,
     configurations: tuple[Configuration, ...],
+    qdot: np.ndarray | None = None,
 ) -> FrameReport:
-    """Placement and Jacobian (6 x nv, rows [v; w] in ``reference``) at each configuration."""
+    """Placement and Jacobian (6 x nv, rows [v; w] in ``reference``) at each configuration,
+    and the frame's motion with joint velocity ``qdot`` (length nv) when given."""
     evaluations = tuple(
         FrameAtConfiguration(
             label=c.label,
             q=c.q,
             placement=describe_placement(robot.frame_placement(c.q, frame)),
             jacobian=robot.frame_jacobian(c.q, frame, reference),
+            motion=None if qdot is None else frame_motion(robot, frame, reference, c.q, qdot),
         )
         for c in configurations
     )
@@ -115,8 +146,10 @@ def inspect_robot(
     configurations: tuple[Configuration, ...] = (),
     with_tree: bool = False,
     with_frames: bool = False,
+    qdot: np.ndarray | None = None,
 ) -> InspectResult:
-    """Collect the model summary, joint table and (optionally) tree, frames and frame report."""
+    """Collect the model summary, joint table and (optionally) tree, frames and frame report
+    (with the frame's motion at joint velocity ``qdot``, length nv, when given)."""
     return InspectResult(
         model=summarize_model(robot),
         joints=robot.joints,
@@ -124,5 +157,5 @@ def inspect_robot(
         frames=tuple(robot.frame_at(i) for i in range(robot.model.nframes))
         if with_frames
         else None,
-        frame_report=frame_report(robot, frame, reference, configurations) if frame else None,
+        frame_report=frame_report(robot, frame, reference, configurations, qdot) if frame else None,
     )

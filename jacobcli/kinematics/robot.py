@@ -192,6 +192,19 @@ class Robot:
         jac = pin.computeFrameJacobian(self.model, self.data, q, frame.frame_id, reference.to_pin())
         return np.array(jac, dtype=float).reshape(6, self.nv)
 
+    def frame_jacobian_time_variation(
+        self, q: np.ndarray, v: np.ndarray, frame: FrameRef, reference: Reference
+    ) -> np.ndarray:
+        """``dJ/dt`` of the frame Jacobian at ``q`` moving with joint velocity ``v`` (6 x nv,
+        rows [v; w] in ``reference``), from ``computeJointJacobiansTimeVariation``."""
+        if self.nv == 0:
+            return np.zeros((6, 0))
+        pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
+        djac = pin.getFrameJacobianTimeVariation(
+            self.model, self.data, frame.frame_id, reference.to_pin()
+        )
+        return np.array(djac, dtype=float).reshape(6, self.nv)
+
     def frame_placement(self, q: np.ndarray, frame: FrameRef) -> Any:
         """World placement ``oMf`` of ``frame`` at ``q`` (a copy of a ``pin.SE3``)."""
         pin.forwardKinematics(self.model, self.data, q)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from jacobcli.commands.inspect import FrameReport, InspectResult, TreeNode
+from jacobcli.commands.inspect import FrameMotion, FrameReport, InspectResult, TreeNode
 from jacobcli.kinematics.reference import ROW_LABELS
 from jacobcli.output.jsonable import labelled_matrix, to_jsonable
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
@@ -31,6 +31,18 @@ def _frame_json(frame: FrameRef) -> dict[str, Any]:
     return {"index": fields.pop("frame_id"), **fields}
 
 
+def _motion_json(motion: FrameMotion, report: FrameReport) -> dict[str, Any]:
+    """The frame moving with ``qdot``: twist and bias acceleration rows [v; w], dJ/dt."""
+    return {
+        "qdot": motion.qdot,
+        "twist": motion.twist,
+        "jacobian_time_variation": labelled_matrix(
+            motion.jacobian_time_variation, ROW_LABELS, report.columns
+        ),
+        "bias_acceleration": motion.bias_acceleration,
+    }
+
+
 def inspect_json(result: InspectResult) -> dict[str, Any]:
     """The ``result`` block of the JSON envelope."""
     document: dict[str, Any] = {"joints": [_joint_json(j) for j in result.joints]}
@@ -47,6 +59,7 @@ def inspect_json(result: InspectResult) -> dict[str, Any]:
                 "q": e.q,
                 "placement": to_jsonable(e.placement),
                 "jacobian": labelled_matrix(e.jacobian, ROW_LABELS, report.columns),
+                **({"motion": _motion_json(e.motion, report)} if e.motion is not None else {}),
             }
             for e in report.evaluations
         ]
@@ -237,6 +250,30 @@ def _frame_report(console: Console, report: FrameReport) -> None:
                 title=f"Jacobian ({report.reference.value})",
             )
         )
+        if e.motion is not None:
+            _motion(console, e.motion, report)
+
+
+def _motion(console: Console, motion: FrameMotion, report: FrameReport) -> None:
+    reference = report.reference.value
+    console.print(
+        key_value_table(
+            [
+                ("q̇", vector(motion.qdot)),
+                (f"twist J q̇ ({reference})", vector(motion.twist)),
+                (f"bias acceleration dJ/dt q̇ ({reference})", vector(motion.bias_acceleration)),
+            ],
+            title="Frame motion (rows vx vy vz wx wy wz)",
+        )
+    )
+    console.print(
+        matrix_table(
+            motion.jacobian_time_variation,
+            ROW_LABELS,
+            report.columns,
+            title=f"dJ/dt ({reference})",
+        )
+    )
 
 
 def render_inspect(console: Console, result: InspectResult, path: str, sha256: str) -> None:
