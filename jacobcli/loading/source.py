@@ -2,12 +2,19 @@
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
+import os
+import select
+import stat
 import sys
 from pathlib import Path
-from typing import NamedTuple
+from typing import BinaryIO, NamedTuple
 
-from jacobcli.errors import InputError, ResourceLimitError
+from jacobcli.errors import InputError, ResourceLimitError, UsageError
+
+FIFO_WAIT_SECONDS = 30.0
+"""How long a named pipe given as the input may stay silent before jacob gives up on it."""
 
 
 class SourceBytes(NamedTuple):
@@ -26,6 +33,11 @@ class SourceBytes(NamedTuple):
 def read_source(location: str, max_bytes: int) -> SourceBytes:
     """Read ``location`` (a path, or ``-`` for stdin) refusing more than ``max_bytes``."""
     if location == "-":
+        if sys.stdin.isatty():
+            raise UsageError(
+                "'-' reads the robot from standard input, which is a terminal: pipe or redirect "
+                "a file into jacob (jacob inspect - < robot.urdf), or give its path"
+            )
         data = sys.stdin.buffer.read(max_bytes + 1)
         return _checked(data, "<stdin>", None, max_bytes)
     path = Path(location)
@@ -34,11 +46,38 @@ def read_source(location: str, max_bytes: int) -> SourceBytes:
     if path.is_dir():
         raise InputError("is a directory, not a robot description", file=location)
     try:
-        with path.open("rb") as handle:
+        with _open_without_waiting(path) as handle:
             data = handle.read(max_bytes + 1)
     except OSError as error:
         raise InputError(f"cannot read: {error.strerror or error}", file=location) from error
+    if not data and stat.S_ISFIFO(path.stat().st_mode):
+        raise InputError("a named pipe closed with nothing written to it", file=location)
     return _checked(data, location, path, max_bytes)
+
+
+def _open_without_waiting(path: Path) -> BinaryIO:
+    """Open ``path`` for reading, waiting at most :data:`FIFO_WAIT_SECONDS` on a named pipe.
+
+    Opening a FIFO for reading blocks until some writer opens it, possibly forever. Opened
+    non-blocking, a pipe being written (``<(xacro robot.xacro)``, a generator started before or
+    just after jacob) reads as usual once its first bytes arrive; one that stays silent is
+    refused after the wait instead of hanging.
+    """
+    descriptor = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    try:
+        if stat.S_ISFIFO(os.fstat(descriptor).st_mode):
+            waiting = select.poll()
+            waiting.register(descriptor, select.POLLIN)
+            if not waiting.poll(int(FIFO_WAIT_SECONDS * 1000)):
+                raise InputError(
+                    f"a named pipe nobody wrote to within {FIFO_WAIT_SECONDS:g} s", file=str(path)
+                )
+        flags = fcntl.fcntl(descriptor, fcntl.F_GETFL)
+        fcntl.fcntl(descriptor, fcntl.F_SETFL, flags & ~os.O_NONBLOCK)
+        return os.fdopen(descriptor, "rb")
+    except BaseException:
+        os.close(descriptor)
+        raise
 
 
 def _checked(data: bytes, display: str, path: Path | None, max_bytes: int) -> SourceBytes:
