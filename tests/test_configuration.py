@@ -361,3 +361,25 @@ def test_random_samples_stay_within_a_turn_of_zero_for_huge_limits(tmp_path) -> 
     assert draws[:, 0].min() < -2.5 and draws[:, 0].max() > 2.5
     # A range beyond one turn that excludes zero: a one-turn window at its low end.
     assert np.all((draws[:, 1] >= 10) & (draws[:, 1] <= 10 + 2 * math.pi))
+
+
+def test_q_file_size_cap_and_named_pipe(planar, tmp_path, monkeypatch) -> None:
+    """--q-file is read under a size cap (/dev/zero cannot eat memory) and from a named pipe."""
+    import os
+    import threading
+
+    from jacobcli.errors import ResourceLimitError
+    from jacobcli.kinematics import configuration
+
+    path = tmp_path / "q.json"
+    path.write_text(json.dumps([[0.1, 0.2]] * 50))
+    monkeypatch.setattr(configuration, "MAX_Q_FILE_BYTES", 100)
+    with pytest.raises(ResourceLimitError, match="configuration file is larger than 100 bytes"):
+        resolve(planar, q_file=path)
+    monkeypatch.undo()
+    pipe = tmp_path / "pipe.json"
+    os.mkfifo(pipe)
+    writer = threading.Thread(target=lambda: pipe.write_text("[[0.3, 0.4]]"), daemon=True)
+    writer.start()
+    assert [c.q.tolist() for c in resolve(planar, q_file=pipe).configurations] == [[0.3, 0.4]]
+    writer.join(5)

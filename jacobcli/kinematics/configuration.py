@@ -7,6 +7,7 @@ Every configuration is a Pinocchio ``q`` of length nq. Continuous joints are sto
 
 from __future__ import annotations
 
+import io
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -22,6 +23,8 @@ if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
 
 KEYWORDS = ("neutral", "mid", "random")
+MAX_Q_FILE_BYTES = 256 * 1024 * 1024
+"""The largest ``--q-file`` read (10,000 configurations of Tiago dual take 8.5 MB as JSON)."""
 UNBOUNDED_TRANSLATION_BOX = 1.0
 """Random configurations draw unbounded translations uniformly in [-1, 1] m."""
 
@@ -256,11 +259,14 @@ def from_vector(
 
 
 def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]:
+    from jacobcli.loading.source import read_capped
+
     if not path.exists():
         raise ConfigurationError("no such file", file=str(path))
+    data = read_capped(path, MAX_Q_FILE_BYTES, "the configuration file")
     if path.suffix == ".npy":
         try:
-            array = np.load(path, allow_pickle=False)
+            array = np.load(io.BytesIO(data), allow_pickle=False)
         except (ValueError, OSError) as error:
             raise ConfigurationError(f"cannot read .npy: {error}", file=str(path)) from error
         if array.ndim > 2 or array.dtype.kind not in "iuf":
@@ -275,7 +281,7 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
             for label, row in ((f"{path.name}[{i}]", row) for i, row in enumerate(rows))
         ]
     try:
-        content: Any = json.loads(path.read_text(encoding="utf-8"))
+        content: Any = json.loads(data.decode("utf-8"))
     except (ValueError, OSError) as error:
         raise ConfigurationError(f"not valid JSON: {error}", file=str(path)) from error
     if isinstance(content, list) and content and all(_is_number(v) for v in content):

@@ -41,10 +41,20 @@ def read_source(location: str, max_bytes: int) -> SourceBytes:
         data = sys.stdin.buffer.read(max_bytes + 1)
         return _checked(data, "<stdin>", None, max_bytes)
     path = Path(location)
-    if not path.exists():
-        raise InputError("no such file", file=location)
     if path.is_dir():
         raise InputError("is a directory, not a robot description", file=location)
+    return _checked(read_file(path, max_bytes), location, path, max_bytes)
+
+
+def read_file(path: Path, max_bytes: int) -> bytes:
+    """The bytes of ``path``, at most ``max_bytes + 1`` of them (the caller judges the size).
+
+    A named pipe is waited on for at most :data:`FIFO_WAIT_SECONDS`; errors are
+    :class:`~jacobcli.errors.InputError` naming the file.
+    """
+    location = str(path)
+    if not path.exists():
+        raise InputError("no such file", file=location)
     try:
         with _open_without_waiting(path) as handle:
             data = handle.read(max_bytes + 1)
@@ -52,7 +62,20 @@ def read_source(location: str, max_bytes: int) -> SourceBytes:
         raise InputError(f"cannot read: {error.strerror or error}", file=location) from error
     if not data and stat.S_ISFIFO(path.stat().st_mode):
         raise InputError("a named pipe closed with nothing written to it", file=location)
-    return _checked(data, location, path, max_bytes)
+    return data
+
+
+def read_capped(path: Path, max_bytes: int, what: str) -> bytes:
+    """The bytes of ``path``; :class:`~jacobcli.errors.ResourceLimitError` above ``max_bytes``.
+
+    ``what`` names the input in the message (``configuration file``, ``Jacobian file``).
+    """
+    data = read_file(path, max_bytes)
+    if len(data) > max_bytes:
+        raise ResourceLimitError(
+            "max_bytes", f"{what} is larger than {max_bytes} bytes", file=str(path)
+        )
+    return data
 
 
 def _open_without_waiting(path: Path) -> BinaryIO:
