@@ -233,3 +233,21 @@ def test_to_dict_round_trip(tmp_path: Path) -> None:
         packages=[f"p={tmp_path}"], package_paths=[str(tmp_path)], start_file=ARM_XACRO
     )
     assert PackageResolver.from_dict(original.to_dict()) == original
+
+
+def test_crawl_skips_directories_it_may_not_search(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A search root such as / holds directories whose entries cannot be stat'ed (/proc/1/...)."""
+    (tmp_path / "locked").mkdir()
+    (tmp_path / "pkg").mkdir()
+    (tmp_path / "pkg" / "package.xml").write_text("<package><name>pkg</name></package>")
+    is_file = Path.is_file
+
+    def refusing(path: Path) -> bool:
+        if path.parent.name == "locked":
+            raise PermissionError(13, "Permission denied", str(path))
+        return is_file(path)
+
+    monkeypatch.setattr(Path, "is_file", refusing)
+    assert crawl_packages(tmp_path) == {"pkg": tmp_path / "pkg"}

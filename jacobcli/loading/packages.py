@@ -86,7 +86,7 @@ def crawl_packages(root: Path) -> dict[str, Path]:
         directory, depth = queue.popleft()
         visited += 1
         manifest = directory / MANIFEST
-        if manifest.is_file():
+        if _is_readable_file(manifest):
             name = read_package_name(manifest)
             if name:
                 found.setdefault(name, directory)
@@ -113,8 +113,16 @@ def crawl_packages(root: Path) -> dict[str, Path]:
     return found
 
 
+def _is_readable_file(path: Path) -> bool:
+    """``path.is_file()``, False where the directory cannot be searched (``/proc/1/fdinfo``)."""
+    try:
+        return path.is_file()
+    except OSError:
+        return False
+
+
 def _is_package_dir(directory: Path) -> bool:
-    return (directory / MANIFEST).is_file()
+    return _is_readable_file(directory / MANIFEST)
 
 
 @dataclass(frozen=True)
