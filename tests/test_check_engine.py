@@ -297,3 +297,18 @@ def test_the_kinematics_rules_find_the_same_without_j202() -> None:
     without = check_file(request, CheckPlan(tuple(all_rules()), RuleSelection(ignore=("J202",))))
     assert any(f.rule_id == "J201" for f in every.findings)
     assert [f for f in every.findings if f.rule_id != "J202"] == list(without.findings)
+
+
+def test_an_absurd_origin_gives_findings_not_internal_errors(tmp_path: Path) -> None:
+    """Distances that overflow (1e308 m origins) must not break the rank rules' length scale."""
+    from jacobcli.checks.registry import all_rules
+
+    text = (SAMPLES / "planar_2r.urdf").read_text()
+    original = '<origin xyz="1.0 0 0" rpy="0 0 0"/>'
+    assert text.count(original) == 1
+    path = tmp_path / "far.urdf"
+    path.write_text(text.replace(original, '<origin xyz="1e308 1e308 0" rpy="0 0 0"/>'))
+    result = check_file(FileRequest(LoadOptions(str(path))), CheckPlan(tuple(all_rules())))
+    ids = {f.rule_id for f in result.findings}
+    assert "J009" not in ids, [f.message for f in result.findings if f.rule_id == "J009"]
+    assert "J124" in ids  # the origin itself is reported

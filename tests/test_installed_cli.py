@@ -98,3 +98,24 @@ def test_closed_pipe_ends_quietly_with_exit_0(tmp_path, fmt) -> None:
         code = process.wait(timeout=60)
     assert code == 0, stderr
     assert b"Traceback" not in stderr and b"Exception ignored" not in stderr
+
+
+def test_numpy_runtime_warnings_stay_off_stderr(tmp_path) -> None:
+    """Overflow notes from numpy or the parsers are noise next to jacob's own non-finite report."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    samples = Path(__file__).resolve().parents[1] / "sample_urdfs"
+    text = (samples / "planar_2r.urdf").read_text()
+    far = tmp_path / "far.urdf"
+    far.write_text(
+        text.replace('<origin xyz="1.0 0 0" rpy="0 0 0"/>', '<origin xyz="1e308 1e308 0"/>')
+    )
+    jacob = Path(sys.executable).with_name("jacob")
+    for args in (["inspect", str(far), "-f", "tip", "--json"], ["check", str(far)]):
+        done = subprocess.run(
+            [str(jacob), *args], capture_output=True, text=True, timeout=120, check=False
+        )
+        assert done.returncode in (0, 1), done.stderr
+        assert "RuntimeWarning" not in done.stderr and "Traceback" not in done.stderr

@@ -421,6 +421,22 @@ def test_zero_axis_on_a_moving_joint_only() -> None:
 
 
 @pytest.mark.parametrize(
+    ("xyz", "too"),
+    [("1e-300 0 0", "short"), ("0 1e-10 0", "short"), ("1e300 1e300 0", "long")],
+)
+def test_an_axis_pinocchio_cannot_normalise_is_a_zero_axis(xyz: str, too: str) -> None:
+    """Eigen leaves |axis| < 1.5e-154 as it is and turns |axis| > 1.3e154 into zero."""
+    joint = (
+        f'<joint name="j" type="revolute"><parent link="a"/><child link="b"/>\n'
+        f'<axis xyz="{xyz}"/><limit lower="0" upper="1" effort="1" velocity="1"/></joint>'
+    )
+    report = check(LINKS_AB + "\n" + joint)
+    assert found(report) == [("J111", 5)]
+    problem = only(report, "J111")
+    assert problem.severity == "error" and f"too {too} to be a direction" in problem.message
+
+
+@pytest.mark.parametrize(
     ("xyz", "warned"),
     [("0 0 2", True), ("0.6 0.8 0.1", True), ("0 0 1.0000001", False), ("0.6 0.8 0", False)],
 )

@@ -10,6 +10,7 @@ reference frame and of row weights; conditioning is not, see J303.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator, Mapping
 from typing import Any, NamedTuple
 
@@ -282,7 +283,8 @@ def ill_conditioned_at_neutral(
 
 
 def reach(robot: Robot, frame: FrameRef, q: np.ndarray) -> float:
-    """Largest distance from the frame origin to a supporting joint origin at ``q`` (>= 0.01 m)."""
+    """Largest finite distance from the frame origin to a supporting joint origin at ``q``
+    (at least 0.01 m; distances that overflow, from absurd origins, are left out)."""
     frame_origin = robot.frame_placement(q, frame).translation
     joint_id = int(robot.model.frames[frame.frame_id].parentJoint)
     distances = [
@@ -290,4 +292,4 @@ def reach(robot: Robot, frame: FrameRef, q: np.ndarray) -> float:
         for j in robot.model.supports[joint_id]
         if int(j) > 0
     ]
-    return max([MIN_LENGTH_SCALE, *distances])
+    return max([MIN_LENGTH_SCALE, *(d for d in distances if math.isfinite(d))])

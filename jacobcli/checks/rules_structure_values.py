@@ -12,16 +12,20 @@ from jacobcli.checks.rules_structure import register_structure_rules
 _VALUE_DOCS: dict[str, tuple[Severity, str]] = {
     "J111": (
         Severity.ERROR,
-        """A revolute, continuous, prismatic or planar joint has the axis ``0 0 0``.
+        """A revolute, continuous, prismatic or planar joint has no usable axis (``0 0 0``).
 
-        What: ``<axis xyz="0 0 0"/>``.
+        What: ``<axis xyz="0 0 0"/>``, or an axis shorter than 1e-9 or longer than 1e150:
+        Pinocchio leaves an axis below ~1.5e-154 unnormalised (its squared length underflows)
+        and turns one above ~1.3e154 into zero (it overflows).
 
         Why: the joint has no direction: its Jacobian column is zero (or NaN after
-        normalisation) and the joint silently does nothing.
+        normalisation) and the joint silently does nothing, or moves by a denormal amount that
+        breaks every identity between Pinocchio's algorithms.
 
         Failing::
 
             <axis xyz="0 0 0"/>
+            <axis xyz="1e-300 0 0"/>
 
         Passing::
 

@@ -1,8 +1,10 @@
-"""The ``jacob`` entry point: run the Typer app and map every failure to an exit code.
+r"""The ``jacob`` entry point: run the Typer app and map every failure to an exit code.
 
 Known errors print one line, ``jacob: error: <file>[:<line>]: <message>``, on stderr;
-``--debug`` or ``JACOB_DEBUG=1`` adds the traceback. Every command runs inside the time and
-memory budget of :mod:`jacobcli.cli.budget` (``--time-limit``, ``--memory-limit``).
+``--debug`` or ``JACOB_DEBUG=1`` adds the traceback and lets numpy's and the parsers'
+``RuntimeWarning`` notes through (otherwise jacob's own reports of non-finite values stand
+alone). Every command runs inside the time and memory budget of :mod:`jacobcli.cli.budget`
+(``--time-limit``, ``--memory-limit``).
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ from __future__ import annotations
 import os
 import sys
 import traceback
+import warnings
 from collections.abc import Sequence
 from typing import Any
 
@@ -61,7 +64,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = [a for a in args if a != "--debug"]
     try:
         args, limits = budget.split_budget_arguments(args)
-        with budget.enforced(limits):
+        with budget.enforced(limits), warnings.catch_warnings():
+            if not debug:  # numpy's overflow notes: jacob reports non-finite results itself
+                warnings.simplefilter("ignore", RuntimeWarning)
             result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
     except getattr(click, "NoArgsIsHelpError", ()) as error:  # bare ``jacob``: the help text
         sys.stderr.write(f"{error.format_message()}\n")

@@ -15,6 +15,10 @@ ONE_DOF_TYPES = frozenset({"revolute", "continuous", "prismatic"})
 AXIS_TYPES = ONE_DOF_TYPES | {"planar"}
 LIMITED_TYPES = frozenset({"revolute", "prismatic"})
 SUSPICIOUS_ORIGIN_METRES = 10.0
+MIN_AXIS_LENGTH = 1e-9
+"""Shorter axes are noise, not directions (Eigen leaves one below 1.5e-154 unnormalised)."""
+MAX_AXIS_LENGTH = 1e150
+"""Longer axes overflow when squared: Pinocchio's normalised axis becomes zero."""
 SUSPICIOUS_REVOLUTE_SPAN_RAD = 4 * 2 * math.pi
 
 _LIMIT_KEYS = ("lower", "upper", "effort", "velocity")
@@ -71,6 +75,14 @@ def _check_axis(state: ValidationPass, axis: etree._Element | None, kind: str | 
     norm = math.hypot(*direction)
     if norm == 0:
         state.error("J111", axis, f"{kind} {state.owner} has axis 0 0 0")
+    elif norm < MIN_AXIS_LENGTH or norm > MAX_AXIS_LENGTH:
+        state.error(
+            "J111",
+            axis,
+            f"{kind} {state.owner} has axis {axis.get('xyz', '').strip()} of length {norm:.3g}: "
+            f"too {'short' if norm < 1 else 'long'} to be a direction (Pinocchio cannot "
+            "normalise it)",
+        )
     elif abs(norm - 1) > RELATIVE_TOLERANCE:
         state.warn(
             "J112",
