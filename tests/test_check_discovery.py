@@ -93,3 +93,19 @@ def test_fixed_prefix_of_a_glob() -> None:
     assert fixed_prefix("robots/**/x/*.urdf") == "robots"
     assert fixed_prefix("*.urdf") == "."
     assert fixed_prefix("/abs/dir/*.urdf") == "/abs/dir"
+
+
+def test_a_recursive_glob_does_not_follow_a_symlink_loop(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``sub/up -> ..`` made glob.glob walk sub/up/sub/up/... until memory ran out."""
+    (tmp_path / "sub").mkdir()
+    robot = '<robot name="r"><link name="a"/></robot>'
+    (tmp_path / "sub" / "r.urdf").write_text(robot)
+    (tmp_path / "sub" / "up").symlink_to("..")
+    (tmp_path / ".hidden").mkdir()
+    (tmp_path / ".hidden" / "h.urdf").write_text(robot)
+    monkeypatch.chdir(tmp_path)
+    assert discover(["**/*.urdf"]).files == ("sub/r.urdf",)
+    assert discover([f"{tmp_path}/**/*.urdf"]).files == (f"{tmp_path}/sub/r.urdf",)
+    assert discover([".hidden/*.urdf"]).files == (".hidden/h.urdf",)

@@ -170,3 +170,76 @@ def test_help_names_what_each_value_option_takes(jacob, command: str) -> None:
     assert not re.search(r"--[a-z-]+ <list\[", text)
     assert "--package NAME=DIR" in text and "--xacro-arg NAME:=VALUE" in text
     assert re.search(r"-f, --frame\s+FRAME", text)
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["inspect", "--tree", "--frames", "-f", "tcp", "--qdot", "1,1,1,1,1,1,1"],
+        ["svd", "-f", "tcp", "--samples", "2"],
+        ["ik-step", "-f", "tcp", "--twist", "0.01,0,0,0,0,0"],
+        ["torque", "-f", "tcp", "--wrench", "0,0,-10,0,0,0"],
+        ["fd-check", "-f", "tcp", "--samples", "2", "--cross-parser"],
+        ["check", "--format", "table", "--verbose"],
+    ],
+    ids=lambda a: a[0],
+)
+def test_table_output_prints_values_never_python_objects(jacob, args: list[str]) -> None:
+    """A record's method or a bare object repr must never reach a table (e.g. 'f.index')."""
+    run = jacob([args[0], SAMPLES / "arm7.urdf", *args[1:], "--color", "never"])
+    assert run.code in (0, 1), run.stderr
+    for leak in ("object at 0x", "<built-in method", "<bound method", "NamedTuple"):
+        assert leak not in run.stdout, leak
+    if args[0] == "inspect":
+        assert re.search(r"│\s+0\s+│ universe", run.stdout) or re.search(
+            r"\b0\s+universe", run.stdout
+        )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["inspect", "-f", "tip", "-n", "100000001"], "--samples must be at most 100000"),
+        (["svd", "-f", "tip", "--generic-samples", "100001"], "--generic-samples must be at most"),
+        (["check", "-n", "100001"], "--samples must be at most 100000"),
+        (
+            ["ik-step", "-f", "tip", "--target-xyz", "1,0,0", "--iterations", "100001"],
+            "between 1 and 100000",
+        ),
+        (["check", "--file-timeout", "-1"], "--file-timeout must be a positive number"),
+        (["check", "--file-timeout", "nan"], "--file-timeout must be a positive number"),
+        (["check", "-o", "/nonexistent/dir/report.json"], "no directory /nonexistent/dir"),
+    ],
+    ids=lambda v: v[0] if isinstance(v, list) else "",
+)
+def test_counts_and_budgets_that_would_run_for_ever_are_usage_errors(
+    jacob, args: list[str], message: str
+) -> None:
+    run = jacob([args[0], SAMPLES / "planar_2r.urdf", *args[1:]])
+    assert run.code == 2, run.stderr
+    assert message in run.stderr
+
+
+def test_a_report_that_cannot_be_written_is_an_input_error(jacob) -> None:
+    run = jacob(["check", SAMPLES / "planar_2r.urdf", "-o", "/dev/full", "--format", "json"])
+    assert run.code == 2 and "cannot write the report: No space left on device" in run.stderr
+
+
+def test_diff_of_a_frame_neither_model_has_is_refused(jacob) -> None:
+    arm = SAMPLES / "arm7.urdf"
+    run = jacob(["diff", arm, arm, "-f", "no_such_frame", "--samples", "0"])
+    assert run.code == 2 and "no frame 'no_such_frame' in either model" in run.stderr
+
+
+def test_a_file_memory_budget_too_small_to_load_names_the_budget() -> None:
+    """A fresh process (a test process's spare heap could serve the child without new memory)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    jacob = Path(sys.executable).with_name("jacob")
+    args = ["check", str(SAMPLES / "planar_2r.urdf"), "--file-memory", "1K", "--format", "concise"]
+    done = subprocess.run([str(jacob), *args], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1, done.stderr
+    assert "the per-file memory budget (1024 bytes, --file-memory) ran out while" in done.stdout
+    assert "MemoryError" not in done.stdout

@@ -134,3 +134,16 @@ def test_usage_errors(jacob, tmp_path):
     assert jacob(["compare", ARM7, "--export", tmp_path / "x.txt"]).code == 2
     run = jacob(["compare", ARM7, "--frame", "tcp", "--export", tmp_path / "x.json", "--rows", "x"])
     assert run.code == 2 and "--rows" in run.stderr
+
+
+def test_hostile_jacobian_files_are_input_errors(tmp_path):
+    from jacobcli.errors import InputError
+
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(InputError, match="nested too deeply"):
+        load_user_jacobians(deep)
+    wide = tmp_path / "wide.csv"
+    wide.write_text("q,0.3,0.4\nJ," + "1" * 200_000 + ",1\n")
+    with pytest.raises(InputError, match="not valid CSV: field larger than field limit"):
+        load_user_jacobians(wide)

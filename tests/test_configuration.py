@@ -383,3 +383,14 @@ def test_q_file_size_cap_and_named_pipe(planar, tmp_path, monkeypatch) -> None:
     writer.start()
     assert [c.q.tolist() for c in resolve(planar, q_file=pipe).configurations] == [[0.3, 0.4]]
     writer.join(5)
+
+
+def test_q_file_that_holds_nothing_or_nests_too_deeply(planar, tmp_path) -> None:
+    empty = tmp_path / "empty.npy"
+    np.save(empty, np.zeros((0, 2)))
+    with pytest.raises(ConfigurationError, match="holds no configurations"):
+        resolve(planar, q_file=empty)
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(ConfigurationError, match="nested too deeply"):
+        resolve(planar, q_file=deep)

@@ -224,7 +224,13 @@ def _child_main(
 
 def _budget_result(request: FileRequest, plan: CheckPlan, budget: Budget, doing: str) -> FileResult:
     location = request.load_options.location
-    size = f"{(budget.memory or 0) / GIB:g} GiB"
+    memory = budget.memory or 0
+    mib = 1024 * 1024
+    size = (
+        f"{memory / GIB:g} GiB"
+        if memory >= GIB
+        else (f"{memory / mib:.3g} MiB" if memory >= mib else f"{memory} bytes")
+    )
     finding = internal_finding(
         plan.internal_rule(),
         location,

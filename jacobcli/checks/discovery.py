@@ -107,7 +107,7 @@ def discover(inputs: Sequence[str], exclude: Sequence[str] = ()) -> Discovery:
             fixed = fixed_prefix(item)
             matches = [
                 match
-                for match in sorted(glob.glob(item, recursive=True))
+                for match in expand_glob(item)
                 if not excluded.below(fixed, match) and _candidate(Path(match))
             ]
             if not matches:
@@ -143,6 +143,25 @@ class Exclusions:
         return any(
             self.matches(os.path.join(root, *parts[: depth + 1])) for depth in range(len(parts))
         )
+
+
+def expand_glob(pattern: str) -> list[str]:
+    """The paths matching ``pattern``, sorted; ``**`` never enters a symlinked directory.
+
+    ``glob.glob(recursive=True)`` follows directory symlinks, so a link to a parent directory
+    (``sub/up -> ..``) made it walk ``sub/up/sub/up/...`` until memory ran out; pathlib's
+    matching does not follow them, as the directory walk does not. Hidden names match only a
+    pattern part that starts with a dot, as with the shell and ``glob``.
+    """
+    fixed = fixed_prefix(pattern)
+    rest = pattern.removeprefix("./") if fixed == "." else os.path.relpath(pattern, fixed)
+    wants_hidden = any(part.startswith(".") for part in Path(rest).parts)
+    found = []
+    for match in Path(fixed).glob(rest):
+        if not wants_hidden and any(p.startswith(".") for p in match.relative_to(fixed).parts):
+            continue
+        found.append(str(match))
+    return sorted(found)
 
 
 def fixed_prefix(pattern: str) -> str:

@@ -150,6 +150,8 @@ def _load(
     except JacobError as error:
         context.load_error = error
         return "the file did not load", None
+    except MemoryError:
+        raise  # the batch runner reports the memory budget by name
     except Exception as error:  # a bug in the loader: report it, check the other files
         findings.append(_crash(internal, context.file, "loading the file", error))
         return "the file did not load", None
@@ -162,6 +164,8 @@ def _load(
     except JacobError as error:
         context.load_error = error
         return "the Pinocchio model did not build", None
+    except MemoryError:
+        raise
     except Exception as error:
         findings.append(_crash(internal, description.display_name, "building the model", error))
         return "the Pinocchio model did not build", None

@@ -6,6 +6,7 @@ Imported by :mod:`jacobcli.cli.cmd_check` inside the command, never at ``jacob -
 from __future__ import annotations
 
 import glob
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -32,7 +33,8 @@ from jacobcli.checks.settings import (
     validate_rule_keys,
 )
 from jacobcli.cli import collector
-from jacobcli.errors import UsageError
+from jacobcli.cli.common_args import check_samples
+from jacobcli.errors import InputError, UsageError
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
 from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
 from jacobcli.output.text import plain
@@ -88,8 +90,13 @@ def command_line_settings(args: CheckArgs) -> Settings:
         raise UsageError(str(error)) from None
     if args.jobs is not None and args.jobs < 1:
         raise UsageError("--jobs must be 1 or more")
+    if args.file_timeout is not None and not 0 < args.file_timeout < math.inf:
+        raise UsageError(
+            f"--file-timeout must be a positive number of seconds, got {args.file_timeout}"
+        )
     if args.samples is not None and args.samples < 0:
         raise UsageError("--samples must be 0 or more")
+    check_samples("--samples", args.samples or 0)
     return Settings(
         select=split_list(args.select) or None,
         ignore=split_list(args.ignore) or None,
@@ -198,6 +205,8 @@ def run(args: CheckArgs) -> int:
         raise UsageError(
             f"--root-joint must be fixed, free-flyer or planar, got '{args.root_joint}'"
         )
+    if args.output is not None and not args.output.parent.is_dir():
+        raise UsageError(f"-o {args.output}: no directory {args.output.parent} to write it in")
     rules = all_rules()
     settings = resolved_settings(args, rules)
     default_format = "table" if (args.output is None and sys.stdout.isatty()) else "concise"
@@ -256,8 +265,13 @@ def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | No
         if name in MACHINE_FORMATS and not style.quiet:
             sys.stderr.write(f"jacob: {summary_line(report)}\n")
         return
-    with output.open("w", encoding="utf-8") as stream:
-        write(report, stream, style)
+    try:
+        with output.open("w", encoding="utf-8") as stream:
+            write(report, stream, style)
+    except OSError as error:
+        raise InputError(
+            f"cannot write the report: {error.strerror or error}", file=str(output)
+        ) from error
     sys.stderr.write(f"jacob: {summary_line(report)} Report ({name}) written to {output}.\n")
 
 

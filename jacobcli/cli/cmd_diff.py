@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from jacobcli.cli import runtime
+from jacobcli.cli.common_args import check_samples
 from jacobcli.cli.options import CommonArgs
 
 if TYPE_CHECKING:
@@ -145,6 +146,7 @@ def diff_command(
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{fmt}'")
     if samples < 0:
         raise UsageError("--samples must be >= 0")
+    check_samples("--samples", samples)
     gates = Gates(max_pose_change, max_rotation_change, max_jacobian_change)
     if any(
         g is not None and g < 0 for g in (max_pose_change, max_rotation_change, max_jacobian_change)

@@ -7,6 +7,7 @@ from typing import Annotated
 import typer
 
 from jacobcli.cli import runtime
+from jacobcli.cli.common_args import check_samples
 from jacobcli.cli.options import CommonArgs, shared_options
 
 TASK_HELP = "Task rows: all, linear, angular or a list such as vx,vy,wz."
@@ -54,6 +55,7 @@ def svd_command(
 
     if generic_samples < 1:
         raise UsageError("--generic-samples must be at least 1")
+    check_samples("--generic-samples", generic_samples)
     spec = make_task(task, parse_numbers(weights, "--weights") if weights else None, length_scale)
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     # Imported after loading: a refused file costs no Pinocchio import.

@@ -13,6 +13,16 @@ from typing import Any, NamedTuple
 from jacobcli.cli import budget
 from jacobcli.errors import UsageError
 
+MAX_SAMPLES = 100_000
+"""The most random configurations a command draws: more is a typo (``-n 100000000``) that
+would run for minutes and hold gigabytes; use ``--q-file`` for large batches (streamed)."""
+
+
+def check_samples(option: str, count: int) -> None:
+    """Refuse a sample count above :data:`MAX_SAMPLES` (a usage error naming ``option``)."""
+    if count > MAX_SAMPLES:
+        raise UsageError(f"{option} must be at most {MAX_SAMPLES}, got {count}")
+
 
 class CommonArgs(NamedTuple):
     """The shared options as parsed; turned into library requests by the helpers below."""
@@ -121,6 +131,7 @@ def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
     for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
         if (values.get(name) or 0) < 0:
             raise UsageError(f"--{name} must be >= 0, got {values[name]}")
+    check_samples("--samples", values.get("samples") or 0)
     color = values.get("color", "auto")
     if color not in ("auto", "always", "never"):
         raise UsageError(f"--color must be auto, always or never, got '{color}'")

@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from jacobcli.commands.diff_structure import StructureDiff, diff_structure
+from jacobcli.errors import UsageError
 from jacobcli.kinematics.configuration import neutral, random_configuration
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import Robot
@@ -192,6 +193,11 @@ def diff_robots(
     old_names = _frame_names(old)
     shared = [(n, rename.get(n, n)) for n in old_names if rename.get(n, n) in new_names]
     if frames:
+        unknown = [name for name in frames if name not in new_names and name not in old_names]
+        if unknown:
+            raise UsageError(
+                f"--frame: no frame {', '.join(repr(n) for n in unknown)} in either model"
+            )
         shared = [p for p in shared if p[1] in frames or p[0] in frames]
     labels, old_cols, new_cols = _column_alignment(old, new, joint_map)
     changes = tuple(

@@ -34,6 +34,8 @@ from jacobcli.numerics.linalg import DEFAULT_ABS_TOL, DEFAULT_RANK_TOL, analyze
 from jacobcli.numerics.tasks import TaskSpec, task_matrix, task_vector
 
 NULLSPACE_TASKS = ("mid-range",)
+MAX_ITERATIONS = 100_000
+"""The most resolved-rate steps of one ``--iterations`` run (each ~50 us on a 7-DoF arm)."""
 
 
 class PoseTarget(NamedTuple):
@@ -259,8 +261,8 @@ def ik_run(
 
     The error norm is the weighted task norm of the pose error in ``reference`` (m and rad).
     """
-    if iterations < 1:
-        raise UsageError("--iterations must be at least 1")
+    if not 1 <= iterations <= MAX_ITERATIONS:
+        raise UsageError(f"--iterations must be between 1 and {MAX_ITERATIONS}, got {iterations}")
     if twist is not None and iterations > 1:
         raise UsageError("--iterations needs a pose target (a twist is a single step)")
     if generic is None:

@@ -276,12 +276,16 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
                 file=str(path),
             )
         rows = np.atleast_2d(array)
+        if rows.shape[0] == 0 or rows.size == 0:
+            raise ConfigurationError("holds no configurations", file=str(path))
         return [
             Configuration(label, from_vector(robot, row, degrees, source=label))
             for label, row in ((f"{path.name}[{i}]", row) for i, row in enumerate(rows))
         ]
     try:
         content: Any = json.loads(data.decode("utf-8"))
+    except RecursionError as error:
+        raise ConfigurationError("JSON nested too deeply", file=str(path)) from error
     except (ValueError, OSError) as error:
         raise ConfigurationError(f"not valid JSON: {error}", file=str(path)) from error
     if isinstance(content, list) and content and all(_is_number(v) for v in content):

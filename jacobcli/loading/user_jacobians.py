@@ -140,6 +140,8 @@ def _read_json(text: str, file: str) -> UserJacobianSet:
         content = json.loads(text)
     except ValueError as error:
         raise InputError(f"not valid JSON: {error}", file=file) from error
+    except RecursionError as error:
+        raise InputError("JSON nested too deeply", file=file) from error
     header: Mapping[str, Any] = {}
     if isinstance(content, Mapping) and "samples" in content:
         header, items = content, content["samples"]
@@ -181,7 +183,11 @@ def _csv_float(text: str, line: int, file: str) -> float:
 def _read_csv(text: str, file: str) -> UserJacobianSet:
     header: dict[str, str] = {}
     samples: list[dict[str, Any]] = []
-    for number, record in enumerate(csv.reader(io.StringIO(text)), start=1):
+    try:
+        records = list(csv.reader(io.StringIO(text)))
+    except csv.Error as error:
+        raise InputError(f"not valid CSV: {error}", file=file) from error
+    for number, record in enumerate(records, start=1):
         fields = [f.strip() for f in record]
         if not fields or not any(fields) or fields[0].startswith("#"):
             continue

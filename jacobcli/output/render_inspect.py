@@ -213,7 +213,7 @@ def _frames_table(result: InspectResult) -> Table:
     for column in ("index", "frame", "type", "parent joint"):
         table.add_column(column)
     for f in result.frames or ():
-        table.add_row(str(f.index), safe(f.name), f.kind, safe(f.parent_joint))
+        table.add_row(str(f.frame_id), safe(f.name), f.kind, safe(f.parent_joint))
     return table
 
 
