@@ -361,3 +361,24 @@ def test_parser_output_on_descriptor_2_is_captured_and_the_descriptor_restored(
     assert lines == ["Error: joint 'j1' has no parent", "second line"]
     after = os.fstat(2)
     assert (after.st_dev, after.st_ino) == (before.st_dev, before.st_ino)
+
+
+def test_a_urdf_joint_named_root_joint_keeps_its_name_beside_a_floating_base(tmp_path) -> None:
+    """Pinocchio names the free-flyer 'root_joint' too: jacob's becomes 'jacob_root_joint'."""
+    path = tmp_path / "named.urdf"
+    path.write_text(
+        '<robot name="r"><link name="a"/><link name="b"/>'
+        '<joint name="root_joint" type="revolute"><parent link="a"/><child link="b"/>'
+        '<axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+        "</robot>"
+    )
+    robot = load_robot(LoadOptions(str(path), root_joint="free-flyer"))
+    assert [(j.name, j.kind) for j in robot.joints] == [
+        ("jacob_root_joint", "free-flyer"),
+        ("root_joint", "revolute"),
+    ]
+    assert any("is named 'jacob_root_joint'" in w for w in robot.warnings)
+    run = run_jacob(["inspect", path, "--root-joint", "free-flyer", "--joint", "root_joint=0.5"])
+    assert run.code == 0, run.stderr
+    fixed = load_robot(LoadOptions(str(path)))
+    assert [j.name for j in fixed.joints] == ["root_joint"] and not fixed.warnings

@@ -146,6 +146,8 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         root_joint=options.root_joint,
         mimic=options.mimic and not broken_mimics,
         file=description.display_name,
+        taken_names=frozenset(j.name for j in description.joints)
+        | frozenset(link.name for link in description.links),
     )
     mimic_warnings = []
     if options.mimic and broken_mimics:

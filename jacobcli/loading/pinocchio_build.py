@@ -85,30 +85,58 @@ def _root_joint_model(kind: str) -> Any:
     return None
 
 
-def build_model(urdf_text: str, *, root_joint: str, mimic: bool, file: str) -> BuiltModel:
+def root_joint_name(taken: frozenset[str]) -> str:
+    """``root_joint`` (Pinocchio's usual name), or the first ``jacob_root_joint[_N]`` free
+    when the URDF already names a joint or link so (the two would be indistinguishable)."""
+    for name in (
+        "root_joint",
+        "jacob_root_joint",
+        *(f"jacob_root_joint_{i}" for i in range(1, 99)),
+    ):
+        if name not in taken:
+            return name
+    raise ModelBuildError("no free name for the root joint")
+
+
+def build_model(
+    urdf_text: str,
+    *,
+    root_joint: str,
+    mimic: bool,
+    file: str,
+    taken_names: frozenset[str] = frozenset(),
+) -> BuiltModel:
     """Build a Pinocchio model from URDF text.
 
     With ``mimic`` True, mimic joints follow their targets (nv counts independent joints only).
     When Pinocchio cannot honour a mimic, the model is rebuilt with independent joints and a
-    warning says so; it never falls back silently.
+    warning says so; it never falls back silently. A free-flyer or planar root joint is named
+    by :func:`root_joint_name` so that it never shares a name in ``taken_names`` (the URDF's
+    joints and links).
     """
     if root_joint not in ROOT_JOINTS:
         raise ModelBuildError(f"unknown root joint '{root_joint}'", file=file)
     warnings: list[str] = []
+    name = root_joint_name(taken_names)
+    if root_joint != "fixed" and name != "root_joint":
+        warnings.append(
+            f"the URDF already has a joint or link named 'root_joint': the {root_joint} root "
+            f"joint jacob adds is named '{name}'"
+        )
     if mimic:
         try:
-            model = _build(urdf_text, root_joint, True, file)
+            model = _build(urdf_text, root_joint, name, True, file)
             return BuiltModel(model, True, tuple(warnings))
         except ModelBuildError as error:
             warnings.append(
                 f"Pinocchio cannot honour the mimic joints ({error.message}); "
                 "treating them as independent joints"
             )
-    model = _build(urdf_text, root_joint, False, file)
+    model = _build(urdf_text, root_joint, name, False, file)
     return BuiltModel(model, False, tuple(warnings))
 
 
-def _build(urdf_text: str, root_joint: str, mimic: bool, file: str) -> Any:
+def _build(urdf_text: str, root_joint: str, root_name: str, mimic: bool, file: str) -> Any:
     import pinocchio as pin
 
     root = _root_joint_model(root_joint)
@@ -117,7 +145,7 @@ def _build(urdf_text: str, root_joint: str, mimic: bool, file: str) -> Any:
             if root is None:
                 model = pin.buildModelFromXML(urdf_text, mimic=mimic)
             else:
-                model = pin.buildModelFromXML(urdf_text, root, mimic=mimic)
+                model = pin.buildModelFromXML(urdf_text, root, root_name, mimic=mimic)
         except (ValueError, RuntimeError, IndexError, KeyError) as error:
             failure: Exception | None = error
         else:
