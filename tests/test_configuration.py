@@ -394,3 +394,10 @@ def test_q_file_that_holds_nothing_or_nests_too_deeply(planar, tmp_path) -> None
     deep.write_text("[" * 100_000 + "]" * 100_000)
     with pytest.raises(ConfigurationError, match="nested too deeply"):
         resolve(planar, q_file=deep)
+
+
+def test_q_file_npz_is_named_for_what_it_is(planar, tmp_path) -> None:
+    archive = tmp_path / "q.npz"
+    np.savez(archive, q=np.zeros((1, 2)))
+    with pytest.raises(ConfigurationError, match=r"not a \.npz archive"):
+        resolve(planar, q_file=archive)

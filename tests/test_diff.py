@@ -132,6 +132,8 @@ def test_git_revision_input(jacob, tmp_path, monkeypatch):
     assert tcp["max_position"] == pytest.approx(0.03, abs=1e-12)
     bad = jacob(["diff", "git:--output=x:arm.urdf", "arm.urdf"])
     assert bad.code == 2
+    ranged = jacob(["diff", "git:HEAD~1..HEAD:robots/arm.urdf", "arm.urdf"])
+    assert ranged.code == 2 and "is a range of revisions" in ranged.stderr
     missing = jacob(["diff", "git:HEAD:robots/none.urdf", "arm.urdf"])
     assert missing.code == 2 and "git show failed" in missing.stderr
 

@@ -441,3 +441,9 @@ def test_fifty_thousand_links_hit_the_link_cap_early() -> None:
 def test_limits_must_be_positive_integers(field: str, value: Any) -> None:
     with pytest.raises(ValueError, match=field):
         InputLimits(**{field: value})
+
+
+def test_binary_bytes_are_not_mistaken_for_utf16() -> None:
+    """UTF-16 without a BOM starts with '<' (or a blank) beside a NUL; other NULs are binary."""
+    assert "binary data" in fails(XmlSyntaxError, b"\x00\x01\x02").message
+    assert "UTF-16 or UTF-32" in fails(XmlSyntaxError, "<robot/>".encode("utf-16-le")).message

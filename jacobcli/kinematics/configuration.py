@@ -263,8 +263,12 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
 
     if not path.exists():
         raise ConfigurationError("no such file", file=str(path))
+    if path.suffix.lower() == ".npz":
+        raise ConfigurationError(
+            "--q-file takes a JSON file or one .npy array, not a .npz archive", file=str(path)
+        )
     data = read_capped(path, MAX_Q_FILE_BYTES, "the configuration file")
-    if path.suffix == ".npy":
+    if path.suffix.lower() == ".npy":
         try:
             array = np.load(io.BytesIO(data), allow_pickle=False)
         except (ValueError, OSError) as error:

@@ -50,6 +50,8 @@ def parse_revision(location: str) -> Revision:
         raise UsageError(f"expected git:REV:path, got '{location}'")
     if rev.startswith("-") or path.startswith("-"):
         raise UsageError(f"'{location}': revision and path may not start with '-'")
+    if ".." in rev:
+        raise UsageError(f"'{location}': '{rev}' is a range of revisions; name one revision")
     pure = PurePosixPath(path)
     if pure.is_absolute() or ".." in pure.parts:
         raise UsageError(f"'{location}': the path must be relative, inside the repository")

@@ -67,11 +67,27 @@ _DOCTYPE_MESSAGE = (
 )
 
 
+def _wide_markup_start(head: bytes) -> bool:
+    """A BOM-less UTF-16/32 XML text: its first character (``<`` or blank) next to a NUL byte."""
+    return (
+        len(head) == 2
+        and head.count(0) == 1
+        and head.replace(b"\0", b"")
+        in (
+            b"<",
+            b" ",
+            b"\t",
+            b"\n",
+            b"\r",
+        )
+    )
+
+
 def _decode_utf8(data: bytes, file: str) -> str:
     """Return ``data`` as text, rejecting empty, binary, UTF-16/32 and non-UTF-8 input."""
     if not data.strip():
         raise XmlSyntaxError("empty file: no XML content", file=file, line=None)
-    if data.startswith(_UTF16_32_BOMS) or data[:2].count(0) == 1:
+    if data.startswith(_UTF16_32_BOMS) or _wide_markup_start(data[:2]):
         raise XmlSyntaxError(
             "file is UTF-16 or UTF-32 encoded; save it as UTF-8", file=file, line=1
         )

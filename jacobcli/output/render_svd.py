@@ -127,7 +127,8 @@ def render_svd(console: Console, report: SvdReport) -> None:
     console.print(
         f"[bold]Frame[/bold] {safe(report.frame.name)} ({report.reference.value}); task "
         f"{', '.join(task.labels)}{weights}; generic rank {report.generic_rank} "
-        f"(max over {report.generic_samples} samples, seed {report.seed}); rank tolerance "
+        f"(highest over up to {report.generic_samples} samples, stopping at full rank; seed "
+        f"{report.seed}); rank tolerance "
         f"{number(report.rank_tol)} relative, {number(report.abs_tol)} absolute"
     )
     if task.mixed_units:
