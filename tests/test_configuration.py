@@ -401,3 +401,22 @@ def test_q_file_npz_is_named_for_what_it_is(planar, tmp_path) -> None:
     np.savez(archive, q=np.zeros((1, 2)))
     with pytest.raises(ConfigurationError, match=r"not a \.npz archive"):
         resolve(planar, q_file=archive)
+
+
+def test_a_npy_whose_header_lies_about_its_size_is_refused(planar, tmp_path) -> None:
+    """np.load would try to allocate the 1.6 TB the header claims and fail as 'out of memory'."""
+    import io as _io
+
+    header = _io.BytesIO()
+    np.lib.format.write_array_header_1_0(
+        header, {"descr": "<f8", "fortran_order": False, "shape": (100_000_000_000, 2)}
+    )
+    path = tmp_path / "huge.npy"
+    path.write_bytes(header.getvalue())
+    with pytest.raises(ConfigurationError, match="describes a 100000000000x2 float64 array"):
+        resolve(planar, q_file=path)
+    from jacobcli.errors import InputError
+    from jacobcli.loading.user_jacobians import load_user_jacobians
+
+    with pytest.raises(InputError, match="but only 0 bytes follow it"):
+        load_user_jacobians(path)

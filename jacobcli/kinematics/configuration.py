@@ -7,7 +7,6 @@ Every configuration is a Pinocchio ``q`` of length nq. Continuous joints are sto
 
 from __future__ import annotations
 
-import io
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -259,6 +258,7 @@ def from_vector(
 
 
 def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]:
+    from jacobcli.loading.arrays import load_npy
     from jacobcli.loading.source import read_capped
 
     if not path.exists():
@@ -270,7 +270,7 @@ def _load_q_file(robot: Robot, path: Path, degrees: bool) -> list[Configuration]
     data = read_capped(path, MAX_Q_FILE_BYTES, "the configuration file")
     if path.suffix.lower() == ".npy":
         try:
-            array = np.load(io.BytesIO(data), allow_pickle=False)
+            array = load_npy(data)
         except (ValueError, OSError) as error:
             raise ConfigurationError(f"cannot read .npy: {error}", file=str(path)) from error
         if array.ndim > 2 or array.dtype.kind not in "iuf":

@@ -30,6 +30,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from jacobcli.errors import InputError, UsageError
+from jacobcli.loading.arrays import load_npy
+from jacobcli.loading.source import read_capped
 
 FORMATS = ("json", "csv", "npz", "npy")
 ROW_ORDERS = ("vw", "wv")
@@ -276,7 +278,7 @@ def _read_npz(path: Path, file: str) -> UserJacobianSet:
 
 def _read_npy(path: Path, file: str) -> UserJacobianSet:
     try:
-        array = np.asarray(np.load(path, allow_pickle=False), dtype=float)
+        array = np.asarray(load_npy(read_capped(path, MAX_FILE_BYTES, "the file")), dtype=float)
     except (ValueError, OSError) as error:
         raise InputError(f"cannot read .npy: {error}", file=file) from error
     stack = array[None] if array.ndim == 2 else array
