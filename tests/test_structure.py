@@ -119,7 +119,7 @@ def test_all_problems_are_accumulated_in_line_order() -> None:
 
 
 def test_every_rule_has_a_kebab_case_name() -> None:
-    assert sorted(RULES) == [f"J{n}" for n in range(101, 126)]
+    assert sorted(RULES) == [f"J{n}" for n in range(101, 127)]
     assert all(name == name.lower() and " " not in name for name in RULES.values())
 
 
@@ -837,3 +837,18 @@ def test_errors_that_the_native_urdf_parser_also_refuses(rule_id: str) -> None:
     assert [p.rule_id for p in check(body).errors] == [rule_id]
     with pytest.raises(ValueError):
         pin.buildModelFromXML('<robot name="r">\n' + body + "\n</robot>")
+
+
+def test_a_second_copy_of_a_joint_element_is_a_warning() -> None:
+    joint = (
+        '<joint name="j" type="revolute"><parent link="a"/><child link="b"/>\n'
+        '<origin xyz="0 0 0.3"/><axis xyz="0 0 1"/>\n'
+        '<origin xyz="0 0 0.35"/><limit lower="0" upper="1" effort="1" velocity="1"/>\n'
+        '<limit lower="0" upper="2" effort="1" velocity="1"/><dynamics damping="1"/>'
+        '<dynamics damping="2"/></joint>'
+    )
+    report = check(LINKS_AB + "\n" + joint)
+    assert found(report) == [("J126", 6), ("J126", 7)]
+    origin = report.problems[0]
+    assert origin.severity == "warning"
+    assert "second <origin> (the first is at line 5)" in origin.message

@@ -283,6 +283,27 @@ _VALUE_DOCS: dict[str, tuple[Severity, str]] = {
             <limit lower="-2.967" upper="2.967" effort="10" velocity="1"/>
         """,
     ),
+    "J126": (
+        Severity.WARNING,
+        """A joint has a second ``<origin>``, ``<axis>``, ``<limit>`` or another single element.
+
+        What: ``<parent>``, ``<child>``, ``<origin>``, ``<axis>``, ``<limit>`` or ``<mimic>``
+        twice in one ``<joint>``.
+
+        Why: URDF allows each once; urdfdom (Pinocchio), yourdfpy and jacob read the first and
+        silently drop the rest, so an edit made to the second copy (a merge or copy-paste
+        left-over) changes nothing.
+
+        Failing::
+
+            <origin xyz="0 0 0.3" rpy="0 0 0"/>
+            <origin xyz="0 0 0.35" rpy="0 0 0"/>
+
+        Passing::
+
+            <origin xyz="0 0 0.35" rpy="0 0 0"/>
+        """,
+    ),
 }
 
 register_structure_rules(_VALUE_DOCS)

@@ -22,6 +22,8 @@ MAX_AXIS_LENGTH = 1e150
 SUSPICIOUS_REVOLUTE_SPAN_RAD = 4 * 2 * math.pi
 
 _LIMIT_KEYS = ("lower", "upper", "effort", "velocity")
+SINGLE_ELEMENTS = frozenset({"parent", "child", "origin", "axis", "limit", "mimic"})
+"""A joint's elements that URDF allows once: parsers take the first and ignore the rest."""
 _JOINT_SCALARS = {
     "dynamics": ("damping", "friction"),
     "calibration": ("rising", "falling"),
@@ -35,6 +37,13 @@ def check_joint(state: ValidationPass, joint: etree._Element) -> None:
     first: dict[str, etree._Element] = {}
     for element in joint:
         tag = element.tag
+        if tag in SINGLE_ELEMENTS and tag in first:
+            state.warn(
+                "J126",
+                element,
+                f"{state.owner} has a second <{tag}> (the first is at line "
+                f"{first[tag].sourceline}); parsers read only the first",
+            )
         first.setdefault(tag, element)
         for attribute in _JOINT_SCALARS.get(tag, ()):
             state.scalar(element, attribute)

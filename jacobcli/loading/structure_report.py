@@ -37,6 +37,7 @@ RULES: Mapping[str, str] = MappingProxyType(
         "J123": "inertia-triangle-inequality",
         "J124": "suspicious-origin",
         "J125": "suspicious-angle-limits",
+        "J126": "duplicate-joint-element",
     }
 )
 """Rule id -> kebab-case rule name; ids are stable (``jacob check`` uses them)."""
