@@ -1,10 +1,10 @@
-"""Structure rules (J101-J125): the strict validator's problems, one registered rule per id.
+"""Structure rules (J101-J126): the strict validator's problems, one registered rule per id.
 
 :mod:`jacobcli.loading.structure` finds the problems while loading (``description.problems``);
 each rule here reports the problems of its own id with the validator's severity, line,
 element and subject. The ids and names are the validator's (``structure.RULES``). This module
 holds the name and tree rules (J101-J110); :mod:`jacobcli.checks.rules_structure_values` the
-axis, limit, mimic, inertia and origin rules (J111-J125).
+axis, limit, mimic, inertia and origin rules (J111-J126).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Structure rules J111-J125: axes, limits, mimics, inertias and origins as validated.
+"""Structure rules J111-J126: axes, limits, mimics, inertias, origins and duplicates as validated.
 
 Registered through :func:`jacobcli.checks.rules_structure.register_structure_rules`; see that
 module for how a validator problem becomes a finding.
