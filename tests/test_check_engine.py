@@ -299,6 +299,7 @@ def test_the_kinematics_rules_find_the_same_without_j202() -> None:
     assert [f for f in every.findings if f.rule_id != "J202"] == list(without.findings)
 
 
+@pytest.mark.filterwarnings("ignore:overflow encountered:RuntimeWarning")
 def test_an_absurd_origin_gives_findings_not_internal_errors(tmp_path: Path) -> None:
     """Distances that overflow (1e308 m origins) must not break the rank rules' length scale."""
     from jacobcli.checks.registry import all_rules
