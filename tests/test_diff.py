@@ -152,8 +152,20 @@ def test_new_joint_sits_at_neutral(tmp_path, old_robot):
     assert result.structure.added_joints == ("tool_spin",)
     assert result.frames_only_old == ("tcp_joint",) and result.frames_only_new == ("tool_spin",)
     assert tcp.max_position < 1e-12
-    # The new column is the flange z axis in world axes (a unit vector, no linear part).
-    assert 1 / np.sqrt(3) - 1e-9 <= tcp.max_jacobian <= 1 + 1e-9
+    # Only the new column differs (old: none, i.e. zero): the flange z axis in world axes,
+    # [z x (p_tcp - p_flange); z], at the same neutral + 4 seeded configurations.
+    from jacobcli.kinematics.configuration import neutral, random_configuration
+
+    rng = np.random.default_rng(0)
+    qs = [neutral(old_robot)] + [random_configuration(old_robot, rng) for _ in range(4)]
+    flange, tool = old_robot.frame("flange"), old_robot.frame("tcp")
+    expected = 0.0
+    for q in qs:
+        axis = old_robot.frame_placement(q, flange).rotation[:, 2]
+        offset = old_robot.frame_placement(q, tool).translation
+        offset = offset - old_robot.frame_placement(q, flange).translation
+        expected = max(expected, float(np.abs(np.r_[np.cross(axis, offset), axis]).max()))
+    assert tcp.max_jacobian == pytest.approx(expected, abs=1e-12)
     assert np.isfinite(tcp.manipulability_new[0])
 
 
