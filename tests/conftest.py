@@ -54,6 +54,35 @@ def erd(relative: str) -> Path:
     return path
 
 
+def _find_realworld() -> Path | None:
+    """The real-world corpus: ``$JACOB_REALWORLD``, else ``shared/realworld`` beside the checkout
+    or beside one of its parent directories (``../shared/realworld`` from the repository)."""
+    import os
+
+    configured = os.environ.get("JACOB_REALWORLD")
+    if configured:
+        return Path(configured)
+    for parent in REPO.parents:
+        candidate = parent / "shared" / "realworld"
+        if candidate.is_dir():
+            return candidate
+    return None
+
+
+REALWORLD: Path | None = _find_realworld()
+"""The verbatim upstream robot descriptions of ``../shared/realworld`` (see its README.md)."""
+
+
+def realworld(relative: str = "") -> Path:
+    """A file or folder of the real-world corpus; a missing corpus fails the test, never skips."""
+    if REALWORLD is None or not REALWORLD.is_dir():
+        pytest.fail("the real-world corpus ../shared/realworld is missing (or set JACOB_REALWORLD)")
+    path = REALWORLD / relative
+    if not path.exists():
+        pytest.fail(f"{relative} is not in the real-world corpus {REALWORLD}")
+    return path
+
+
 IMPORT_PROBE = """
 import json, sys
 from jacobcli.cli.main import main
