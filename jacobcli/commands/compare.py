@@ -9,18 +9,22 @@ a sample fails :mod:`jacobcli.commands.compare_diagnosis` finds the convention t
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
-from typing import NamedTuple
+from collections.abc import Sequence
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from jacobcli.commands.compare_bank import ReferenceBank
-from jacobcli.commands.compare_diagnosis import (
-    Declared,
-    Diagnoser,
+from jacobcli.commands.compare_diagnosis import Diagnoser, Scored
+from jacobcli.commands.compare_hypotheses import (
     Explanation,
     Hypothesis,
-    RobotFacts,
+    drop_frames_explained_by_offset,
+)
+from jacobcli.commands.compare_robot import (
+    declared_convention,
+    robot_facts,
+    urdf_column_order,
 )
 from jacobcli.errors import ConfigurationError, InputError, UsageError
 from jacobcli.kinematics.configuration import Configuration, from_joint_values, from_vector
@@ -31,13 +35,18 @@ from jacobcli.loading.user_jacobians import ROW_ORDERS, UserJacobianSet, UserSam
 DEFAULT_ATOL = 1e-6
 DEFAULT_RTOL = 1e-6
 JOINT_ORDERS = ("pinocchio", "urdf")
+DIAGNOSIS_SAMPLES = 12
+"""The diagnosis searches on at most this many samples (spread over the file), then confirms
+what it finds on every sample."""
 
 
 class SampleResult(NamedTuple):
     """One sample read in the declared convention: its error against jacob's Jacobian.
 
-    ``user`` is the user's matrix in jacob's layout (rows ``[v; w]``, one column per velocity
-    index, zeros where the user gave no column) or None when its shape fits no such layout.
+    ``user`` is the user's matrix in jacob's layout (rows in jacob's order ``[v; w]``, one
+    column per velocity index, zeros where the user gave no column) or None when its shape fits
+    no such layout. ``worst`` is (row, column) of the largest difference; the column may be one
+    of the user's that jacob has no place for.
     """
 
     label: str
@@ -65,74 +74,10 @@ class CompareResult(NamedTuple):
     shape_problem: str | None
     diagnosis: tuple[Explanation, ...]
     closest: tuple[Explanation, ...]
-
-
-def urdf_column_order(robot: Robot) -> tuple[int, ...]:
-    """Velocity indices ordered by URDF joint declaration (joints not in the URDF first)."""
-    declared = [j.name for j in robot.description.joints]
-    position = {name: i for i, name in enumerate(declared)}
-    joints = sorted(
-        (j for j in robot.joints if j.nv > 0),
-        key=lambda j: (j.name in position, position.get(j.name, -1)),
-    )
-    return tuple(j.idx_v + k for j in joints for k in range(j.nv))
-
-
-def robot_facts(robot: Robot) -> RobotFacts:
-    """Labels, URDF column order, revolute columns and frame names of ``robot``."""
-    angular = [False] * robot.nv
-    for joint in robot.joints:
-        for k in range(joint.nv):
-            angular[joint.idx_v + k] = joint.is_angular
-    return RobotFacts(
-        labels=tuple(robot.velocity_labels()),
-        urdf_order=urdf_column_order(robot),
-        angular_columns=tuple(angular),
-        frame_names=tuple(str(f.name) for f in robot.model.frames),
-        frame_kinds=tuple(robot.frame_at(i).kind for i in range(robot.model.nframes)),
-        nq=robot.nq,
-    )
-
-
-def columns_from_names(robot: Robot, names: Sequence[str]) -> list[int]:
-    """Velocity index of each named column (a label, or a joint name once per its nv)."""
-    labels = robot.velocity_labels()
-    used: dict[str, int] = {}
-    indices = []
-    for name in names:
-        if name in labels and labels.count(name) == 1:
-            index = labels.index(name)
-        else:
-            joint = next((j for j in robot.joints if j.name == name and j.nv > 0), None)
-            offset = used.get(name, 0)
-            if joint is None or offset >= joint.nv:
-                raise InputError(
-                    f"column '{name}' names no velocity coordinate; columns: {', '.join(labels)}"
-                )
-            index, used[name] = joint.idx_v + offset, offset + 1
-        if index in indices:
-            raise InputError(f"column '{name}' is listed twice")
-        indices.append(index)
-    return indices
-
-
-def _column_rule(
-    robot: Robot, frame: FrameRef, joints: tuple[str, ...] | None
-) -> Callable[[int], list[int] | None]:
-    """For n user columns: the named ones, all nv, or the joints moving the frame (else None)."""
-    named = columns_from_names(robot, joints) if joints is not None else None
-    supporting = [int(i) for i in robot.supporting_velocity_indices(frame)]
-
-    def columns_for(n: int) -> list[int] | None:
-        if named is not None:
-            return named if len(named) == n else None
-        if n == robot.nv:
-            return list(range(n))
-        if n == len(supporting):
-            return supporting
-        return None
-
-    return columns_for
+    declared_rows: tuple[str, ...] = ()
+    """The row labels as declared, in the user's row order."""
+    diagnosed_samples: int = 0
+    """How many samples the diagnosis searched on (all of them, up to DIAGNOSIS_SAMPLES)."""
 
 
 def sample_configuration(robot: Robot, sample: UserSample, degrees: bool = False) -> np.ndarray:
@@ -151,9 +96,9 @@ def _per_sample(
     samples: Sequence[UserSample],
     qs: Sequence[np.ndarray],
     diagnoser: Diagnoser,
+    scored: Scored | None,
     labels: Sequence[str],
 ) -> tuple[list[SampleResult], str | None]:
-    scored = diagnoser.score(Hypothesis())
     problem = None
     if scored is None:
         shapes = sorted({f"{s.jacobian.shape[0]} x {s.jacobian.shape[1]}" for s in samples})
@@ -163,19 +108,66 @@ def _per_sample(
         )
     results = []
     base = diagnoser.bank.jacobians(diagnoser.declared.frame, diagnoser.declared.reference)
+    nv = len(labels)
     for s, (sample, q) in enumerate(zip(samples, qs, strict=True)):
         if scored is None:
             results.append(SampleResult(sample.label, q, math.inf, None, False, None, base[s]))
             continue
         user, jacob = scored.user[s], scored.predicted[s]
         error = np.abs(user - jacob)
-        row, col = np.unravel_index(int(np.argmax(error)), error.shape)
         ok = bool(np.all(error <= diagnoser.atol + diagnoser.rtol * np.abs(jacob)))
-        worst = (ROW_LABELS[int(row)], labels[int(col)]) if error.size else None
+        ok = ok and user.shape[1] == nv
+        worst = None
+        if error.size:
+            row, col = np.unravel_index(int(np.argmax(error)), error.shape)
+            names = tuple(labels) + scored.reading.extra_names
+            worst = (ROW_LABELS[scored.rows[int(row)]], names[int(col)])
         results.append(
-            SampleResult(sample.label, q, float(error.max(initial=0.0)), worst, ok, user, jacob)
+            SampleResult(
+                sample.label,
+                q,
+                float(error.max(initial=0.0)),
+                worst,
+                ok,
+                user[:, :nv],
+                jacob[:, :nv],
+            )
         )
     return results, problem
+
+
+def _diagnose(
+    diagnoser: Diagnoser, users: Sequence[np.ndarray]
+) -> tuple[tuple[Explanation, ...], tuple[Explanation, ...], int]:
+    """Search on a bounded spread of the samples, confirm on all: (diagnosis, closest, searched)."""
+    count = len(users)
+    if count <= DIAGNOSIS_SAMPLES:
+        return *diagnoser.diagnose(), count
+    picks = sorted({int(i) for i in np.linspace(0, count - 1, DIAGNOSIS_SAMPLES).round()})
+    search = Diagnoser(
+        [users[i] for i in picks],
+        diagnoser.bank.subset(picks),
+        diagnoser.declared,
+        diagnoser.facts,
+        diagnoser.atol,
+        diagnoser.rtol,
+    )
+    passing, near = search.search()
+    diagnoser.twins = search.twins
+    confirmed = [s for s in (diagnoser.score(p.hypothesis) for p in passing + near) if s]
+    explained = [s for s in confirmed if diagnoser.passes(s)]
+    if explained:
+        fewest = min(s.hypothesis.mistakes() for s in explained)
+        best = [diagnoser.explain(s) for s in explained if s.hypothesis.mistakes() == fewest]
+        return drop_frames_explained_by_offset(best), (), len(picks)
+    ranked = sorted(confirmed, key=lambda s: (diagnoser.mismatch(s), s.hypothesis.mistakes()))
+    return (), tuple(diagnoser.explain(s) for s in ranked[:3]), len(picks)
+
+
+def _shared(values: set[Any], what: str) -> Any:
+    if len(values) > 1:
+        raise InputError(f"every sample must {what} the same way (or not at all)")
+    return next(iter(values), None)
 
 
 def compare_jacobians(
@@ -191,9 +183,10 @@ def compare_jacobians(
 ) -> CompareResult:
     """Compare user Jacobians with jacob's for ``frame`` in ``reference`` (all samples).
 
-    ``rows`` is the declared row order (``vw`` default, or the file's); ``degrees`` reads
-    sample angles in degrees. Errors are absolute, in the matrices' units (m/rad or 1);
-    a sample passes when every entry is within ``atol + rtol * |jacob's entry|``.
+    ``rows`` is the declared row order (``vw`` default, or the file's) unless the matrices label
+    their rows; ``degrees`` reads sample angles in degrees. Errors are absolute, in the
+    matrices' units (m/rad or 1); a sample passes when every entry is within
+    ``atol + rtol * |jacob's entry|``.
     """
     frame_ref = robot.frame(frame) if isinstance(frame, str) else frame
     ref = Reference.parse(reference) if isinstance(reference, str) else reference
@@ -205,30 +198,25 @@ def compare_jacobians(
         raise UsageError(f"row order must be vw or wv, got '{rows}'")
     if not samples:
         raise InputError("no samples to compare")
-    joint_lists = {s.joints for s in samples if s.joints is not None}
-    if len(joint_lists) > 1:
-        raise InputError("every sample must list the same 'joints' (or none)")
-    joints = next(iter(joint_lists), None)
+    joints = _shared({s.joints for s in samples if s.joints is not None}, "list its 'joints'")
+    row_labels = _shared({s.rows for s in samples if s.rows is not None}, "label its rows")
     qs = [sample_configuration(robot, s, degrees) for s in samples]
-    bank = ReferenceBank(robot, tuple(qs))
-    declared = Declared(
-        frame=frame_ref.frame_id,
-        frame_name=frame_ref.name,
-        reference=ref,
-        rows=rows,
-        columns_for=_column_rule(robot, frame_ref, joints),
-    )
     facts = robot_facts(robot)
-    diagnoser = Diagnoser([s.jacobian for s in samples], bank, declared, facts, atol, rtol)
-    results, problem = _per_sample(samples, qs, diagnoser, facts.labels)
+    mimic_ids = tuple(robot.joint(m.joint).joint_id for m in facts.mimics)
+    bank = ReferenceBank(robot, tuple(qs), mimic_ids)
+    declared = declared_convention(robot, frame_ref, ref, rows, row_labels, joints, facts)
+    users = [s.jacobian for s in samples]
+    diagnoser = Diagnoser(users, bank, declared, facts, atol, rtol)
+    scored = diagnoser.score(Hypothesis())
+    results, problem = _per_sample(samples, qs, diagnoser, scored, facts.labels)
     passed = all(r.passed for r in results)
-    diagnosis, closest = ((), ()) if passed else diagnoser.diagnose()
-    user_rows = {r.user.shape[0] for r in results if r.user is not None}
+    diagnosis, closest, searched = ((), (), 0) if passed else _diagnose(diagnoser, users)
+    said = declared.rows_for(samples[0].jacobian.shape[0]) or ()
     return CompareResult(
         frame=frame_ref,
         reference=ref,
         rows=rows,
-        row_labels=ROW_LABELS[: min(user_rows)] if user_rows else ROW_LABELS,
+        row_labels=tuple(ROW_LABELS[r] for r in scored.rows) if scored else ROW_LABELS,
         columns=facts.labels,
         atol=atol,
         rtol=rtol,
@@ -238,6 +226,8 @@ def compare_jacobians(
         shape_problem=problem,
         diagnosis=diagnosis,
         closest=closest,
+        declared_rows=tuple(ROW_LABELS[r] for r in said),
+        diagnosed_samples=searched,
     )
 
 

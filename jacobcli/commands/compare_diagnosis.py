@@ -1,177 +1,65 @@
 """Which convention does a user's Jacobian actually follow? (``jacob compare`` diagnosis).
 
 A hypothesis undoes up to two classic mistakes (transposed matrix, ``[w, v]`` rows, degrees,
-permuted or nq-sized columns, another reference frame, another frame, a point offset from the
-frame) and is scored against *all* samples at once: the max absolute error between the user's
-matrices, so transformed, and jacob's. The hypotheses that pass the tolerance with the fewest
-mistakes are the diagnosis.
+a column layout: permuted, nq-sized, a joint's column missing, an extra column, mimic joints'
+own columns; another reference frame, another frame, a point offset from the frame; columns
+with their sign flipped, mimic joints not folded into their target's column) and is scored
+against *all* samples at once: the max absolute error between the user's matrices, so
+transformed, and jacob's. The hypotheses that pass the tolerance with the fewest mistakes are
+the diagnosis; otherwise the closest ones (by the worst column's relative error) are partial.
 """
 
 from __future__ import annotations
 
-import itertools
-import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
 
 from jacobcli.commands.compare_bank import ReferenceBank
-from jacobcli.commands.compare_words import describe
-from jacobcli.kinematics.reference import Reference
-
-DEGREE = math.pi / 180.0
-SCALES: tuple[tuple[str, float], ...] = tuple(
-    (part, factor)
-    for part in ("all", "angular-rows", "angular-columns")
-    for factor in (DEGREE, 1.0 / DEGREE)
+from jacobcli.commands.compare_columns import (
+    ColumnVariants,
+    Reading,
+    choose_variants,
+    column_variants,
+    select,
 )
-"""(where, factor): the user's matrix equals jacob's with that part multiplied by factor."""
-
-MAX_MISTAKES = 2
-OFFSET_MIN = 1e-6
-"""An offset point closer than this (m) to the frame's origin is no offset."""
-
-
-class Declared(NamedTuple):
-    """What the user says their matrices are, and how their columns map to jacob's."""
-
-    frame: int
-    frame_name: str
-    reference: Reference
-    rows: str
-    columns_for: Callable[[int], list[int] | None]
-    """For a user matrix with n columns, the jacob velocity index of each (None: no mapping)."""
-
-
-class RobotFacts(NamedTuple):
-    """What the descriptions need: labels, URDF column order, angular columns, frame names."""
-
-    labels: tuple[str, ...]
-    urdf_order: tuple[int, ...]
-    angular_columns: tuple[bool, ...]
-    frame_names: tuple[str, ...]
-    frame_kinds: tuple[str, ...]
-    nq: int
-
-    def links_first(self, names: Sequence[str]) -> tuple[str, ...]:
-        """``names`` with link frames before joint frames (stable otherwise)."""
-        kind = dict(zip(self.frame_names, self.frame_kinds, strict=True))
-        return tuple(sorted(names, key=lambda n: kind.get(n) != "link"))
-
-
-class Hypothesis(NamedTuple):
-    """One combination of mistakes (defaults: none)."""
-
-    transposed: bool = False
-    swapped_rows: bool = False
-    scale: tuple[str, float] | None = None
-    columns: str = "declared"  # declared | permuted | nq
-    reference: Reference | None = None
-    frame: int | None = None
-    offset: bool = False
-
-    def mistakes(self) -> int:
-        """How many conventions differ from the declared ones."""
-        return sum(
-            (
-                self.transposed,
-                self.swapped_rows,
-                self.scale is not None,
-                self.columns != "declared",
-                self.reference is not None,
-                self.frame is not None,
-                self.offset,
-            )
-        )
-
-
-class Explanation(NamedTuple):
-    """A hypothesis scored on every sample: residual (max abs error) and what it says."""
-
-    messages: tuple[str, ...]
-    kinds: tuple[str, ...]
-    mistakes: int
-    residual: float
-    relative_residual: float
-    passed: bool
-    reference: str
-    frame: str
-    frame_twins: tuple[str, ...] = ()
-    offset: tuple[float, float, float] | None = None
-    offset_frames: tuple[str, ...] = ()
-    column_map: tuple[int, ...] | None = None
+from jacobcli.commands.compare_hypotheses import (
+    LAYOUTS,
+    OFFSET_MIN,
+    SCALES,
+    Explanation,
+    Hypothesis,
+    MimicFold,
+    combine,
+    drop_frames_explained_by_offset,
+)
+from jacobcli.commands.compare_layouts import Declared, RobotFacts, reading_for
+from jacobcli.commands.compare_offset import shifted_variants, solve_offset
+from jacobcli.commands.compare_words import describe
+from jacobcli.kinematics.reference import ROW_LABELS, Reference
 
 
 class Scored(NamedTuple):
-    """Internal: the prediction and the transformed user matrices of one hypothesis."""
+    """A hypothesis applied: the user's matrices and jacob's, ``S x R x (nv + extras)``."""
 
     hypothesis: Hypothesis
     user: np.ndarray
     predicted: np.ndarray
-    column_map: tuple[int, ...] | None
+    rows: tuple[int, ...]
+    reading: Reading
     offset: np.ndarray | None
+    flipped: tuple[int, ...]
+    left_out: tuple[tuple[int, tuple[int, ...]], ...]
+
+    @property
+    def column_map(self) -> tuple[int, ...] | None:
+        """User column k -> jacob velocity index."""
+        return self.reading.column_map
 
 
-def _swap(matrices: np.ndarray) -> np.ndarray:
-    return np.concatenate([matrices[:, 3:6], matrices[:, 0:3]], axis=1)
-
-
-def _scaled(matrices: np.ndarray, scale: tuple[str, float], facts: RobotFacts) -> np.ndarray:
-    part, factor = scale
-    out = matrices.copy()
-    if part == "all":
-        out *= factor
-    elif part == "angular-rows":
-        out[:, 3:6] *= factor
-    else:
-        out[:, :, np.array(facts.angular_columns, dtype=bool)] *= factor
-    return out
-
-
-def _permutation(user: np.ndarray, predicted: np.ndarray) -> list[int]:
-    """Greedy column matching over all samples: user column k -> jacob column."""
-    cost = np.max(np.abs(user[:, :, :, None] - predicted[:, :, None, :]), axis=(0, 1))
-    order = np.dstack(np.unravel_index(np.argsort(cost, axis=None), cost.shape))[0]
-    mapping = [-1] * cost.shape[0]
-    used: set[int] = set()
-    for k, j in order:
-        if mapping[k] < 0 and j not in used:
-            mapping[k] = int(j)
-            used.add(int(j))
-    return mapping
-
-
-def _spread(user: np.ndarray, mapping: Sequence[int], nv: int) -> np.ndarray:
-    full = np.zeros((user.shape[0], user.shape[1], nv))
-    full[:, :, list(mapping)] = user
-    return full
-
-
-def _solve_offset(
-    user: np.ndarray, base: np.ndarray, rotations: np.ndarray, reference: Reference
-) -> np.ndarray:
-    """Least squares for r (frame axes, m) in ``v_user = v_frame + w x r`` over all samples."""
-    blocks, rhs = [], []
-    for s in range(user.shape[0]):
-        axes = rotations[s] if reference is Reference.LOCAL_WORLD_ALIGNED else np.eye(3)
-        for j in range(base.shape[2]):
-            w = base[s, 3:6, j]
-            skew = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
-            blocks.append(skew @ axes)
-            rhs.append(user[s, 0:3, j] - base[s, 0:3, j])
-    solution, *_ = np.linalg.lstsq(np.vstack(blocks), np.concatenate(rhs), rcond=None)
-    return np.asarray(solution, dtype=float)
-
-
-def _offset_prediction(
-    base: np.ndarray, rotations: np.ndarray, reference: Reference, r: np.ndarray
-) -> np.ndarray:
-    out = base.copy()
-    for s in range(base.shape[0]):
-        arm = rotations[s] @ r if reference is Reference.LOCAL_WORLD_ALIGNED else r
-        out[s, 0:3] += np.cross(base[s, 3:6].T, arm).T
-    return out
+def _swap_rows(rows: tuple[int, ...]) -> tuple[int, ...]:
+    return tuple((r + 3) % 6 for r in rows)
 
 
 class Diagnoser:
@@ -195,71 +83,150 @@ class Diagnoser:
         self.nv = bank.robot.nv
         self.twins: dict[int, list[str]] = {}
         """Frame index -> names of the frames with the same Jacobians (itself first)."""
+        self._rows_cache: dict[tuple[object, ...], tuple[np.ndarray, tuple[int, ...]] | None] = {}
+        self._variants_cache: dict[tuple[object, ...], ColumnVariants | None] = {}
 
     # ----- applying a hypothesis ---------------------------------------------------------------
-    def _user_rows(self, h: Hypothesis) -> np.ndarray | None:
-        mats = [u.T if h.transposed else u for u in self.raw]
-        if len({m.shape for m in mats}) != 1 or mats[0].shape[0] not in (3, 6):
-            return None
-        stack = np.stack(mats)
-        swap = (self.declared.rows == "wv") != h.swapped_rows
-        if swap:
-            if stack.shape[1] != 6:
-                return None
-            stack = _swap(stack)
-        if h.scale is not None and h.scale[0] != "angular-columns":
-            if h.scale[0] == "angular-rows" and stack.shape[1] != 6:
-                return None
-            stack = _scaled(stack, (h.scale[0], 1.0 / h.scale[1]), self.facts)
-        return stack
+    def _user_rows(self, h: Hypothesis) -> tuple[np.ndarray, tuple[int, ...]] | None:
+        """The user's matrices with rows in jacob's order, and the jacob row of each (cached)."""
+        key = (
+            h.transposed,
+            h.swapped_rows,
+            h.scale if h.scale and h.scale[0] != "angular-columns" else None,
+        )
+        if key not in self._rows_cache:
+            self._rows_cache[key] = self._rows_of(h)
+        return self._rows_cache[key]
 
-    def _base(self, h: Hypothesis, rows: int) -> np.ndarray:
-        frame = self.declared.frame if h.frame is None else h.frame
-        reference = h.reference or self.declared.reference
-        return self.bank.jacobians(frame, reference)[:, :rows]
+    def _rows_of(self, h: Hypothesis) -> tuple[np.ndarray, tuple[int, ...]] | None:
+        if h.transposed and self.declared.row_labels is not None:
+            return None
+        mats = [u.T if h.transposed else u for u in self.raw]
+        if len({m.shape for m in mats}) != 1:
+            return None
+        rows = self.declared.rows_for(mats[0].shape[0])
+        if rows is None:
+            return None
+        if h.swapped_rows:
+            rows = _swap_rows(rows)
+        order = np.argsort(rows)
+        stack = np.stack(mats)[:, order]
+        rows = tuple(rows[i] for i in order)
+        if h.scale is not None and h.scale[0] != "angular-columns":
+            part, factor = h.scale
+            if part == "all":
+                stack = stack / factor
+            else:
+                angular = [k for k, r in enumerate(rows) if r >= 3]
+                if not angular or len(angular) == len(rows):
+                    return None
+                stack = stack.copy()
+                stack[:, angular] /= factor
+        return stack, rows
+
+    def _variants(self, h: Hypothesis, frame: int, reference: Reference) -> ColumnVariants | None:
+        """Jacob's columns of ``frame`` and their sign/mimic variants (cached)."""
+        key = (frame, reference, h.sign, h.unfold)
+        if key not in self._variants_cache:
+            self._variants_cache[key] = self._variants_of(h, frame, reference)
+        return self._variants_cache[key]
+
+    def _variants_of(
+        self, h: Hypothesis, frame: int, reference: Reference
+    ) -> ColumnVariants | None:
+        base = self.bank.jacobians(frame, reference)
+        contributions = self.bank.mimic_contributions(frame, reference) if h.unfold else None
+        variants = column_variants(
+            base,
+            contributions if contributions is not None else np.zeros((*base.shape[:2], 0)),
+            self.facts.mimics,
+            sign=h.sign,
+            unfold=h.unfold,
+        )
+        if h.unfold and len(variants.flipped) == (2 if h.sign else 1):
+            return None  # no mimic joint adds to any column of this frame
+        return variants
+
+    def _column_factor(self, h: Hypothesis) -> np.ndarray:
+        factor = np.ones(self.nv)
+        if h.scale is not None and h.scale[0] == "angular-columns":
+            factor[np.array(self.facts.angular_columns, dtype=bool)] = h.scale[1]
+        return factor
 
     def score(self, h: Hypothesis) -> Scored | None:
         """Transform the user's matrices and jacob's as ``h`` says; None if it cannot apply."""
-        user = self._user_rows(h)
-        if user is None:
+        prepared = self._user_rows(h)
+        if prepared is None:
             return None
-        rows, n = user.shape[1], user.shape[2]
+        stack, rows = prepared
         reference = h.reference or self.declared.reference
-        full_base = self.bank.jacobians(self.declared.frame, reference)
-        base = self._base(h, rows)
-        mapping: list[int] | None = None
-        if h.columns == "nq":
-            if n != self.facts.nq or self.facts.nq == self.nv:
-                return None
-            user = np.einsum("srq,sqv->srv", user, self.bank.dq_dv())
-        elif h.columns == "permuted":
-            if n > self.nv:
-                return None
-            mapping = _permutation(user, base)
-            declared = self.declared.columns_for(n)
-            if mapping == declared:
-                return None
-            user = _spread(user, mapping, self.nv)
-        else:
-            mapping = self.declared.columns_for(n)
-            if mapping is None:
-                return None
-            user = _spread(user, mapping, self.nv)
-        if h.scale is not None and h.scale[0] == "angular-columns":
-            user = _scaled(user, (h.scale[0], 1.0 / h.scale[1]), self.facts)
+        frame = self.declared.frame if h.frame is None else h.frame
+        variants = self._variants(h, frame, reference)
+        if variants is None:
+            return None
+        factor = self._column_factor(h)
+        scaled = variants._replace(values=variants.values * factor)
+        reading = reading_for(
+            h.columns, stack, scaled, rows, self.declared, self.facts, self.bank, self.atol
+        )
+        if reading is None:
+            return None
+        user = reading.user / factor
         offset = None
         if h.offset:
             _, rotations = self.bank.placements(self.declared.frame)
-            offset = _solve_offset(user, full_base, rotations, reference)
-            if float(np.linalg.norm(offset)) < OFFSET_MIN:
+            first = select(variants, choose_variants(user, variants, rows, angular_only=True))
+            offset = solve_offset(user, first, rotations, reference, rows)
+            if offset is None or float(np.linalg.norm(offset)) < OFFSET_MIN:
                 return None
-            base = _offset_prediction(full_base, rotations, reference, offset)[:, :rows]
-        return Scored(h, user, base, tuple(mapping) if mapping is not None else None, offset)
+            variants = shifted_variants(variants, rotations, reference, offset)
+        choice = choose_variants(user, variants, rows)
+        flipped = tuple(int(j) for j in np.flatnonzero(np.array(variants.flipped)[choice]))
+        left_out = tuple(
+            (j, variants.left_out[int(v)][j])
+            for j, v in enumerate(choice)
+            if variants.left_out[int(v)][j]
+        )
+        if (h.sign and not flipped) or (h.unfold and not left_out):
+            return None
+        predicted = select(variants, choice)[:, list(rows)]
+        if h.columns == "missing":
+            moving = [j for j in reading.missing if self._moves(predicted[:, :, j])]
+            if not moving:
+                return None
+            reading = reading._replace(missing=tuple(moving))
+            predicted[:, :, list(moving)] = 0.0
+        extra_zero = np.zeros(reading.extra.shape)
+        return Scored(
+            h,
+            np.concatenate([user, reading.extra], axis=2),
+            np.concatenate([predicted, extra_zero], axis=2),
+            rows,
+            reading,
+            offset,
+            flipped,
+            left_out,
+        )
+
+    def _moves(self, column: np.ndarray) -> bool:
+        return bool(np.max(np.abs(column), initial=0.0) > self.atol)
 
     def passes(self, scored: Scored) -> bool:
-        """Every entry within ``atol + rtol * |jacob's value|``."""
+        """Every entry within ``atol + rtol * |jacob's value|`` (and no column jacob lacks,
+        unless the hypothesis is that there is one)."""
+        if scored.reading.extra.shape[2] and scored.hypothesis.columns != "extra":
+            return False
         error = np.abs(scored.user - scored.predicted)
         return bool(np.all(error <= self.atol + self.rtol * np.abs(scored.predicted)))
+
+    def mismatch(self, scored: Scored) -> float:
+        """Max over columns of the column's error relative to its largest entry (either side)."""
+        error = np.max(np.abs(scored.user - scored.predicted), axis=(0, 1), initial=0.0)
+        size = np.maximum(
+            np.max(np.abs(scored.user), axis=(0, 1), initial=0.0),
+            np.max(np.abs(scored.predicted), axis=(0, 1), initial=0.0),
+        )
+        return float(np.max(error / np.maximum(size, max(self.atol, 1e-300)), initial=0.0))
 
     # ----- enumerating ------------------------------------------------------------------------
     def _axes(self) -> list[list[Hypothesis]]:
@@ -270,10 +237,13 @@ class Diagnoser:
             [Hypothesis(transposed=True)],
             [Hypothesis(swapped_rows=True)],
             [Hypothesis(scale=s) for s in SCALES if self._scale_applies(s)],
-            [Hypothesis(columns="permuted"), Hypothesis(columns="nq")],
+            [Hypothesis(columns=c) for c in LAYOUTS],
             [Hypothesis(reference=r) for r in others],
             [Hypothesis(frame=f) for f in frames],
+            [Hypothesis(sign=True)],
         ]
+        if self.facts.mimics:
+            axes.append([Hypothesis(unfold=True)])
         if declared.reference is not Reference.WORLD:
             axes.append([Hypothesis(offset=True)])
         return axes
@@ -287,48 +257,51 @@ class Diagnoser:
         return bool(angular.any()) and bool(np.any(base[:, :, ~angular] != 0))
 
     def _distinct_frames(self) -> list[int]:
-        """One frame per distinct Jacobian (in every reference), the declared frame's twins out."""
-        signatures: list[tuple[int, np.ndarray]] = []
+        """One frame per distinct Jacobian (in every reference), the declared frame's twins out.
+
+        Frames are compared within groups of the same moving columns (cheap), then exactly.
+        """
+        groups: dict[bytes, list[tuple[int, np.ndarray]]] = {}
+        firsts: list[int] = []
         order = [self.declared.frame] + [
             i for i in range(self.bank.robot.model.nframes) if i != self.declared.frame
         ]
         for index in order:
-            signature = np.concatenate([self.bank.jacobians(index, r).ravel() for r in Reference])
+            stacked = np.stack([self.bank.jacobians(index, r) for r in Reference])
+            moving = np.any(np.abs(stacked) > 1e-12, axis=(0, 1, 2))
+            signature = stacked.ravel()
+            group = groups.setdefault(np.packbits(moving).tobytes(), [])
             name = self.facts.frame_names[index]
-            for first, other in signatures:
+            for first, other in group:
                 if np.allclose(signature, other, atol=1e-12, rtol=0):
                     if name not in self.twins[first]:
                         self.twins[first].append(name)
                     break
             else:
-                signatures.append((index, signature))
+                group.append((index, signature))
+                firsts.append(index)
                 self.twins[index] = [name]
-        return [i for i, _ in signatures if i != self.declared.frame]
+        return [i for i in firsts if i != self.declared.frame]
 
     def hypotheses(self) -> list[Hypothesis]:
         """Every combination of at most ``MAX_MISTAKES`` mistakes (none first)."""
-        axes = self._axes()
-        found = [Hypothesis()]
-        for count in range(1, MAX_MISTAKES + 1):
-            for chosen in itertools.combinations(axes, count):
-                if any(a[0].frame is not None for a in chosen) and any(a[0].offset for a in chosen):
-                    continue
-                for parts in itertools.product(*chosen):
-                    merged = Hypothesis()
-                    for part in parts:
-                        merged = _merge(merged, part)
-                    found.append(merged)
-        return found
+        return combine(self._axes())
 
     def explain(self, scored: Scored) -> Explanation:
-        """Describe a scored hypothesis in words, with its residual."""
-        error = float(np.max(np.abs(scored.user - scored.predicted)))
-        scale = max(float(np.max(np.abs(scored.predicted))), 1e-12)
+        """Describe a scored hypothesis in words, with its residual and worst entry."""
+        difference = np.abs(scored.user - scored.predicted)
+        error = float(np.max(difference, initial=0.0))
+        scale = max(float(np.max(np.abs(scored.predicted), initial=0.0)), 1e-12)
         h = scored.hypothesis
         frame = self.declared.frame if h.frame is None else h.frame
         twins = self.facts.links_first(self.twins.get(frame, [self.facts.frame_names[frame]]))
         offset_frames = self._offset_frames(scored)
         messages, kinds = describe(scored, self.declared, self.facts, twins, offset_frames)
+        labels = self.facts.labels + scored.reading.extra_names
+        worst = None
+        if difference.size:
+            _, row, col = np.unravel_index(int(np.argmax(difference)), difference.shape)
+            worst = (ROW_LABELS[scored.rows[int(row)]], labels[int(col)])
         return Explanation(
             messages=messages,
             kinds=kinds,
@@ -342,6 +315,20 @@ class Diagnoser:
             offset=tuple(float(v) for v in scored.offset) if scored.offset is not None else None,  # type: ignore[arg-type]
             offset_frames=offset_frames,
             column_map=scored.column_map,
+            worst=worst,
+            column_relative_residual=self.mismatch(scored),
+            sign_flipped=tuple(self.facts.labels[j] for j in scored.flipped),
+            missing_columns=tuple(self.facts.labels[j] for j in scored.reading.missing),
+            extra_columns=scored.reading.extra_names if h.columns == "extra" else (),
+            mimic_folds=self._mimic_folds(scored),
+        )
+
+    def _mimic_folds(self, scored: Scored) -> tuple[MimicFold, ...]:
+        mimics = self.facts.mimics
+        unfolded = [(None, k) for _, subset in scored.left_out for k in subset]
+        return tuple(
+            MimicFold(mimics[k].joint, mimics[k].target, mimics[k].multiplier, column)
+            for column, k in unfolded + list(scored.reading.folded)
         )
 
     def _offset_frames(self, scored: Scored) -> tuple[str, ...]:
@@ -351,45 +338,21 @@ class Diagnoser:
         found = self.bank.frames_at_offset(self.declared.frame, scored.offset, tolerance)
         return self.facts.links_first(found)
 
-    def diagnose(self, closest: int = 3) -> tuple[tuple[Explanation, ...], tuple[Explanation, ...]]:
-        """(explanations that pass with the fewest mistakes, the closest ones otherwise)."""
+    def search(self, closest: int = 3) -> tuple[list[Scored], list[Scored]]:
+        """(hypotheses that pass with the fewest mistakes, else the closest ones), unexplained."""
         scored = [s for s in (self.score(h) for h in self.hypotheses()) if s is not None]
         passing = [s for s in scored if self.passes(s)]
         if passing:
             fewest = min(s.hypothesis.mistakes() for s in passing)
-            best = [self.explain(s) for s in passing if s.hypothesis.mistakes() == fewest]
-            return _drop_frames_explained_by_offset(best), ()
-        ranked = sorted(
-            (self.explain(s) for s in scored), key=lambda e: (e.relative_residual, e.mistakes)
-        )
-        if ranked and ranked[0].mistakes == 0:
-            return (), (ranked[0],)
-        return (), tuple(ranked[:closest])
+            return [s for s in passing if s.hypothesis.mistakes() == fewest], []
+        ranked = sorted(scored, key=lambda s: (self.mismatch(s), s.hypothesis.mistakes()))
+        if ranked and ranked[0].hypothesis.mistakes() == 0:
+            return [], ranked[:1]
+        return [], ranked[:closest]
 
-
-def _merge(a: Hypothesis, b: Hypothesis) -> Hypothesis:
-    default = Hypothesis()
-    changes = {
-        name: getattr(b, name) for name in a._fields if getattr(b, name) != getattr(default, name)
-    }
-    return a._replace(**changes)
-
-
-def _drop_frames_explained_by_offset(found: list[Explanation]) -> tuple[Explanation, ...]:
-    """A point offset that lands on a frame says more than 'matches that frame': keep one."""
-    located = {
-        (name, tuple(k for k in e.kinds if k != "offset"))
-        for e in found
-        for name in e.offset_frames
-    }
-    return tuple(
-        e
-        for e in found
-        if not (
-            "frame" in e.kinds
-            and any(
-                (name, tuple(k for k in e.kinds if k != "frame")) in located
-                for name in e.frame_twins
-            )
-        )
-    )
+    def diagnose(self, closest: int = 3) -> tuple[tuple[Explanation, ...], tuple[Explanation, ...]]:
+        """(explanations that pass with the fewest mistakes, the closest ones otherwise)."""
+        passing, near = self.search(closest)
+        if passing:
+            return drop_frames_explained_by_offset([self.explain(s) for s in passing]), ()
+        return (), tuple(self.explain(s) for s in near)

@@ -5,8 +5,10 @@ rows ``[vx, vy, vz, wx, wy, wz]`` unless the file says ``rows: wv``; R = 3: line
 
 - JSON (``.json``): ``{"frame", "reference", "rows", "samples": [{"q", "jacobian", "joints",
   "label"}]}``; ``q`` is a ``{joint: value}`` object or a raw list of length nq; ``jacobian`` a
-  list of rows (or jacob's own ``{"rows", "cols", "data"}`` matrix). A bare list of samples or a
-  single sample object is accepted too.
+  list of rows (or jacob's own ``{"rows", "cols", "data"}`` matrix, whose ``rows`` labels say
+  which twin component each row is: ``vx`` ... ``wz``, any order or subset). ``rows`` at the
+  top may be such a list of labels too. A bare list of samples or a single sample object is
+  accepted too.
 - CSV (``.csv``): one line per record, the first field names it: ``frame,NAME``,
   ``reference,NAME``, ``rows,vw|wv`` (file header, optional), then per sample ``q,v1,...,vnq``
   (starts the sample; ``name=value`` fields are accepted instead of numbers), optional
@@ -30,6 +32,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from jacobcli.errors import InputError, UsageError
+from jacobcli.kinematics.reference import ROW_LABELS
 from jacobcli.loading.arrays import load_npy
 from jacobcli.loading.source import read_capped
 
@@ -50,6 +53,8 @@ class UserSample(NamedTuple):
     q_vector: tuple[float, ...] | None = None
     q_joints: Mapping[str, float] | None = None
     joints: tuple[str, ...] | None = None
+    rows: tuple[str, ...] | None = None
+    """The matrix's own row labels (``vx`` ... ``wz``, one per row), when the file gives them."""
 
 
 class UserJacobianSet(NamedTuple):
@@ -103,6 +108,25 @@ def _rows(value: Any, file: str) -> str | None:
     return text
 
 
+def _row_labels(value: Any, where: str, file: str) -> tuple[str, ...] | None:
+    """Row labels such as ``["wx", "wy", "wz", "vx", "vy", "vz"]`` (None when not given)."""
+    if value is None:
+        return None
+    if not isinstance(value, Sequence) or isinstance(value, str):
+        raise InputError(f"{where}: 'rows' must be a list of row labels", file=file)
+    labels = tuple(str(v).strip().lower() for v in value)
+    unknown = [label for label in labels if label not in ROW_LABELS]
+    if unknown or not labels:
+        raise InputError(
+            f"{where}: row labels must be among {', '.join(ROW_LABELS)}, got "
+            f"{', '.join(repr(v) for v in (unknown or ['nothing']))}",
+            file=file,
+        )
+    if len(set(labels)) != len(labels):
+        raise InputError(f"{where}: a row label is listed twice", file=file)
+    return labels
+
+
 def _names(value: Any, where: str, file: str) -> tuple[str, ...] | None:
     if value is None:
         return None
@@ -111,7 +135,9 @@ def _names(value: Any, where: str, file: str) -> tuple[str, ...] | None:
     return tuple(str(v) for v in value)
 
 
-def _json_sample(item: Any, index: int, file: str) -> UserSample:
+def _json_sample(
+    item: Any, index: int, file: str, rows: tuple[str, ...] | None = None
+) -> UserSample:
     where = f"sample {index}"
     if not isinstance(item, Mapping) or "jacobian" not in item:
         raise InputError(f"{where}: expected an object with 'q' and 'jacobian'", file=file)
@@ -119,6 +145,7 @@ def _json_sample(item: Any, index: int, file: str) -> UserSample:
     joints = _names(item.get("joints"), where, file)
     if isinstance(raw, Mapping):  # jacob's own labelled matrix
         joints = joints or _names(raw.get("cols"), where, file)
+        rows = _row_labels(raw.get("rows"), where, file) or rows
         raw = raw.get("data")
     q = item.get("q")
     q_vector = q_joints = None
@@ -128,12 +155,18 @@ def _json_sample(item: Any, index: int, file: str) -> UserSample:
         q_vector = tuple(_number(v, f"{where} q", file) for v in q)
     elif q is not None:
         raise InputError(f"{where}: 'q' must be an object or a list", file=file)
+    matrix = _matrix(raw, where, file)
+    if rows is not None and len(rows) != matrix.shape[0]:
+        raise InputError(
+            f"{where}: {len(rows)} row labels for a matrix of {matrix.shape[0]} rows", file=file
+        )
     return UserSample(
         label=str(item.get("label", f"sample[{index}]")),
-        jacobian=_matrix(raw, where, file),
+        jacobian=matrix,
         q_vector=q_vector,
         q_joints=q_joints,
         joints=joints,
+        rows=rows,
     )
 
 
@@ -153,12 +186,16 @@ def _read_json(text: str, file: str) -> UserJacobianSet:
         items = content
     if not isinstance(items, list) or not items:
         raise InputError("no samples: expected a non-empty 'samples' list", file=file)
+    rows = header.get("rows")
+    labels = None
+    if isinstance(rows, Sequence) and not isinstance(rows, str):
+        labels, rows = _row_labels(rows, "'rows'", file), None
     return UserJacobianSet(
         path=file,
-        samples=tuple(_json_sample(item, i, file) for i, item in enumerate(items)),
+        samples=tuple(_json_sample(item, i, file, labels) for i, item in enumerate(items)),
         frame=str(header["frame"]) if header.get("frame") is not None else None,
         reference=str(header["reference"]) if header.get("reference") is not None else None,
-        rows=_rows(header.get("rows"), file),
+        rows=_rows(rows, file),
     )
 
 

@@ -8,7 +8,7 @@ from rich.console import Console
 from rich.table import Table
 
 from jacobcli.commands.compare import CompareResult
-from jacobcli.commands.compare_diagnosis import Explanation
+from jacobcli.commands.compare_hypotheses import Explanation
 from jacobcli.output.jsonable import labelled_matrix, to_jsonable
 from jacobcli.output.tables import number, vector
 from jacobcli.output.text import safe
@@ -28,6 +28,15 @@ def _explanation_json(e: Explanation) -> dict[str, Any]:
         "offset": list(e.offset) if e.offset is not None else None,
         "offset_frames": list(e.offset_frames),
         "column_map": list(e.column_map) if e.column_map is not None else None,
+        "worst": {"row": e.worst[0], "col": e.worst[1]} if e.worst else None,
+        "column_relative_residual": e.column_relative_residual,
+        "sign_flipped": list(e.sign_flipped),
+        "missing_columns": list(e.missing_columns),
+        "extra_columns": list(e.extra_columns),
+        "mimic_folds": [
+            {"mimic": f.mimic, "target": f.target, "multiplier": f.multiplier, "column": f.column}
+            for f in e.mimic_folds
+        ],
     }
 
 
@@ -43,7 +52,10 @@ def compare_json(result: CompareResult) -> dict[str, Any]:
                 "frame": result.frame.name,
                 "reference": result.reference.value,
                 "rows": result.rows,
+                "row_labels": list(result.declared_rows),
             },
+            "explained": bool(result.diagnosis),
+            "diagnosed_samples": result.diagnosed_samples,
             "shape_problem": result.shape_problem,
             "samples": [
                 {
@@ -79,12 +91,20 @@ def _samples_table(result: CompareResult) -> Table:
 
 def _explanation_line(e: Explanation) -> str:
     text = "; ".join(safe(m) for m in e.messages) or "your declared convention"
-    return f"{text} [dim](residual {number(e.residual, 3)})[/dim]"
+    worst = f"; worst entry {safe(e.worst[0])} / {safe(e.worst[1])}" if e.worst else ""
+    return f"{text} [dim](residual {number(e.residual, 3)}{worst})[/dim]"
 
 
 def _declared_rows(result: CompareResult) -> tuple[str, ...]:
+    if result.declared_rows:
+        return result.declared_rows
     labels = result.row_labels
     return labels[3:] + labels[:3] if result.rows == "wv" and len(labels) == 6 else labels
+
+
+def _first_kind(result: CompareResult) -> str:
+    rows = _declared_rows(result)
+    return "angular first" if rows and rows[0].startswith("w") else "linear first"
 
 
 def render_compare(console: Console, result: CompareResult) -> None:
@@ -92,7 +112,7 @@ def render_compare(console: Console, result: CompareResult) -> None:
     console.print(
         f"[bold]Declared[/bold]: frame {safe(result.frame.name)}, reference "
         f"{result.reference.value}, rows {safe('[' + ', '.join(_declared_rows(result)) + ']')} "
-        f"({'angular first' if result.rows == 'wv' else 'linear first'}), "
+        f"({_first_kind(result)}), "
         f"tolerance {number(result.atol)} + {number(result.rtol)} |J|"
     )
     if result.shape_problem:
@@ -112,11 +132,19 @@ def render_compare(console: Console, result: CompareResult) -> None:
                 console.print(f"    offset in {safe(result.frame.name)} axes: {vector(e.offset)} m")
     elif result.closest:
         console.print(
-            "[bold]Diagnosis[/bold]: no convention mistake (or pair of them) explains the "
-            "difference; closest:"
+            "[bold]Diagnosis[/bold]: nothing explains every sample (no convention mistake, or "
+            "pair of them, fits the tolerance)."
         )
-        for e in result.closest:
-            console.print(f"  - {_explanation_line(e)}")
+        best, *others = result.closest
+        if best.mistakes == 0:
+            console.print(
+                "  closest is your declared convention (the differences are numerical, e.g. "
+                f"from finite differences): {_explanation_line(best)}"
+            )
+        else:
+            console.print(f"  best partial explanation (does not fit): {_explanation_line(best)}")
+        for e in others:
+            console.print(f"  - also partial: {_explanation_line(e)}")
 
 
 def render_export(console: Console, path: str, samples: int, frame: str, convention: str) -> None:
