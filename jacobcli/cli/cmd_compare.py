@@ -205,6 +205,8 @@ def _compare(
     ):
         if given and in_file and _normal(given) != _normal(in_file):
             warnings.append(f"using {option} {given} (the file declares {in_file})")
+    if rows and any(s.rows is not None for s in jacobians.samples):
+        warnings.append(f"the matrices label their rows: --rows {rows} is not used")
     name = frame_name or jacobians.frame
     frame = robot.frame(name) if name else robot.default_frame()
     if frame.note:

@@ -230,7 +230,7 @@ def read_permuted(
 ) -> Reading | None:
     """The user's columns are ``columns`` in another order: the columns that match in place
     (within ``tolerance``) stay, the others are matched greedily over all samples, each to the
-    closest free one."""
+    closest free one; user columns left over (zero ones) take the free columns in order."""
     n = user.shape[2]
     if n != len(columns) or n == 0:
         return None
@@ -248,10 +248,14 @@ def read_permuted(
     matched: set[int] = set()
     used: set[int] = set()
     for a, b in order:
-        if int(a) not in matched and int(b) not in used:
+        if int(a) not in matched and int(b) not in used and np.isfinite(cost[a, b]):
             chosen[loose[int(a)]] = targets[int(b)]
             matched.add(int(a))
             used.add(int(b))
+    free = iter(t for b, t in enumerate(targets) if b not in used)
+    for a, k in enumerate(loose):
+        if a not in matched:
+            chosen[k] = next(free)
     return read(user, velocity_slots(chosen, labels), len(labels), mimics, fold=False)
 
 

@@ -220,13 +220,16 @@ class Diagnoser:
         return bool(np.all(error <= self.atol + self.rtol * np.abs(scored.predicted)))
 
     def mismatch(self, scored: Scored) -> float:
-        """Max over columns of the column's error relative to its largest entry (either side)."""
+        """Mean over the columns nonzero on either side of min(1, error / largest entry)."""
         error = np.max(np.abs(scored.user - scored.predicted), axis=(0, 1), initial=0.0)
         size = np.maximum(
             np.max(np.abs(scored.user), axis=(0, 1), initial=0.0),
             np.max(np.abs(scored.predicted), axis=(0, 1), initial=0.0),
         )
-        return float(np.max(error / np.maximum(size, max(self.atol, 1e-300)), initial=0.0))
+        active = size > self.atol
+        if not active.any():
+            return 0.0
+        return float(np.mean(np.minimum(1.0, error[active] / size[active])))
 
     # ----- enumerating ------------------------------------------------------------------------
     def _axes(self) -> list[list[Hypothesis]]:
@@ -316,7 +319,7 @@ class Diagnoser:
             offset_frames=offset_frames,
             column_map=scored.column_map,
             worst=worst,
-            column_relative_residual=self.mismatch(scored),
+            column_mismatch=self.mismatch(scored),
             sign_flipped=tuple(self.facts.labels[j] for j in scored.flipped),
             missing_columns=tuple(self.facts.labels[j] for j in scored.reading.missing),
             extra_columns=scored.reading.extra_names if h.columns == "extra" else (),
@@ -344,11 +347,38 @@ class Diagnoser:
         passing = [s for s in scored if self.passes(s)]
         if passing:
             fewest = min(s.hypothesis.mistakes() for s in passing)
-            return [s for s in passing if s.hypothesis.mistakes() == fewest], []
+            return self._prefer_specific(
+                [s for s in passing if s.hypothesis.mistakes() == fewest]
+            ), []
         ranked = sorted(scored, key=lambda s: (self.mismatch(s), s.hypothesis.mistakes()))
         if ranked and ranked[0].hypothesis.mistakes() == 0:
             return [], ranked[:1]
         return [], ranked[:closest]
+
+    def _moves_only_zero_columns(self, scored: Scored) -> bool:
+        """A permutation whose nonzero user columns keep their declared relative order."""
+        mapping = scored.reading.column_map or ()
+        declared = self.declared.declared_map(len(mapping)) or ()
+        position = {j: i for i, j in enumerate(declared)}
+        placed = np.max(np.abs(scored.reading.user), axis=(0, 1)) > 0
+        kept = [position.get(j, -1) for j in mapping if j >= 0 and placed[j]]
+        return kept == sorted(kept)
+
+    def _prefer_specific(self, found: list[Scored]) -> list[Scored]:
+        """Among equally short explanations, a permutation that only moves zero columns says
+        less than the others (an extra or missing column), and an extra column less than the
+        robot's own mimic joints (their columns where the extra one is): drop them when others
+        remain."""
+        if any(s.hypothesis.columns == "mimic" for s in found):
+            found = [s for s in found if s.hypothesis.columns != "extra"]
+        others = [s for s in found if s.hypothesis.columns != "permuted"]
+        if not others:
+            return found
+        return others + [
+            s
+            for s in found
+            if s.hypothesis.columns == "permuted" and not self._moves_only_zero_columns(s)
+        ]
 
     def diagnose(self, closest: int = 3) -> tuple[tuple[Explanation, ...], tuple[Explanation, ...]]:
         """(explanations that pass with the fewest mistakes, the closest ones otherwise)."""

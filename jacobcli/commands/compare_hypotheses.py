@@ -81,9 +81,10 @@ class Explanation(NamedTuple):
     column_map: tuple[int, ...] | None = None
     worst: tuple[str, str] | None = None
     """(row, column) of the largest remaining difference after the correction."""
-    column_relative_residual: float = 0.0
-    """Max over columns of (column error) / (largest entry of that column): how the closest
-    hypotheses are ranked (scale-fair: shrinking a matrix explains nothing)."""
+    column_mismatch: float = 0.0
+    """Mean over the columns that are nonzero on either side of min(1, column error / largest
+    entry of the column): 0 when every column is explained, 1 when none is. The closest
+    hypotheses are ranked by it (scale-fair: shrinking a matrix explains nothing)."""
     sign_flipped: tuple[str, ...] = ()
     missing_columns: tuple[str, ...] = ()
     extra_columns: tuple[str, ...] = ()

@@ -29,7 +29,7 @@ def _explanation_json(e: Explanation) -> dict[str, Any]:
         "offset_frames": list(e.offset_frames),
         "column_map": list(e.column_map) if e.column_map is not None else None,
         "worst": {"row": e.worst[0], "col": e.worst[1]} if e.worst else None,
-        "column_relative_residual": e.column_relative_residual,
+        "column_mismatch": e.column_mismatch,
         "sign_flipped": list(e.sign_flipped),
         "missing_columns": list(e.missing_columns),
         "extra_columns": list(e.extra_columns),
