@@ -160,7 +160,7 @@ def _diagnose(
         fewest = min(s.hypothesis.mistakes() for s in explained)
         best = [diagnoser.explain(s) for s in explained if s.hypothesis.mistakes() == fewest]
         return drop_frames_explained_by_offset(best), (), len(picks)
-    ranked = sorted(confirmed, key=lambda s: (diagnoser.mismatch(s), s.hypothesis.mistakes()))
+    ranked = sorted(confirmed, key=diagnoser.rank)
     return (), tuple(diagnoser.explain(s) for s in ranked[:3]), len(picks)
 
 

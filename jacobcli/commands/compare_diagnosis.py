@@ -231,6 +231,12 @@ class Diagnoser:
             return 0.0
         return float(np.mean(np.minimum(1.0, error[active] / size[active])))
 
+    def rank(self, scored: Scored) -> tuple[float, int]:
+        """Sort key of a partial explanation: its mismatch, doubled per mistake (a mistake more
+        must at least halve the mismatch to rank higher: an offset fitted to noise does not)."""
+        mistakes = scored.hypothesis.mistakes()
+        return self.mismatch(scored) * 2.0**mistakes, mistakes
+
     # ----- enumerating ------------------------------------------------------------------------
     def _axes(self) -> list[list[Hypothesis]]:
         declared = self.declared
@@ -350,7 +356,7 @@ class Diagnoser:
             return self._prefer_specific(
                 [s for s in passing if s.hypothesis.mistakes() == fewest]
             ), []
-        ranked = sorted(scored, key=lambda s: (self.mismatch(s), s.hypothesis.mistakes()))
+        ranked = sorted(scored, key=self.rank)
         if ranked and ranked[0].hypothesis.mistakes() == 0:
             return [], ranked[:1]
         return [], ranked[:closest]
