@@ -93,7 +93,8 @@ def test_positional_and_urdf_option_are_the_same(jacob) -> None:
     [
         (["inspect"], "no input: pass a URDF/xacro path, --urdf PATH, or - for stdin"),
         (["inspect", PLANAR, "--urdf", SAMPLES / "arm7.urdf"], "two inputs given"),
-        (["inspect", PLANAR, "--format", "xml"], "--format must be table or json"),
+        (["svd", PLANAR, "--format", "xml"], "--format must be table or json"),
+        (["inspect", PLANAR, "--format", "xml"], "--format must be table, json, dot or mermaid"),
         (["inspect", PLANAR, "--color", "rainbow"], "--color must be auto, always or never"),
         (["inspect", PLANAR, "-f", "tip", "--reference", "body"], "unknown reference frame"),
         (["inspect", PLANAR, "--no-such-option"], "No such option: --no-such-option"),

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -39,10 +39,37 @@ def _joint_velocity(robot: Robot, text: str, has_frame: bool) -> np.ndarray:
     return np.asarray(values, dtype=float)
 
 
-@shared_options(frame=True, configuration=True)
+GRAPH_FORMATS = ("dot", "mermaid")
+"""``--format`` values that print the kinematic tree as a graph (Graphviz DOT, Mermaid)."""
+
+
+def _write_graph(robot: Robot, result: Any, fmt: str) -> None:
+    """The tree as DOT or Mermaid on stdout; the frame's chain (``--frame``) highlighted."""
+    import sys
+
+    from jacobcli.output.render_inspect import tree_rows
+    from jacobcli.output.tree_graph import to_dot, to_mermaid, tree_graph
+
+    report = result.frame_report
+    graph = tree_graph(
+        robot.name,
+        tree_rows(result.tree),
+        robot.description.joints,
+        report.chain if report is not None else (),
+        report.frame.name if report is not None else None,
+    )
+    sys.stdout.write(to_dot(graph) if fmt == "dot" else to_mermaid(graph))
+
+
+@shared_options(frame=True, configuration=True, formats=("table", "json", *GRAPH_FORMATS))
 def inspect_command(
     common: CommonArgs,
-    tree: Annotated[bool, typer.Option("--tree", help="Show the kinematic tree.")] = False,
+    tree: Annotated[
+        bool,
+        typer.Option(
+            "--tree", help="Show the kinematic tree (--format dot or mermaid: as a graph)."
+        ),
+    ] = False,
     frames: Annotated[
         bool, typer.Option("--frames", help="List every frame with its type and parent joint.")
     ] = False,
@@ -79,11 +106,13 @@ def inspect_command(
         frame=frame,
         reference=reference,
         configurations=configs,
-        with_tree=tree,
+        with_tree=tree or common.format in GRAPH_FORMATS,
         with_frames=frames,
         qdot=velocity,
     )
-    if common.json:
+    if common.format in GRAPH_FORMATS:
+        _write_graph(robot, result, common.format)
+    elif common.json:
         runtime.emit_json(
             make_envelope(
                 "inspect",

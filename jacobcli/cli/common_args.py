@@ -113,10 +113,18 @@ class CommonArgs(NamedTuple):
             raise UsageError(str(error)) from error
 
 
-def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
+def or_list(names: tuple[str, ...]) -> str:
+    """``table or json``, ``table, json, dot or mermaid``."""
+    return ", ".join(names[:-1]) + " or " + names[-1] if len(names) > 1 else names[0]
+
+
+def common_from(
+    values: dict[str, Any], path: str | None, formats: tuple[str, ...] = ("table", "json")
+) -> CommonArgs:
     """The :class:`CommonArgs` of the shared options' values as Typer passed them.
 
-    ``path`` is the positional input; ``--urdf`` may repeat it but not contradict it.
+    ``path`` is the positional input; ``--urdf`` may repeat it but not contradict it;
+    ``formats`` are the ``--format`` values the command accepts.
 
     Raises:
         UsageError: Two different inputs, or an out-of-range ``--format``, ``--samples``,
@@ -126,8 +134,8 @@ def common_from(values: dict[str, Any], path: str | None) -> CommonArgs:
     if urdf and path and urdf != path:
         raise UsageError(f"two inputs given: '{path}' and --urdf '{urdf}'")
     fmt = "json" if values.get("json_flag") else values.get("format", "table")
-    if fmt not in ("table", "json"):
-        raise UsageError(f"--format must be table or json, got '{fmt}'")
+    if fmt not in formats:
+        raise UsageError(f"--format must be {or_list(formats)}, got '{fmt}'")
     for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
         if (values.get(name) or 0) < 0:
             raise UsageError(f"--{name} must be >= 0, got {values[name]}")

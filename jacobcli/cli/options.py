@@ -16,7 +16,7 @@ from typing import Annotated, Any
 
 import typer
 
-from jacobcli.cli.common_args import CommonArgs, common_from
+from jacobcli.cli.common_args import CommonArgs, common_from, or_list
 
 __all__ = ["CommonArgs", "shared_options"]
 
@@ -273,12 +273,13 @@ def _config_parameters(default_samples: int) -> list[inspect.Parameter]:
     ]
 
 
-def _output_parameters() -> list[inspect.Parameter]:
+def _output_parameters(formats: tuple[str, ...]) -> list[inspect.Parameter]:
     return [
         _p(
             "format",
             Annotated[
-                str, typer.Option("--format", "-F", help="table or json.", rich_help_panel=OUTPUT)
+                str,
+                typer.Option("--format", "-F", help=or_list(formats) + ".", rich_help_panel=OUTPUT),
             ],
             "table",
         ),
@@ -336,10 +337,12 @@ def shared_options(
     multiple_frames: bool = False,
     configuration: bool = True,
     default_samples: int = 0,
+    formats: tuple[str, ...] = ("table", "json"),
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Decorate a command ``f(common: CommonArgs, ...)`` with the shared options.
 
     The command keeps its own parameters; a positional ``PATH`` argument is added first.
+    ``formats`` are the values ``--format`` accepts.
     """
 
     def decorate(func: Callable[..., Any]) -> Callable[..., Any]:
@@ -359,7 +362,7 @@ def shared_options(
                 ),
             ],
         )
-        shared = _input_parameters() + _output_parameters()
+        shared = _input_parameters() + _output_parameters(formats)
         if frame:
             shared += _frame_parameters(multiple_frames)
         if configuration:
@@ -372,7 +375,7 @@ def shared_options(
         def wrapper(**kwargs: Any) -> Any:
             shared_values = {k: kwargs.pop(k) for k in list(kwargs) if k in _SHARED_NAMES}
             path = kwargs.pop("path", None)
-            return func(common=common_from(shared_values, path), **kwargs)
+            return func(common=common_from(shared_values, path, formats), **kwargs)
 
         wrapper.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
         wrapper.__annotations__ = {p.name: p.annotation for p in parameters}
