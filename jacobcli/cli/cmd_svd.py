@@ -48,6 +48,12 @@ def svd_command(
         float | None,
         typer.Option("--min-sigma", help="Gate: exit 1 if sigma_min < S at any configuration."),
     ] = None,
+    show_all: Annotated[
+        bool,
+        typer.Option(
+            "--all", help="List every configuration (default: the ten worst; JSON has all)."
+        ),
+    ] = False,
 ) -> int:
     """Singular values of the task Jacobian, rank against the generic rank, directions."""
     from jacobcli.errors import UsageError
@@ -99,7 +105,7 @@ def svd_command(
         )
     else:
         console = runtime.stdout_console(common)
-        render_svd(console, report)
+        render_svd(console, report, show_all=show_all)
         if failed:
             console.print(f"[bold red]FAIL[/bold red]: minimum singular value below {min_sigma}")
     return 1 if failed else 0

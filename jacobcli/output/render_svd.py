@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.svd import SvdEvaluation, SvdReport, SvdStatistics
@@ -102,13 +104,31 @@ def _evaluation(console: Console, report: SvdReport, e: SvdEvaluation) -> None:
     )
 
 
-def _overview(report: SvdReport) -> Table:
+WORST_ROWS = 10
+"""Configurations listed by default when there are many (``--all``: every one)."""
+BAR_WIDTH = 40
+"""Columns of the longest bar of the terminal histogram."""
+
+
+def worst_first(evaluations: Sequence[SvdEvaluation], count: int) -> list[SvdEvaluation]:
+    """The ``count`` evaluations with the smallest sigma_min (NaN last), smallest first."""
+    order = sorted(
+        range(len(evaluations)),
+        key=lambda i: (
+            math.isnan(evaluations[i].min_singular_value),
+            evaluations[i].min_singular_value,
+        ),
+    )
+    return [evaluations[i] for i in order[:count]]
+
+
+def _overview(report: SvdReport, rows: Sequence[SvdEvaluation], title: str) -> Table:
     from rich.table import Table
 
-    table = Table(title="Configurations", header_style="bold")
+    table = Table(title=title, header_style="bold")
     for name in ("configuration", "rank", "sigma_min", "condition", "manipulability", ""):
         table.add_column(name, justify="left" if name in ("configuration", "") else "right")
-    for e in report.evaluations:
+    for e in rows:
         table.add_row(
             safe(e.label),
             f"{e.rank}/{e.generic_rank}",
@@ -120,8 +140,41 @@ def _overview(report: SvdReport) -> Table:
     return table
 
 
-def render_svd(console: Console, report: SvdReport) -> None:
-    """Print one block per configuration; for several, an overview and the worst in detail."""
+def _listed(report: SvdReport, show_all: bool) -> Table:
+    """Every configuration (``--all`` or at most ten), else the ten worst by sigma_min."""
+    evaluations = report.evaluations
+    if show_all or len(evaluations) <= WORST_ROWS:
+        return _overview(report, evaluations, "Configurations")
+    title = f"The {WORST_ROWS} worst of {len(evaluations)} configurations (--all: every one)"
+    return _overview(report, worst_first(evaluations, WORST_ROWS), title)
+
+
+def _sigma_histogram(console: Console, report: SvdReport, stats: SvdStatistics) -> None:
+    """A bar per sigma_min bin: red below the near-singular threshold, yellow across it."""
+    from jacobcli.numerics.histogram import histogram
+
+    bins = histogram(e.min_singular_value for e in report.evaluations)
+    if not bins.counts:
+        return
+    console.print(f"\n[bold]Minimum singular value[/bold] over {bins.total} configurations")
+    peak = max(bins.counts)
+    edges = bins.edges if len(bins.edges) > 1 else (bins.edges[0], bins.edges[0])
+    for i, count in enumerate(bins.counts):
+        low, high = edges[i], edges[min(i + 1, len(edges) - 1)]
+        width = round(BAR_WIDTH * count / peak) if peak else 0
+        threshold = stats.near_singular_threshold
+        colour = "red" if high < threshold else "yellow" if low < threshold else "green"
+        bar = "█" * width or ("▏" if count else "")
+        console.print(
+            f"  {number(low, 3):>9} .. {number(high, 3):<9} [{colour}]{bar}[/{colour}] {count}"
+        )
+    if bins.missing:
+        console.print(f"  ({bins.missing} without a value: no joint moves the frame)")
+
+
+def render_svd(console: Console, report: SvdReport, *, show_all: bool = False) -> None:
+    """Print one block per configuration; for several, the ten worst (or ``show_all``: every
+    one), a histogram of sigma_min, the worst in detail and the statistics."""
     task = report.task
     weights = f" weights {vector(task.weights)}" if task.weighted else ""
     console.print(
@@ -138,7 +191,8 @@ def render_svd(console: Console, report: SvdReport) -> None:
         for e in report.evaluations:
             _evaluation(console, report, e)
         return
-    console.print(_overview(report))
+    console.print(_listed(report, show_all))
+    _sigma_histogram(console, report, stats)
     console.print(f"\nDetail of the worst configuration, {safe(stats.worst_label)}:")
     _evaluation(console, report, report.evaluations[stats.worst_index])
     console.print(
