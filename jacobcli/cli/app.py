@@ -26,6 +26,7 @@ COMMANDS = {
     "fd-check": "cmd_fd_check",
     "compare": "cmd_compare",
     "diff": "cmd_diff",
+    "report": "cmd_report",
     "check": "cmd_check",
     "rule": "cmd_rule",
 }

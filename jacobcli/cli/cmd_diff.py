@@ -19,8 +19,8 @@ OUTPUT = "Output"
 FORMATS = ("table", "json", "concise", "github")
 
 
-def _load(location: str, common: CommonArgs) -> Robot:
-    """Load a path, or a ``git:REV:path`` written to a temporary copy first."""
+def load_revision(location: str, common: CommonArgs) -> Robot:
+    """Load a path, or a ``git:REV:path`` written to a temporary copy first (also ``report``)."""
     import tempfile
     from pathlib import Path
 
@@ -165,7 +165,7 @@ def diff_command(
         color=color,
     )
     ref = common.reference_frame()
-    old_robot, new_robot = _load(old, common), _load(new, common)
+    old_robot, new_robot = load_revision(old, common), load_revision(new, common)
     for label, robot in ((old, old_robot), (new, new_robot)):
         runtime.warn(common, robot.warnings, file=label)
     result = diff_robots(

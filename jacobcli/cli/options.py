@@ -338,11 +338,13 @@ def shared_options(
     configuration: bool = True,
     default_samples: int = 0,
     formats: tuple[str, ...] = ("table", "json"),
+    output: bool = True,
 ) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Decorate a command ``f(common: CommonArgs, ...)`` with the shared options.
 
     The command keeps its own parameters; a positional ``PATH`` argument is added first.
-    ``formats`` are the values ``--format`` accepts.
+    ``formats`` are the values ``--format`` accepts; without ``output``, a command that writes
+    its own kind of file has no ``--format``, ``--json`` or ``--color``.
     """
 
     def decorate(func: Callable[..., Any]) -> Callable[..., Any]:
@@ -362,7 +364,7 @@ def shared_options(
                 ),
             ],
         )
-        shared = _input_parameters() + _output_parameters(formats)
+        shared = _input_parameters() + (_output_parameters(formats) if output else [])
         if frame:
             shared += _frame_parameters(multiple_frames)
         if configuration:

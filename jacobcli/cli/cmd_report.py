@@ -1,0 +1,87 @@
+"""``jacob report``: one self-contained HTML page of a robot's kinematics, for people and CI."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+
+from jacobcli.cli.options import CommonArgs, shared_options
+
+REPORT = "Report"
+
+
+@shared_options(frame=True, multiple_frames=True, configuration=True, output=False)
+def report_command(
+    common: CommonArgs,
+    output: Annotated[
+        str,
+        typer.Option(
+            "--output",
+            "-o",
+            metavar="FILE",
+            help="Where to write the page (- for stdout).",
+            rich_help_panel=REPORT,
+        ),
+    ] = "report.html",
+    against: Annotated[
+        str | None,
+        typer.Option(
+            "--against",
+            metavar="OLD",
+            help="Also show jacob diff OLD FILE: a path or git:REV:path.",
+            rich_help_panel=REPORT,
+        ),
+    ] = None,
+    task: Annotated[
+        str,
+        typer.Option("--task", "-t", help="svd task rows (as jacob svd).", rich_help_panel=REPORT),
+    ] = "all",
+    length_scale: Annotated[
+        float | None,
+        typer.Option(
+            "--length-scale", help="svd: angular rows times L (m).", rich_help_panel=REPORT
+        ),
+    ] = None,
+    near_singular: Annotated[
+        float,
+        typer.Option(
+            "--near-singular", help="Near-singular below this sigma_min.", rich_help_panel=REPORT
+        ),
+    ] = 1e-2,
+    check: Annotated[
+        bool,
+        typer.Option(
+            "--check/--no-check", help="Include jacob check's findings.", rich_help_panel=REPORT
+        ),
+    ] = True,
+) -> int:
+    """Write one offline HTML page: model, tree, stick figure, Jacobian, SVD and FD plots.
+
+    The reference configuration (--q, --joint, --q-file or --config) is evaluated with
+    --samples seeded random configurations (default 200). The numbers are those of jacob
+    inspect, svd and fd-check with the same options; the findings those of jacob check.
+    """
+    from jacobcli.cli.html_report_run import ReportArgs, run
+    from jacobcli.commands.svd import GENERIC_SAMPLES
+    from jacobcli.html_report.collect import SvdSettings
+    from jacobcli.numerics.linalg import DEFAULT_ABS_TOL, DEFAULT_RANK_TOL
+    from jacobcli.numerics.tasks import make_task
+
+    svd = SvdSettings(
+        task=make_task(task, None, length_scale),
+        rank_tol=DEFAULT_RANK_TOL,
+        rank_atol=DEFAULT_ABS_TOL,
+        near_singular=near_singular,
+        generic_samples=GENERIC_SAMPLES,
+    )
+    return run(common, ReportArgs(output=output, against=against, svd=svd, check=check))
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``report`` to the app."""
+    app.command(
+        "report",
+        help="Write a self-contained HTML report: tree, 3-D stick figure, Jacobian, SVD, FD.",
+        short_help="Self-contained HTML report of a robot's kinematics.",
+    )(report_command)

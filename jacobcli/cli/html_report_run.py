@@ -1,0 +1,166 @@
+"""The body of ``jacob report``: load, run the commands, check the file, diff, write the page.
+
+Imported by :mod:`jacobcli.cli.cmd_report` inside the command, never by another command.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import TYPE_CHECKING, NamedTuple
+
+from jacobcli.cli import runtime
+from jacobcli.cli.options import CommonArgs
+from jacobcli.errors import InputError
+
+if TYPE_CHECKING:
+    from jacobcli.html_report.collect import CheckSection, DiffSection, SvdSettings
+    from jacobcli.kinematics.configuration import Configuration
+    from jacobcli.kinematics.robot import FrameRef, Robot
+
+DEFAULT_SAMPLES = 200
+"""Seeded random configurations a report adds to the reference one unless ``--samples``."""
+
+
+class ReportArgs(NamedTuple):
+    """``jacob report``'s own options (the shared ones are in :class:`CommonArgs`)."""
+
+    output: str
+    against: str | None
+    svd: SvdSettings
+    check: bool
+
+
+def _frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:
+    """Each ``--frame`` (or the unique leaf link), with the note of a frame no joint moves."""
+    names = common.frames or (None,)
+    frames = []
+    for name in names:
+        frame = runtime.resolve_frame(robot, common._replace(frames=(name,) if name else ()))
+        assert frame is not None
+        frames.append(frame)
+    return frames
+
+
+def check_section(common: CommonArgs, frames: list[FrameRef]) -> CheckSection:
+    """``jacob check FILE --frame ...`` as the command runs it (its configuration file too)."""
+    from jacobcli.checks.engine import CheckPlan, check_file
+    from jacobcli.checks.registry import all_rules
+    from jacobcli.checks.report import CheckReport
+    from jacobcli.checks.selection import RuleSelection
+    from jacobcli.checks.settings import parse_severity
+    from jacobcli.cli.check_run import CheckArgs, file_request, resolved_settings
+    from jacobcli.html_report.collect import CheckSection
+    from jacobcli.output.reporters import summary_line
+
+    location = common.location or ""
+    if location == "-":
+        return CheckSection((), "", None, "not run: the input came from stdin (run jacob check)")
+    args = CheckArgs(
+        inputs=(location,),
+        frames=tuple(f.name for f in frames),
+        xacro=common.xacro,
+        xacro_args=common.xacro_args,
+        packages=common.packages,
+        package_paths=common.package_paths,
+        root_joint=common.root_joint,
+        mimic=common.mimic,
+        untrusted=common.untrusted,
+    )
+    rules = all_rules()
+    settings = resolved_settings(args, rules)
+    selection = RuleSelection(
+        select=settings.select or (),
+        ignore=settings.ignore or (),
+        severity=settings.severity or {},
+        per_file_ignores=settings.per_file_ignores or (),
+        root=str(Path(settings.source).parent) if settings.source else None,
+    )
+    result = check_file(file_request(args, settings, location), CheckPlan(tuple(rules), selection))
+    report = CheckReport(
+        files=(result,),
+        rules=tuple(selection.selected(rules)),
+        fail_on=settings.fail_on or parse_severity("error"),
+    )
+    return CheckSection(result.findings, summary_line(report), int(report.exit_code()))
+
+
+def diff_section(
+    common: CommonArgs, robot: Robot, against: str, first: Configuration, seed: int
+) -> DiffSection:
+    """``jacob diff AGAINST INPUT`` with the diff's defaults, and both robots drawn."""
+    from jacobcli.cli.cmd_diff import load_revision
+    from jacobcli.html_report.collect import diff_section as collect_diff
+
+    old = load_revision(against, common)
+    runtime.warn(common, old.warnings, file=against)
+    return collect_diff(
+        old,
+        robot,
+        old_label=against,
+        new_label=robot.description.display_name,
+        first=first,
+        reference=common.reference_frame(),
+        seed=seed,
+    )
+
+
+def write_page(text: str, output: str) -> None:
+    """Write the page to ``output`` (``-``: stdout)."""
+    if output == "-":
+        sys.stdout.write(text)
+        return
+    target = Path(output)
+    if not target.parent.is_dir():
+        raise InputError(f"no directory {target.parent} to write the report in", file=output)
+    try:
+        target.write_text(text, encoding="utf-8")
+    except OSError as error:
+        raise InputError(
+            f"cannot write the report: {error.strerror or error}", file=output
+        ) from error
+
+
+def run(common: CommonArgs, args: ReportArgs) -> int:
+    """Build and write the report; 0 when written (the findings are in the page)."""
+    samples = DEFAULT_SAMPLES if common.samples is None else common.samples
+    common = common._replace(samples=samples)
+    robot = runtime.load_robot(common)
+    frames = _frames(robot, common)
+    reference = common.reference_frame()
+    resolved = runtime.configurations(robot, common)
+    warnings = list(robot.warnings) + list(resolved.warnings)
+    warnings += [f.note for f in frames if f.note]
+    if args.svd.task.mixed_units:
+        from jacobcli.numerics.tasks import MIXED_UNITS_WARNING
+
+        warnings.append(MIXED_UNITS_WARNING)
+    runtime.warn(common, warnings, file=robot.description.display_name)
+    from jacobcli.html_report.collect import ReportData, figures, frame_section
+    from jacobcli.html_report.page import report_html
+
+    configurations = resolved.configurations
+    sections = [
+        frame_section(robot, f, reference, configurations, args.svd, resolved.seed) for f in frames
+    ]
+    data = ReportData(
+        robot=robot,
+        reference=reference,
+        configurations=configurations,
+        model=sections[0].inspect,
+        frames=tuple(sections),
+        figures=tuple(figures(robot, configurations[0], sections)),
+        check=check_section(common, frames) if args.check else None,
+        diff=diff_section(common, robot, args.against, configurations[0], resolved.seed)
+        if args.against
+        else None,
+        svd_settings=args.svd,
+        seed=resolved.seed,
+        warnings=tuple(warnings),
+    )
+    text = report_html(data)
+    write_page(text, args.output)
+    if args.output != "-":
+        size = len(text.encode("utf-8"))
+        sys.stderr.write(f"jacob: report written to {args.output} ({size / 1024:.0f} KiB)\n")
+    return 0
