@@ -73,7 +73,7 @@ class Page:
             stdin=subprocess.DEVNULL,
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
-            preexec_fn=descriptors,  # noqa: PLW1509 - single-threaded test helper
+            preexec_fn=descriptors,  # a single-threaded test helper: preexec_fn is safe
             pass_fds=(3, 4),  # kept open by the child after descriptors() made them
         )
         os.close(to_browser)
@@ -84,7 +84,9 @@ class Page:
         self.events: list[dict[str, Any]] = []
         target = self.send("Target.createTarget", {"url": "about:blank"}, session=False)
         attached = self.send(
-            "Target.attachToTarget", {"targetId": target["targetId"], "flatten": True}, session=False
+            "Target.attachToTarget",
+            {"targetId": target["targetId"], "flatten": True},
+            session=False,
         )
         self.session = attached["sessionId"]
         for domain in ("Page", "Network", "Runtime", "Log"):
@@ -151,9 +153,7 @@ class Page:
 
     def evaluate(self, expression: str) -> Any:
         """The JSON value of a JavaScript expression in the page."""
-        result = self.send(
-            "Runtime.evaluate", {"expression": expression, "returnByValue": True}
-        )
+        result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True})
         if "exceptionDetails" in result:
             raise BrowserError(f"{expression}: {result['exceptionDetails']}")
         return result["result"].get("value")
@@ -244,7 +244,10 @@ def png_pixels(data: bytes) -> tuple[int, int, list[bytes]]:
     rows: list[bytes] = []
     previous = bytearray(stride)
     for y in range(height):
-        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)])
+        kind, line = (
+            raw[y * (stride + 1)],
+            bytearray(raw[y * (stride + 1) + 1 : (y + 1) * (stride + 1)]),
+        )
         for x in range(stride):
             left = line[x - channels] if x >= channels else 0
             up = previous[x]
@@ -267,7 +270,7 @@ def png_pixels(data: bytes) -> tuple[int, int, list[bytes]]:
 
 def luminance_variance(data: bytes, step: int = 4) -> float:
     """Variance of the grey level over every ``step``-th pixel of a PNG (0 for a blank image)."""
-    width, height, rows = png_pixels(data)
+    width, _, rows = png_pixels(data)
     channels = len(rows[0]) // width if rows else 3
     values = []
     for row in rows[::step]:

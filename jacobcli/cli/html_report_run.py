@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from jacobcli.cli import runtime
 from jacobcli.cli.options import CommonArgs
-from jacobcli.errors import InputError
+from jacobcli.errors import InputError, UsageError
 
 if TYPE_CHECKING:
     from jacobcli.html_report.collect import CheckSection, DiffSection, SvdSettings
@@ -105,14 +105,18 @@ def diff_section(
     )
 
 
+def check_output(output: str) -> None:
+    """Refuse an output path whose directory does not exist (before any work is done)."""
+    if output != "-" and not Path(output).parent.is_dir():
+        raise UsageError(f"-o {output}: no directory {Path(output).parent} to write it in")
+
+
 def write_page(text: str, output: str) -> None:
     """Write the page to ``output`` (``-``: stdout)."""
     if output == "-":
         sys.stdout.write(text)
         return
     target = Path(output)
-    if not target.parent.is_dir():
-        raise InputError(f"no directory {target.parent} to write the report in", file=output)
     try:
         target.write_text(text, encoding="utf-8")
     except OSError as error:
@@ -123,6 +127,7 @@ def write_page(text: str, output: str) -> None:
 
 def run(common: CommonArgs, args: ReportArgs) -> int:
     """Build and write the report; 0 when written (the findings are in the page)."""
+    check_output(args.output)
     samples = DEFAULT_SAMPLES if common.samples is None else common.samples
     common = common._replace(samples=samples)
     robot = runtime.load_robot(common)
