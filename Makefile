@@ -4,7 +4,7 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 SAMPLE ?= sample_urdfs/arm7.urdf
 
-.PHONY: install demo test test-fast lint format typecheck bench clean
+.PHONY: install browser demo test test-fast lint format typecheck bench clean
 
 # An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
 # start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
@@ -13,6 +13,18 @@ install:
 	$(BIN)/python -m pip install --upgrade pip
 	$(BIN)/python -m pip install -e ".[test]"
 	$(BIN)/python -m compileall -q jacobcli
+
+# The browser tests (tests/test_report_browser.py) need Debian's Chromium at /usr/bin/chromium:
+# installed here where apt-get exists and it is missing (idempotent; CI runs it as root).
+browser:
+	@if [ -x /usr/bin/chromium ]; then \
+		echo "chromium: $$(/usr/bin/chromium --version 2>/dev/null)"; \
+	elif command -v apt-get >/dev/null 2>&1; then \
+		DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+		DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium; \
+	else \
+		echo "chromium is missing and apt-get is not available: the browser tests will fail"; \
+	fi
 
 demo:
 	$(BIN)/jacob check $(SAMPLE)

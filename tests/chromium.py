@@ -173,7 +173,9 @@ class Page:
         for e in self.events:
             method, params = e["method"], e.get("params", {})
             if method == "Runtime.exceptionThrown":
-                found.append(json.dumps(params["exceptionDetails"])[:500])
+                details = params["exceptionDetails"]
+                thrown = details.get("exception", {}).get("description", "")
+                found.append(f"{details.get('text')}: {thrown} (line {details.get('lineNumber')})")
             elif method == "Runtime.consoleAPICalled" and params["type"] in (
                 "error",
                 "warning",
@@ -194,7 +196,7 @@ class Page:
         params = {
             "format": "png",
             "captureBeyondViewport": True,
-            "clip": {**clip, "scale": 1},
+            "clip": {"scale": 1, **clip},
         }
         return base64.b64decode(self.send("Page.captureScreenshot", params)["data"])
 

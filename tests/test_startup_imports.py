@@ -30,6 +30,7 @@ HEAVY = ("pinocchio", "yourdfpy", "numpy", "trimesh", "scipy", "pydantic", "rich
         ("inspect", "--help"),
         ("fd-check", "--help"),
         ("check", "--help"),
+        ("report", "--help"),
         ("inspect", "--no-such-option"),
         ("no-such-command",),
     ],
@@ -157,3 +158,47 @@ def test_help_lists_the_commands_without_building_them_and_as_built() -> None:
         group.commands[name]  # build every command, as before the lazy listing
     built = group.get_help(typer.Context(group, info_name="jacob"))
     assert lazy == built and all(name in lazy for name in COMMANDS)
+
+
+REPORT_MODULES = ("jacobcli.html_report", "jacobcli.cli.html_report_run")
+"""What ``report`` loads; ``cmd_report`` itself imports Typer only (``--help`` lists it)."""
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("--help",),
+        ("inspect", "ARM", "-f", "tcp", "--json"),
+        ("inspect", "ARM", "--format", "dot"),
+        ("svd", "ARM", "-f", "tcp", "--samples", "2"),
+        ("fd-check", "ARM", "-f", "tcp", "--samples", "1", "--json"),
+        ("check", "ARM", "--format", "json"),
+        ("diff", "ARM", "ARM", "--samples", "1", "--json"),
+    ],
+)
+def test_no_other_command_imports_the_report(args: tuple[str, ...]) -> None:
+    """``jacob report``'s modules (page, SVG, viewer) load for ``report`` only."""
+    probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
+    argv = [str(SAMPLES / "arm7.urdf") if a == "ARM" else a for a in args]
+    done = subprocess.run(
+        [sys.executable, "-c", probe, *argv], capture_output=True, text=True, timeout=120
+    )
+    line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
+    modules = set(json.loads(line.split(" ", 1)[1]))
+    assert "jacobcli.cli.main" in modules
+    assert not {m for m in modules if m.startswith(REPORT_MODULES)}, args
+
+
+def test_report_imports_its_modules_but_not_yourdfpy(tmp_path: Path) -> None:
+    probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
+    argv = ["report", str(SAMPLES / "planar_2r.urdf"), "-n", "2", "--no-check"]
+    done = subprocess.run(
+        [sys.executable, "-c", probe, *argv, "-o", str(tmp_path / "r.html")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
+    modules = set(json.loads(line.split(" ", 1)[1]))
+    assert "jacobcli.html_report.page" in modules and (tmp_path / "r.html").is_file()
+    assert not modules & {"yourdfpy", "trimesh", "scipy", "pydantic"}

@@ -198,7 +198,7 @@ def _diff(data: ReportData) -> str:
     result = diff.result
     changes = "".join(
         f"<li>{text}{' (line ' + str(line) + ')' if line else ''}</li>"
-        for text, line in _structure_lines(result, escape)
+        for text, line in _structure_lines(result, lambda value: escape(str(value)))
     )
     moved = sorted(
         result.frames, key=lambda f: -max(f.max_position, f.max_rotation, f.max_jacobian)

@@ -75,7 +75,8 @@ class _Axes:
         log_y: bool = False,
     ) -> None:
         top, right, bottom, left = MARGIN
-        self.left, self.right, self.top, self.bottom = left, width - right, top, height - bottom
+        self.left: float = left
+        self.right, self.top, self.bottom = width - right, top, height - bottom
         self.log_x, self.log_y = log_x, log_y
         self.x0, self.x1 = (math.log10(v) for v in x) if log_x else x
         self.y0, self.y1 = (math.log10(v) for v in y) if log_y else y

@@ -97,7 +97,9 @@ def tree_graph(
     by_name = {j.name: j for j in joints}
     marked = set(highlighted)
     index: dict[str, int] = {}
-    links, depths, edges = [], [], []
+    links: list[str] = []
+    depths: list[int] = []
+    edges: list[GraphEdge] = []
     child_of_joint: dict[str, int] = {}
     for row in rows:
         index[row["link"]] = len(links)
@@ -131,7 +133,13 @@ def tree_graph(
                 )
             )
     graph = TreeGraph(
-        name, tuple(links), tuple(depths), tuple(edges), tuple(mimics), "TB", index.get(frame_link)
+        name,
+        tuple(links),
+        tuple(depths),
+        tuple(edges),
+        tuple(mimics),
+        "TB",
+        index.get(frame_link) if frame_link is not None else None,
     )
     return graph._replace(direction=rank_direction(max(depths, default=0), graph.leaves))
 
