@@ -130,3 +130,25 @@ def test_the_detectors_catch_requests_errors_and_blank_pages(tmp_path: Path) -> 
         assert luminance_variance(shot, step=1) == 0.0
     finally:
         page.close()
+
+
+def test_a_robot_no_joint_moves_renders_every_section(tmp_path: Path) -> None:
+    import json
+
+    path = tmp_path / "fixed.urdf"
+    path.write_text(
+        '<?xml version="1.0"?><robot name="fixed"><link name="a"/><link name="b"/>'
+        '<joint name="j" type="fixed"><parent link="a"/><child link="b"/>'
+        '<origin xyz="0 0 1"/></joint></robot>',
+        encoding="utf-8",
+    )
+    _, data = make_report(path, tmp_path / "fixed.html", "-n", "5")
+    assert data["model"]["nv"] == 0
+    assert "moved by no joint" in data["frames"][0]["frame"]["note"]
+    page = open_page(tmp_path / "fixed.html")
+    try:
+        state = json.loads(page.evaluate(DOM_STATE))
+        assert page.requests() == [] and page.errors() == [] and state["errors"] == ""
+        assert all(rendered == "1" for _, _, rendered in state["sections"]), state["sections"]
+    finally:
+        page.close()

@@ -45,11 +45,16 @@ def jacobian_html(section: FrameSection, reference: str) -> str:
         f"{escape(evaluation.label)}</h3>"
         f"<p>Rows vx vy vz (m/s) and wx wy wz (rad/s) in <b>{escape(reference)}</b>; one column "
         "per velocity coordinate; grey labels: joints that do not move the frame.</p>"
-        + '<div class="scroll">'
-        + heatmap_svg(
-            evaluation.jacobian.tolist(), ROW_LABELS, report.columns, title, dimmed=dimmed
+        + (
+            '<div class="scroll">'
+            + heatmap_svg(
+                evaluation.jacobian.tolist(), ROW_LABELS, report.columns, title, dimmed=dimmed
+            )
+            + "</div>"
+            if report.columns
+            else '<p class="empty">The model has no velocity coordinates (nv = 0): the Jacobian '
+            "has no columns.</p>"
         )
-        + "</div>"
         + key_values(
             [
                 ("moved by", escape(", ".join(report.chain) or "nothing (fixed to the root)")),

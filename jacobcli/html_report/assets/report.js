@@ -181,7 +181,9 @@
   };
   mark(document.getElementById('figure'), drawn(document.getElementById('figure')));
   document.querySelectorAll('section.frame').forEach(function (section) {
-    mark(section, section.querySelectorAll('svg.heatmap .cell').length > 0 &&
+    var matrix = section.querySelectorAll('svg.heatmap .cell').length > 0 ||
+                 section.querySelector('.jacobian .empty') !== null;
+    mark(section, matrix &&
          section.querySelectorAll('[data-part]').length === 3);
   });
   mark(document.getElementById('findings'), true);
