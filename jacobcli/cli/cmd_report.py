@@ -82,6 +82,8 @@ def register(app: typer.Typer) -> None:
     """Add ``report`` to the app."""
     app.command(
         "report",
-        help="Write a self-contained HTML report: tree, 3-D stick figure, Jacobian, SVD, FD.",
-        short_help="Self-contained HTML report of a robot's kinematics.",
+        help="Write a self-contained HTML report of a robot's kinematics (tree, 3-D stick "
+        "figure, Jacobian, SVD, FD, check findings) at the reference configuration and "
+        "--samples seeded ones (default 200).",
+        short_help="Write a self-contained HTML report of a robot's kinematics.",
     )(report_command)
