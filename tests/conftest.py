@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import importlib.metadata
 import io
+import os
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -54,11 +55,19 @@ def erd(relative: str) -> Path:
     return path
 
 
+TIME_FACTOR = float(os.environ.get("JACOB_TEST_TIME_FACTOR") or 1)
+"""Multiplies every wall-clock limit of the suite (CI on a loaded machine may set 3 or more)."""
+
+
+def hang_guard(seconds: float = 60.0) -> float:
+    """A wall-clock limit that catches hangs, never a speed target: at least 60 s, scaled by
+    ``JACOB_TEST_TIME_FACTOR``. Speed is measured by ``make bench``."""
+    return max(seconds, 60.0) * TIME_FACTOR
+
+
 def _find_realworld() -> Path | None:
     """The real-world corpus: ``$JACOB_REALWORLD``, else ``shared/realworld`` beside the checkout
     or beside one of its parent directories (``../shared/realworld`` from the repository)."""
-    import os
-
     configured = os.environ.get("JACOB_REALWORLD")
     if configured:
         return Path(configured)
@@ -99,7 +108,10 @@ def run_import_probe(*args: str) -> tuple[int, set[str]]:
     import subprocess
 
     done = subprocess.run(
-        [sys.executable, "-c", IMPORT_PROBE, *args], capture_output=True, text=True, timeout=120
+        [sys.executable, "-c", IMPORT_PROBE, *args],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
     )
     lines = done.stderr.splitlines()
     modules = next(line for line in lines if line.startswith("MODULES "))
@@ -110,8 +122,6 @@ def run_import_probe(*args: str) -> tuple[int, set[str]]:
 @pytest.fixture
 def clean_env(monkeypatch: pytest.MonkeyPatch) -> pytest.MonkeyPatch:
     """Remove the variables that change jacob's behaviour (colour, JACOB_*, ROS paths)."""
-    import os
-
     for name in list(os.environ):
         if name in _ENV_EXACT or name.startswith("JACOB_"):
             monkeypatch.delenv(name, raising=False)

@@ -9,12 +9,17 @@ import subprocess
 import sys
 from pathlib import Path
 
+from conftest import hang_guard
+
 BENCH = Path(__file__).resolve().parents[1] / "bench" / "run.py"
 
 
 def test_bench_runs_in_quick_mode() -> None:
     done = subprocess.run(
-        [sys.executable, str(BENCH), "--quick"], capture_output=True, text=True, timeout=600
+        [sys.executable, str(BENCH), "--quick"],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(600),
     )
     assert done.returncode == 0, done.stderr[-2000:]
     for title in (

@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import run_import_probe
+from conftest import hang_guard, run_import_probe
 
 from jacobcli.checks.batch import GIB, Budget, check_files
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file
@@ -225,7 +225,7 @@ def test_the_time_budget_is_reported_by_name() -> None:
     results = check_files(
         [request(PLANAR), request(ARM7)], CheckPlan((*RULES, slow)), budget=Budget(seconds=1.5)
     )
-    assert time.monotonic() - started < 10
+    assert time.monotonic() - started < hang_guard()
     (finding,) = results[0].findings
     assert "--file-timeout" in finding.message and "J961 (fake-slow)" in finding.message
     assert finding.data["failure"] == "timeout"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from conftest import SAMPLES
+from conftest import SAMPLES, hang_guard
 from typer.testing import CliRunner
 
 import jacobcli
@@ -240,7 +240,9 @@ def test_a_file_memory_budget_too_small_to_load_names_the_budget() -> None:
 
     jacob = Path(sys.executable).with_name("jacob")
     args = ["check", str(SAMPLES / "planar_2r.urdf"), "--file-memory", "1K", "--format", "concise"]
-    done = subprocess.run([str(jacob), *args], capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [str(jacob), *args], capture_output=True, text=True, timeout=hang_guard(120)
+    )
     assert done.returncode == 1, done.stderr
     assert "the per-file memory budget (1024 bytes, --file-memory) ran out while" in done.stdout
     assert "MemoryError" not in done.stdout

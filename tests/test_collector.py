@@ -8,7 +8,7 @@ import sys
 from collections.abc import Iterator
 
 import pytest
-from conftest import SAMPLES
+from conftest import SAMPLES, hang_guard
 
 from jacobcli.cli import collector, runtime
 from jacobcli.cli.main import main
@@ -86,7 +86,7 @@ except SystemExit as exit:
         [sys.executable, "-c", probe, str(SAMPLES / "planar_2r.urdf")],
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=hang_guard(120),
         check=False,
     )
     assert done.stderr.strip().splitlines()[-1] == "[False, True] 0", done.stderr

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import JacobRun
+from conftest import JacobRun, hang_guard
 
 JACOB = Path(sys.executable).with_name("jacob")
 INERTIAL = (
@@ -71,7 +71,7 @@ def robot_file(request: pytest.FixtureRequest, tmp_path: Path) -> tuple[Path, st
 def _native_safe(args: list[str]) -> None:
     """Run jacob in a subprocess: it must end normally, without a signal or a traceback."""
     result = subprocess.run(
-        [str(JACOB), *args], capture_output=True, text=True, timeout=60, check=False
+        [str(JACOB), *args], capture_output=True, text=True, timeout=hang_guard(60), check=False
     )
     assert result.returncode >= 0, f"killed by signal {-result.returncode}: {args}"
     assert "Traceback" not in result.stderr, result.stderr
@@ -130,7 +130,11 @@ def test_unknown_frame_is_an_input_error(jacob: Callable[..., JacobRun], tmp_pat
     for command in sorted(COMMANDS):
         _args = [command, str(path), "--frame", "nope", *COMMANDS[command]]
         result = subprocess.run(
-            [str(JACOB), *_args], capture_output=True, text=True, timeout=60, check=False
+            [str(JACOB), *_args],
+            capture_output=True,
+            text=True,
+            timeout=hang_guard(60),
+            check=False,
         )
         assert result.returncode == 2, (command, result.stderr)
         assert "no frame named 'nope'" in result.stderr
@@ -192,7 +196,10 @@ def test_identity_evaluator_at_zero_degrees_of_freedom(tmp_path: Path) -> None:
         "                  errors.null_space.rank, errors.null_space.columns]))\n"
     )
     done = subprocess.run(
-        [sys.executable, "-c", probe, str(path)], capture_output=True, text=True, timeout=60
+        [sys.executable, "-c", probe, str(path)],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(60),
     )
     assert done.returncode == 0, f"exit {done.returncode}: {done.stderr}"
     assert json.loads(done.stdout) == [0.0, 0.0, 0.0, 0, 0]

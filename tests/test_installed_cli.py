@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import SAMPLES
+from conftest import SAMPLES, hang_guard
 
 import jacobcli
 
@@ -33,7 +33,12 @@ def clean_environ() -> dict[str, str]:
 
 def run(command: list[str], stdin: bytes | None = None) -> subprocess.CompletedProcess[bytes]:
     return subprocess.run(
-        command, input=stdin, capture_output=True, env=clean_environ(), timeout=60, check=False
+        command,
+        input=stdin,
+        capture_output=True,
+        env=clean_environ(),
+        timeout=hang_guard(60),
+        check=False,
     )
 
 
@@ -95,7 +100,7 @@ def test_closed_pipe_ends_quietly_with_exit_0(tmp_path, fmt) -> None:
         assert process.stdout.read(64)
         process.stdout.close()
         stderr = process.stderr.read()
-        code = process.wait(timeout=60)
+        code = process.wait(timeout=hang_guard(60))
     assert code == 0, stderr
     assert b"Traceback" not in stderr and b"Exception ignored" not in stderr
 
@@ -115,7 +120,11 @@ def test_numpy_runtime_warnings_stay_off_stderr(tmp_path) -> None:
     jacob = Path(sys.executable).with_name("jacob")
     for args in (["inspect", str(far), "-f", "tip", "--json"], ["check", str(far)]):
         done = subprocess.run(
-            [str(jacob), *args], capture_output=True, text=True, timeout=120, check=False
+            [str(jacob), *args],
+            capture_output=True,
+            text=True,
+            timeout=hang_guard(120),
+            check=False,
         )
         assert done.returncode in (0, 1), done.stderr
         assert "RuntimeWarning" not in done.stderr and "Traceback" not in done.stderr

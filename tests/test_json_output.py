@@ -10,7 +10,7 @@ import re
 import jsonschema
 import numpy as np
 import pytest
-from conftest import SAMPLES, validate_output
+from conftest import SAMPLES, hang_guard, validate_output
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -379,7 +379,7 @@ def test_fd_check_json_to_a_closed_pipe_exits_quietly(tmp_path) -> None:
         child.stdout.read(100)
         child.stdout.close()
         errors = child.stderr.read()
-        assert child.wait(timeout=120) == 0, errors
+        assert child.wait(timeout=hang_guard(120)) == 0, errors
     assert b"internal error" not in errors
 
 

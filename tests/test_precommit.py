@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from conftest import hang_guard
 
 ROOT = Path(__file__).resolve().parent.parent
 JACOB = Path(sys.executable).parent / "jacob"
@@ -33,7 +34,7 @@ def run_hook(*files: Path) -> subprocess.CompletedProcess[str]:
         text=True,
         cwd=ROOT,
         env=env,
-        timeout=120,
+        timeout=hang_guard(120),
         check=False,
     )
 

@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import SAMPLES
+from conftest import SAMPLES, hang_guard
 
 from jacobcli.errors import InputError, ResourceLimitError, UsageError
 from jacobcli.loading import source
@@ -47,7 +47,7 @@ def test_a_pipe_nobody_writes_to_is_refused_after_the_wait(
     started = time.monotonic()
     with pytest.raises(InputError, match=r"a named pipe nobody wrote to within 0\.2 s"):
         read_source(str(pipe), 1 << 20)
-    assert time.monotonic() - started < 30  # a hang guard, not a speed target
+    assert time.monotonic() - started < hang_guard()
 
 
 def test_a_pipe_closed_without_data_says_so(tmp_path: Path) -> None:

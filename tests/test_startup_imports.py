@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import IMPORT_PROBE, run_import_probe
+from conftest import IMPORT_PROBE, hang_guard, run_import_probe
 
 from jacobcli.cli import plain_params
 
@@ -114,7 +114,7 @@ def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
         [sys.executable, "-m", "jacobcli", "inspect", str(SAMPLES / "arm7.urdf"), "-n", "abc"],
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=hang_guard(120),
     )
     assert done.returncode == 2
     assert "Invalid value for '--samples' / '-n'" in done.stderr
@@ -138,7 +138,10 @@ def test_fd_check_loads_neither_the_cross_check_nor_numpy_ma_unless_asked() -> N
     probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
     args = ["fd-check", str(SAMPLES / "arm7.urdf"), "-f", "tcp", "--samples", "0", "--json"]
     done = subprocess.run(
-        [sys.executable, "-c", probe, *args], capture_output=True, text=True, timeout=120
+        [sys.executable, "-c", probe, *args],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
     )
     line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
     modules = set(json.loads(line.split(" ", 1)[1]))
@@ -181,7 +184,10 @@ def test_no_other_command_imports_the_report(args: tuple[str, ...]) -> None:
     probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
     argv = [str(SAMPLES / "arm7.urdf") if a == "ARM" else a for a in args]
     done = subprocess.run(
-        [sys.executable, "-c", probe, *argv], capture_output=True, text=True, timeout=120
+        [sys.executable, "-c", probe, *argv],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
     )
     line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
     modules = set(json.loads(line.split(" ", 1)[1]))
@@ -196,7 +202,7 @@ def test_report_imports_its_modules_but_not_yourdfpy(tmp_path: Path) -> None:
         [sys.executable, "-c", probe, *argv, "-o", str(tmp_path / "r.html")],
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=hang_guard(120),
     )
     line = next(line for line in done.stderr.splitlines() if line.startswith("MODULES "))
     modules = set(json.loads(line.split(" ", 1)[1]))

@@ -7,13 +7,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import hang_guard
 
 from jacobcli.errors import ResourceLimitError, UrdfStructureError
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.structure import RULES, StructureReport, validate_structure
 from jacobcli.loading.xml_strict import parse_strict
 
-HANG_GUARD_SECONDS = 30.0
+HANG_GUARD_SECONDS = hang_guard()
 """A guard against hangs and quadratic blow-ups, not a speed target (see bench/)."""
 
 ROBOTS = (

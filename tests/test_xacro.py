@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import hang_guard
 from lxml import etree
 
 from jacobcli.errors import (
@@ -41,7 +42,7 @@ HOSTILE = DATA / "hostile" / "sub"
 ERD = Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share" / "example-robot-data"
 SECRET = "jacob-canary-7f3a91"
 FAST = XacroLimits(cpu_seconds=1, memory_bytes=256 * 1024 * 1024, wall_seconds=10)
-HANG_GUARD_SECONDS = 20.0
+HANG_GUARD_SECONDS = hang_guard()
 """Limits must end an expansion without hanging; how fast is for bench/, not a unit test."""
 
 
@@ -298,7 +299,11 @@ print(json.dumps(results))
     (tmp_path / "x").write_text("keep")
     env = {"PATH": os.environ.get("PATH", ""), "PYTHONPATH": str(Path(__file__).parents[1])}
     done = subprocess.run(
-        [sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=30
+        [sys.executable, "-c", script],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=hang_guard(),
     )
     assert done.returncode == 0, done.stderr
     results = json.loads(done.stdout)

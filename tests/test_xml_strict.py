@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import pytest
+from conftest import hang_guard
 from lxml import etree
 
 from jacobcli.errors import JacobError, ResourceLimitError, UrdfStructureError, XmlSyntaxError
@@ -17,7 +18,7 @@ from jacobcli.loading import xml_strict
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.xml_strict import parse_strict
 
-HANG_GUARD_SECONDS = 30.0
+HANG_GUARD_SECONDS = hang_guard()
 """A guard against hangs and quadratic blow-ups, not a speed target (see bench/)."""
 
 ROBOTS = (
