@@ -5,9 +5,10 @@ No Pinocchio and no yourdfpy: the URDF is read with lxml, each joint placement i
 Rodrigues' formula about the normalised axis), composed from the root down to the frame. The
 geometric Jacobian of a frame in LOCAL_WORLD_ALIGNED has, per joint above it, the column
 ``[a × (p_frame - p_joint); a]`` (revolute, continuous) or ``[a; 0]`` (prismatic), ``a`` the
-joint axis in world coordinates; a mimic joint adds ``multiplier ×`` its column to its
-target's. LOCAL and WORLD follow from the definitions: ``blockdiag(R, R)^T J_lwa`` and
-``[v - w × p; w]``.
+joint axis in world coordinates; a mimic joint adds ``multiplier ×`` its column to the
+column of the joint that drives it (a mimic of a mimic is composed down the chain:
+``q_c = m_c (m_b q_a + o_b) + o_c``). LOCAL and WORLD follow from the definitions:
+``blockdiag(R, R)^T J_lwa`` and ``[v - w × p; w]``.
 """
 
 from __future__ import annotations
@@ -57,8 +58,12 @@ class Joint:
 class IndependentKinematics:
     """Forward kinematics and frame Jacobians of one URDF, from its text alone."""
 
-    def __init__(self, path: Path) -> None:
-        root = etree.parse(str(path)).getroot()
+    def __init__(self, path: Path | str) -> None:
+        """Read ``path`` (a URDF file), or URDF text when given a ``str`` starting with ``<``."""
+        if isinstance(path, str) and path.lstrip().startswith("<"):
+            root = etree.fromstring(path.encode("utf-8"))
+        else:
+            root = etree.parse(str(path)).getroot()
         self.joints: dict[str, Joint] = {}
         self.parent_joint: dict[str, Joint] = {}  # child link -> the joint above it
         for element in root.findall("joint"):
@@ -87,11 +92,18 @@ class IndependentKinematics:
         """Joints that take a value of their own (moving, not mimic)."""
         return [n for n, j in self.joints.items() if j.type in MOVING and j.mimic is None]
 
-    def _value(self, joint: Joint, q: dict[str, float]) -> float:
+    def driver(self, joint: Joint) -> tuple[str, float, float]:
+        """(independent joint, multiplier, offset) with ``q_joint = m q_driver + o``."""
         if joint.mimic is None:
-            return q.get(joint.name, 0.0)
+            return joint.name, 1.0, 0.0
         target, multiplier, offset = joint.mimic
-        return multiplier * q.get(target, 0.0) + offset
+        inner = self.joints.get(target)
+        name, inner_m, inner_o = (target, 1.0, 0.0) if inner is None else self.driver(inner)
+        return name, multiplier * inner_m, multiplier * inner_o + offset
+
+    def _value(self, joint: Joint, q: dict[str, float]) -> float:
+        name, multiplier, offset = self.driver(joint)
+        return multiplier * q.get(name, 0.0) + offset
 
     def chain(self, link: str) -> list[Joint]:
         """The joints from the root down to ``link``."""
@@ -124,9 +136,7 @@ class IndependentKinematics:
                 column = np.concatenate([axis, np.zeros(3)])
             else:
                 column = np.concatenate([np.cross(axis, position - origin), axis])
-            name, scale = joint.name, 1.0
-            if joint.mimic is not None:
-                name, scale = joint.mimic[0], joint.mimic[1]
+            name, scale, _ = self.driver(joint)
             jacobian[:, columns.index(name)] += scale * column
         return rotation, position, jacobian
 

@@ -12,7 +12,7 @@ import pytest
 from conftest import ERD_ROBOTS
 from rules_support import make_context
 
-from jacobcli.checks.model import Finding, Severity, Stage
+from jacobcli.checks.model import Finding, Stage
 from jacobcli.checks.registry import all_rules
 from jacobcli.checks.rules_common import rule_options
 
@@ -77,12 +77,13 @@ def test_jacobian_mismatches_are_named_problems_of_their_file(
             by_rule[finding.rule_id].add(file)
             if finding.rule_id in ("J201", "J202"):
                 assert "lost in rounding" in finding.message, finding.message
-            if finding.rule_id == "J206":
-                assert finding.severity is Severity.INFO, finding.message
     # No file of the corpus has a wrong Jacobian. (iris' rotors, limited to +-1e16 rad, used to
     # show FD steps lost in rounding until random samples were kept within a turn of zero.)
     assert not by_rule["J201"] and not by_rule["J202"]
     assert not by_rule["J203"] and not by_rule["J204"] and not by_rule["J205"]
+    # dJ/dt on mimic models (PR2, Panda, TALOS, TIAGo Pro...) is folded through the model
+    # without mimics: Pinocchio 4.1's own time variation there was wrong.
+    assert not by_rule["J206"]
 
 
 def test_collinear_yaw_axes_of_romeo_are_a_structural_deficiency(

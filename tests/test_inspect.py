@@ -408,12 +408,30 @@ def test_qdot_table_and_its_usage_errors(clean_env) -> None:
     )
 
 
-def test_qdot_on_a_model_with_honoured_mimic_joints_warns(clean_env) -> None:
+def test_qdot_on_a_model_with_honoured_mimic_joints_is_the_derivative_of_j(clean_env) -> None:
+    """No warning: dJ/dt (folded through the mimic map) is the central difference of J."""
     gripper = SAMPLES / "gripper_mimic.urdf"
-    run = run_jacob(["inspect", gripper, "-f", "tcp", "--qdot", "0.1,0.2,0.3", "--json"])
-    assert run.code == 0, run.stderr
-    assert any("dJ/dt: Pinocchio computes a wrong" in w for w in run.json()["warnings"])
-    velocity = ["--qdot", "0.1,0.2,0.3,0.4"]
-    independent = run_jacob(["inspect", gripper, "-f", "tcp", *velocity, "--no-mimic", "--json"])
-    assert independent.code == 0, independent.stderr
-    assert not any("dJ/dt" in w for w in independent.json()["warnings"])
+    robot = load_robot(LoadOptions(str(gripper)))
+    joints = [
+        "--joint",
+        "yaw_joint=0.4",
+        "--joint",
+        "pitch_joint=-0.6",
+        "--joint",
+        "left_finger_joint=0.02",
+    ]
+    qdot = np.array([0.7, -1.1, 0.05])
+    velocity = ["--qdot", "0.7,-1.1,0.05"]
+    run = run_jacob(["inspect", gripper, "-f", "right_finger", *joints, *velocity, "--json"])
+    assert run.code == 0 and run.json()["warnings"] == []
+    motion = run.json()["result"]["evaluations"][0]["motion"]
+    q, frame, eps = np.array([0.4, -0.6, 0.02]), robot.frame("right_finger"), 1e-6
+    plus = robot.frame_jacobian(
+        robot.integrate(q, eps * qdot), frame, Reference.LOCAL_WORLD_ALIGNED
+    )
+    minus = robot.frame_jacobian(
+        robot.integrate(q, -eps * qdot), frame, Reference.LOCAL_WORLD_ALIGNED
+    )
+    expected = (plus - minus) / (2 * eps)
+    assert np.abs(expected).max() > 0.1
+    np.testing.assert_allclose(motion["jacobian_time_variation"]["data"], expected, atol=1e-8)

@@ -299,18 +299,28 @@ def test_mimic_treatment_in_the_summary(mimic, dims) -> None:
     assert entry["honoured"] is mimic
 
 
-def test_unhonourable_mimic_falls_back_with_a_warning() -> None:
-    """Pinocchio refuses a mimic whose target is missing; the builder says so and rebuilds."""
-    text = erd("alex_description/urdf/alex_psyonic_hands.urdf").read_text()
-    root = etree.fromstring(text.encode())
-    joints = root.findall("joint")
-    moving = [j for j in joints if j.get("type") not in ("fixed", "floating", "planar")]
-    built = build_model(text, root_joint="fixed", mimic=True, file="alex")
-    assert not built.mimic_applied
+def test_unhonourable_mimics_alone_become_independent_with_a_warning() -> None:
+    """Alex's 8 finger mimics name joints the file lacks: those 8, and only they, are free."""
+    path = erd("alex_description/urdf/alex_psyonic_hands.urdf")
+    description = load_description(LoadOptions(str(path)), raise_on_error=False)
+    text = description.urdf_text
+    moving = [j for j in description.joints if j.type in ("revolute", "continuous", "prismatic")]
+    broken = [j.name for j in moving if j.mimic is not None]
+    assert len(broken) == 8
+    built = build_model(
+        text, root_joint="fixed", mimic=True, file="alex", joints=description.joints
+    )
+    assert not built.mimic_applied and built.model.nv == len(moving)
+    assert [d.joint for d in built.mimics if not d.honoured] == broken
     (warning,) = built.warnings
-    assert "cannot honour the mimic joints" in warning and "independent" in warning
-    assert built.model.nv == len(moving)
-    assert build_model(text, root_joint="fixed", mimic=False, file="alex").warnings == ()
+    assert warning.startswith(f"mimic joint '{broken[0]}' cannot be honoured (it mimics '")
+    assert "which is not a joint of this file) (and 7 more; J132 names each)" in warning
+    assert warning.endswith("they are independent joints")
+    no_mimic = build_model(
+        text, root_joint="fixed", mimic=False, file="alex", joints=description.joints
+    )
+    assert no_mimic.warnings == () and no_mimic.model.nv == len(moving)
+    assert {d.reason for d in no_mimic.mimics} == {"--no-mimic was given"}
 
 
 def test_invalid_mimic_target_falls_back_to_independent_joints_for_inspect() -> None:
@@ -323,16 +333,28 @@ def test_invalid_mimic_target_falls_back_to_independent_joints_for_inspect() -> 
     run = run_jacob(["inspect", path, "--json"])
     assert run.code == 0, run.stderr
     (line,) = run.stderr.splitlines()
-    assert line.startswith(f"jacob: warning: {path}: mimic joints cannot be honoured: line 1037:")
-    assert "J116 mimic-missing-target" in line and "(and 7 more)" in line and "independent" in line
+    assert line.startswith(f"jacob: warning: {path}: mimic joint 'Left_index_q2' cannot be")
+    assert "(and 7 more; J132 names each): they are independent joints" in line
     model = json.loads(run.stdout)["model"]
     assert model["mimic_applied"] is False and model["nv"] == len(moving)
     assert all(not entry["honoured"] for entry in model["mimic_joints"])
+    assert (
+        model["mimic_joints"][0]["reason"]
+        == "it mimics 'index_q1', which is not a joint of this file"
+    )
 
 
 def test_pinocchio_diagnostics_do_not_leak_to_stderr(capfd) -> None:
-    text = erd("alex_description/urdf/alex_psyonic_hands.urdf").read_text()
-    build_model(text, root_joint="fixed", mimic=True, file="alex")
+    description = load_description(
+        LoadOptions(str(erd("alex_description/urdf/alex_psyonic_hands.urdf"))), raise_on_error=False
+    )
+    build_model(
+        description.urdf_text,
+        root_joint="fixed",
+        mimic=True,
+        file="alex",
+        joints=description.joints,
+    )
     captured = capfd.readouterr()
     assert captured.err == "" and captured.out == ""
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 from rules_support import RULE_SAMPLES, SAMPLES_ROOT, make_context, run_all
@@ -11,6 +12,7 @@ from rules_support import RULE_SAMPLES, SAMPLES_ROOT, make_context, run_all
 from jacobcli.checks.frame_kinematics import FD_OPTIONS, frame_kinematics
 from jacobcli.checks.model import Severity
 from jacobcli.checks.rules_common import run_rule
+from jacobcli.kinematics.reference import Reference
 
 SETTINGS = {"samples": 4}
 
@@ -64,11 +66,33 @@ def test_fd_mismatch_from_absurd_limits_is_named() -> None:
     assert findings[0].data["seed"] == 0 and len(findings[0].data["q"]) == 3
 
 
-def test_mimic_time_variation_is_information_not_an_error() -> None:
-    path = RULE_SAMPLES / "J206_jacobian-time-variation-mismatch_fail.urdf"
-    (finding,) = run_rule(make_context(path, settings=SETTINGS), "J206")
-    assert finding.severity is Severity.INFO and "hand" in finding.data["frames"]
+def test_time_variation_of_a_frame_after_a_mimic_branch_is_right() -> None:
+    """Pinocchio's own dJ/dt of 'hand' is wrong on this mimic model; jacob's (folded) is
+    the central difference of J, so J206 finds nothing with or without --no-mimic."""
+    import pinocchio as pin
+
+    path = Path(__file__).parent / "data" / "mimic" / "arm_after_mimic_branch.urdf"
+    context = make_context(path, settings=SETTINGS)
+    assert run_rule(context, "J206") == []
     assert run_rule(make_context(path, settings=SETTINGS, mimic=False), "J206") == []
+    robot = context.robot
+    assert robot is not None and robot.mimic_applied
+    frame = robot.frame("hand")
+    q = robot.integrate(pin.neutral(robot.model), np.array([0.3, -0.5, 0.8, 0.4]))
+    v = np.array([0.9, -0.4, 1.2, 0.7])
+    eps = 1e-6
+    expected = (
+        robot.frame_jacobian(robot.integrate(q, eps * v), frame, Reference.LOCAL_WORLD_ALIGNED)
+        - robot.frame_jacobian(robot.integrate(q, -eps * v), frame, Reference.LOCAL_WORLD_ALIGNED)
+    ) / (2 * eps)
+    ours = robot.frame_jacobian_time_variation(q, v, frame, Reference.LOCAL_WORLD_ALIGNED)
+    np.testing.assert_allclose(ours, expected, atol=1e-7)
+    data = robot.model.createData()
+    pin.computeJointJacobiansTimeVariation(robot.model, data, q, v)
+    theirs = pin.getFrameJacobianTimeVariation(
+        robot.model, data, frame.frame_id, pin.LOCAL_WORLD_ALIGNED
+    )
+    assert np.abs(theirs - expected).max() > 0.1
 
 
 def test_no_mimic_is_information() -> None:

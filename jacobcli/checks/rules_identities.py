@@ -8,8 +8,8 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from jacobcli.checks.frame_kinematics import FD_OPTIONS, common_data, frame_kinematics, q_of
-from jacobcli.checks.model import CheckContext, Finding, Severity
-from jacobcli.checks.rules_common import file_location, frame_location, model_rule, registered
+from jacobcli.checks.model import CheckContext, Finding
+from jacobcli.checks.rules_common import frame_location, model_rule, registered
 from jacobcli.numerics.finite_difference import ScalarWorst
 
 
@@ -105,34 +105,13 @@ def jacobian_time_variation_mismatch(
     Why: ``dJ/dt q̇`` is the drift term of operational-space and acceleration-level control;
     a wrong one makes those controllers track the wrong acceleration.
 
-    Pinocchio 4.1 computes a wrong ``dJ/dt`` in every model with honoured mimic joints (even
-    for frames no mimic joint moves); such a model gets one information finding naming the
-    affected frames instead of errors, since the file is not at fault (``--no-mimic`` checks
-    it).
+    On a model with honoured mimic joints ``dJ/dt`` is computed on the model without them and
+    folded with the mimic map (Pinocchio 4.1's own time variation is wrong there), so mimic
+    models are checked like any other.
 
     Failing: a model where the time variation is inconsistent with the Jacobian (a library
     bug, or a joint model whose derivative is not smooth at the samples).
 
     Passing: a consistent model; every robot in the example-robot-data corpus passes.
     """
-    robot = context.robot
-    findings = list(_identity_findings("J206", "time-variation", "dJ/dt", context, options))
-    if robot is None or not findings or not any(j.kind == "mimic" for j in robot.joints):
-        return iter(findings)
-    worst = max(findings, key=lambda f: f.data["error"])
-    message = (
-        f"dJ/dt differs from finite differences at {len(findings)} frame(s) (worst "
-        f"{worst.data['error']:.3g} at frame '{worst.data['frame']}'), but the model honours "
-        "mimic joints, where Pinocchio's computeJointJacobiansTimeVariation is wrong even for "
-        "frames no mimic joint moves: not a problem of this file (--no-mimic checks it)"
-    )
-    frames = [f.data["frame"] for f in findings]
-    summary = registered("J206").finding(
-        message,
-        file_location(context),
-        severity=Severity.INFO,
-        frames=frames,
-        error=worst.data["error"],
-        **{k: v for k, v in worst.data.items() if k not in ("frame", "error")},
-    )
-    return iter([summary])
+    return _identity_findings("J206", "time-variation", "dJ/dt", context, options)

@@ -85,10 +85,14 @@ def mimic_treated_as_independent(
 ) -> Iterator[Finding]:
     """A mimic joint is modelled as an independent degree of freedom.
 
-    What: the URDF has ``<mimic>`` joints but the model treats them as independent joints:
-    either Pinocchio could not honour the mimics (warning; the reason is quoted, e.g. a
-    mimic target it cannot use), or ``--no-mimic`` asked for it (information). One finding
-    per mimic joint; ``nv`` then counts the mimic joints as extra columns.
+    What: a moving joint with a ``<mimic>`` that the model does not make follow its target,
+    with the reason: its target is missing, fixed or itself (J116-J118), it is part of a mimic
+    cycle (J119), it sits above the joint it follows in the tree, or Pinocchio cannot drive it
+    from its target (a prismatic joint following a continuous joint). ``--no-mimic`` asking for
+    it is information. One finding per such joint; ``nv`` then counts it as an extra column.
+    jacob honours the rest: a mimic whose name sorts before its target's, a continuous joint
+    mimicking a revolute one (and back), and a mimic of a mimic (composed onto the joint at the
+    end of the chain).
 
     Why: an independent mimic joint adds a Jacobian column the robot cannot drive on its own:
     rank, null space, IK steps and torques describe a different machine.
@@ -103,29 +107,25 @@ def mimic_treated_as_independent(
         <joint name="right_finger_joint" type="prismatic">
           ... <mimic joint="left_finger_joint" multiplier="1" offset="0"/>
     """
-    robot, description = context.robot, context.description
-    if robot is None or description is None:
-        return
-    mimics = [joint for joint in description.joints if joint.mimic is not None]
-    if not mimics or robot.mimic_applied:
+    robot = context.robot
+    if robot is None:
         return
     found = registered("J132")
-    requested = robot.mimic_requested
-    reason = "; ".join(w for w in robot.warnings if "mimic" in w) if requested else "--no-mimic"
-    for joint in mimics:
-        assert joint.mimic is not None
-        why = "Pinocchio could not honour the mimic joints" if requested else "--no-mimic was given"
+    asked = not robot.mimic_requested
+    for decision in robot.mimics:
+        if decision.honoured:
+            continue
         message = (
-            f"joint '{joint.name}' mimics '{joint.mimic.joint}' but is an independent "
-            f"degree of freedom ({why}; nv = {robot.nv})"
+            f"joint '{decision.joint}' mimics '{decision.target}' but is an independent "
+            f"degree of freedom ({decision.reason}; nv = {robot.nv})"
         )
         yield found.finding(
             message,
-            joint_location(context, joint.name),
-            severity=Severity.WARNING if requested else Severity.INFO,
-            target=joint.mimic.joint,
-            multiplier=joint.mimic.multiplier,
-            offset=joint.mimic.offset,
-            reason=reason,
+            joint_location(context, decision.joint),
+            severity=Severity.INFO if asked else Severity.WARNING,
+            target=decision.target,
+            multiplier=decision.multiplier,
+            offset=decision.offset,
+            reason=decision.reason,
             nv=robot.nv,
         )

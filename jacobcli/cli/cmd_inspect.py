@@ -14,11 +14,6 @@ if TYPE_CHECKING:
 
     from jacobcli.kinematics.robot import Robot
 
-MIMIC_TIME_VARIATION = (
-    "dJ/dt: Pinocchio computes a wrong time variation when mimic joints are honoured (seen "
-    "with Pinocchio 4.1; jacob check's J206 tests it); --no-mimic treats them as independent"
-)
-
 
 def _joint_velocity(robot: Robot, text: str, has_frame: bool) -> np.ndarray:
     """``--qdot`` as a vector of length nv, or a usage error naming what is expected."""
@@ -98,8 +93,6 @@ def inspect_command(
     warnings = list(robot.warnings) + (list(resolved.warnings) if resolved else [])
     if frame is not None and frame.note:
         warnings.append(frame.note)
-    if velocity is not None and any(j.kind == "mimic" for j in robot.joints):
-        warnings.append(MIMIC_TIME_VARIATION)
     runtime.warn(common, warnings, file=robot.description.display_name)
     result = inspect_robot(
         robot,

@@ -8,13 +8,22 @@ from jacobcli.kinematics.robot import Robot
 
 
 class MimicSummary(NamedTuple):
-    """One mimic joint: ``q = multiplier * q_target + offset``, and whether it was honoured."""
+    """One mimic joint: ``q = multiplier * q_target + offset``, and whether it was honoured.
+
+    Honoured: ``q = root_multiplier * q_root + root_offset`` in the model (``root`` is the
+    target unless the target is itself a mimic). Otherwise ``reason`` says why it is an
+    independent joint.
+    """
 
     joint: str
     target: str
     multiplier: float
     offset: float
     honoured: bool
+    root: str | None = None
+    root_multiplier: float | None = None
+    root_offset: float | None = None
+    reason: str | None = None
 
 
 class ModelSummary(NamedTuple):
@@ -40,14 +49,17 @@ def summarize_model(robot: Robot) -> ModelSummary:
     """Summarise ``robot`` (joints counted without Pinocchio's universe joint)."""
     mimics = tuple(
         MimicSummary(
-            joint=j.name,
-            target=j.mimic.joint,
-            multiplier=j.mimic.multiplier,
-            offset=j.mimic.offset,
-            honoured=robot.mimic_applied,
+            joint=d.joint,
+            target=d.target,
+            multiplier=d.multiplier,
+            offset=d.offset,
+            honoured=d.honoured,
+            root=d.root if d.honoured else None,
+            root_multiplier=d.root_multiplier if d.honoured else None,
+            root_offset=d.root_offset if d.honoured else None,
+            reason=d.reason,
         )
-        for j in robot.description.joints
-        if j.mimic is not None
+        for d in robot.mimics
     )
     floating = robot.root_joint == "free-flyer" or any(
         j.kind in ("free-flyer", "planar") for j in robot.joints

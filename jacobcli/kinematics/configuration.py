@@ -209,8 +209,11 @@ def from_joint_values(robot: Robot, values: Mapping[str, float], degrees: bool) 
         elif joint.nq == 1:
             q[joint.idx_q] = angle
         elif joint.kind == "mimic":
+            driver = joint.mimic.root if joint.mimic is not None else joint.mimic_of
             raise ConfigurationError(
-                f"joint '{name}' mimics '{joint.mimic_of}': set that joint instead"
+                f"joint '{name}' mimics '{joint.mimic_of}'"
+                + (f" (which follows '{driver}')" if driver != joint.mimic_of else "")
+                + f": set '{driver}' instead"
             )
         else:
             raise ConfigurationError(

@@ -3,7 +3,9 @@
 (a) ``J q̇`` equals the frame velocity from ``forwardKinematics(q, v)`` + ``getFrameVelocity``;
 (b) the three reference frames agree: ``J_world = Ad(oMf) J_local`` and
 ``J_lwa = blockdiag(R, R) J_local``;
-(c) ``dJ/dt`` from ``computeJointJacobiansTimeVariation`` equals the central difference
+(c) ``dJ/dt`` (``computeJointJacobiansTimeVariation``; on a model with honoured mimic joints
+computed without them and folded, see :meth:`Robot.frame_jacobian_time_variation`) equals the
+central difference
 ``(J(integrate(q, eps q̇)) - J(integrate(q, -eps q̇))) / (2 eps)``;
 (d) with ``J`` restricted to the supporting columns and rank r < k (a redundant chain), the
 null-space projector ``N = I - J⁺ J`` satisfies ``J N = 0`` and ``N N = N``.
@@ -122,6 +124,8 @@ class IdentityEvaluator:
     def __init__(
         self, robot: Robot, frame: FrameRef, reference: Reference, columns: np.ndarray
     ) -> None:
+        self.robot = robot
+        self.frame = frame
         self.model = robot.model
         self.data = robot.data
         self.nv = robot.nv
@@ -172,9 +176,7 @@ class IdentityEvaluator:
         jacobian = jacobians[self.reference]
         pin.forwardKinematics(model, data, q, velocity)
         twist = pin.getFrameVelocity(model, data, fid, pin_reference).vector
-        pin.computeJointJacobiansTimeVariation(model, data, q, velocity)
-        dj = pin.getFrameJacobianTimeVariation(model, data, fid, pin_reference)
-        dj = np.asarray(dj).reshape(6, self.nv)
+        dj = self.robot.frame_jacobian_time_variation(q, velocity, self.frame, self.reference)
         dj_fd = (
             self.jacobian_at(pin.integrate(model, q, eps * velocity))
             - self.jacobian_at(pin.integrate(model, q, -eps * velocity))

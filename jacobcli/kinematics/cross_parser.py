@@ -8,9 +8,10 @@ matrix, then ``trimesh.transformations`` about or along its axis as written, mim
 once per link (``RecursionError`` on a 1000-deep chain) and cost ~2 ms each. Pinocchio
 configurations are
 mapped onto yourdfpy's actuated joints by name: revolute and prismatic joints take ``q[idx_q]``,
-continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. When Pinocchio honours mimic
-joints yourdfpy does too (it derives them from their targets); when Pinocchio treats them as
-independent, yourdfpy's mimic tags are dropped so both parsers model the same robot.
+continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. The mimic joints Pinocchio's
+model honours are followed here too, from yourdfpy's own reading of each ``<mimic>`` (a mimic of
+a mimic composed down its chain); the mimic tags of joints the model keeps independent are
+dropped, so both parsers model the same robot.
 
 yourdfpy models ``floating`` and ``planar`` joints as fixed and knows nothing of a root joint
 Pinocchio adds (``--root-joint``). Placements are therefore compared relative to an *anchor*
@@ -67,7 +68,7 @@ class CrossChain(NamedTuple):
 
 
 @functools.lru_cache(maxsize=2)
-def _kinematic_tree(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+def _kinematic_tree(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
     """yourdfpy's parse of the validated text, visuals and collisions dropped.
 
     Cached: ``jacob check`` builds one second parser per frame of the same robot. yourdfpy never
@@ -79,8 +80,8 @@ def _kinematic_tree(urdf_text: str, file: str, keep_mimic: bool) -> Any:
 
     root = parse_strict(urdf_text.encode("utf-8"), file)
     parsed = yourdfpy.URDF._parse_robot(xml_element=root)
-    if not keep_mimic:
-        for joint in parsed.joints:
+    for joint in parsed.joints:
+        if joint.name not in honoured:
             joint.mimic = None
     # Only the kinematic tree is used: without visuals the scene graph builds no primitive
     # meshes (most of yourdfpy's construction time).
@@ -90,11 +91,11 @@ def _kinematic_tree(urdf_text: str, file: str, keep_mimic: bool) -> Any:
     return parsed
 
 
-def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
+def _parse_second(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
     import yourdfpy
 
     return yourdfpy.URDF(
-        robot=_kinematic_tree(urdf_text, file, keep_mimic),
+        robot=_kinematic_tree(urdf_text, file, honoured),
         build_scene_graph=False,
         build_collision_scene_graph=False,
         load_meshes=False,
@@ -102,11 +103,16 @@ def _parse_second(urdf_text: str, file: str, keep_mimic: bool) -> Any:
     )
 
 
-def _joint_value(joint: Any, values: dict[str, float], actuated: frozenset[str]) -> float | None:
+def _joint_value(
+    joint: Any, values: dict[str, float], actuated: frozenset[str], joints: dict[str, Any]
+) -> float | None:
     """The value yourdfpy gives ``joint`` (None for joints it does not move)."""
     if joint.mimic is not None:
-        # yourdfpy: a mimic of an unactuated joint sits at 0 + offset.
-        target = values[joint.mimic.joint] if joint.mimic.joint in actuated else 0.0
+        inner = joints.get(joint.mimic.joint)
+        if inner is not None and inner.mimic is not None:  # a mimic of a mimic
+            target = _joint_value(inner, values, actuated, joints) or 0.0
+        else:  # yourdfpy: a mimic of an unactuated joint sits at 0 + offset.
+            target = values[joint.mimic.joint] if joint.mimic.joint in actuated else 0.0
         return float(target * joint.mimic.multiplier + joint.mimic.offset)
     if joint.type in SECOND_PARSER_MOVES:
         return values[joint.name]
@@ -171,8 +177,9 @@ class SecondParserKinematics:
     def __init__(self, robot: Robot) -> None:
         self.robot = robot
         self.mimic_followed = robot.mimic_applied
+        honoured = frozenset(d.joint for d in robot.mimics if d.honoured)
         self.urdf = _parse_second(
-            robot.description.urdf_text, robot.description.display_name, robot.mimic_applied
+            robot.description.urdf_text, robot.description.display_name, honoured
         )
         self._parent_joint = {joint.child: joint for joint in self.urdf.robot.joints}
         self._joints = {joint.name: joint for joint in self.urdf.robot.joints}
@@ -233,11 +240,22 @@ class SecondParserKinematics:
         actuated = self._actuated
         names: dict[str, None] = {}
         for joint in joints:
-            if joint.mimic is not None and joint.mimic.joint in actuated:
-                names.setdefault(str(joint.mimic.joint), None)
+            driver = self._driver(joint)
+            if joint.mimic is not None and driver in actuated:
+                names.setdefault(driver, None)
             elif joint.name in actuated and joint.type in SECOND_PARSER_MOVES:
                 names.setdefault(str(joint.name), None)
         return list(names)
+
+    def _driver(self, joint: Any) -> str:
+        """The joint at the end of ``joint``'s mimic chain (``joint`` itself if no mimic)."""
+        seen = {joint.name}
+        while joint.mimic is not None and joint.mimic.joint in self._joints:
+            joint = self._joints[joint.mimic.joint]
+            if joint.name in seen:  # a cycle: never honoured, so never reached
+                break
+            seen.add(joint.name)
+        return str(joint.mimic.joint if joint.mimic is not None else joint.name)
 
     def _value_map(self, name: str) -> JointValueMap:
         info = self.robot.joint(name)
@@ -257,7 +275,9 @@ class SecondParserKinematics:
         if key not in self._composers:  # anchor and link fix the joints in between
             self._composers[key] = _ChainComposer(chain.joints)
         composer = self._composers[key]
-        per_joint = [_joint_value(joint, values, self._actuated) for joint in chain.joints]
+        per_joint = [
+            _joint_value(joint, values, self._actuated, self._joints) for joint in chain.joints
+        ]
         return composer.transform(per_joint)
 
     def placement(

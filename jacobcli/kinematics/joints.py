@@ -7,7 +7,10 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
+
     from jacobcli.loading.description import Description
+    from jacobcli.loading.mimic_plan import MimicDecision
 
 # Pinocchio joint model short names -> (kind, configuration suffixes, velocity suffixes).
 _FREE_FLYER = (
@@ -26,6 +29,10 @@ class JointInfo(NamedTuple):
 
     ``lower``/``upper`` are per configuration coordinate and ``effort``/``velocity`` per
     velocity coordinate, in SI units (rad, m, N m, N, rad/s, m/s); ``None`` where not set.
+    ``mimic_of``/``mimic_multiplier``/``mimic_offset`` are the URDF's ``<mimic>`` of an
+    honoured mimic joint (kind ``mimic``); ``mimic`` is the decision for every joint with a
+    ``<mimic>``, honoured (``mimic.root``: the independent joint it follows, composed down a
+    mimic chain) or kept independent (``mimic.reason``).
     """
 
     joint_id: int
@@ -48,6 +55,7 @@ class JointInfo(NamedTuple):
     mimic_offset: float | None = None
     configuration_labels: tuple[str, ...] = ()
     velocity_labels: tuple[str, ...] = ()
+    mimic: MimicDecision | None = None
 
     @property
     def is_angular(self) -> bool:
@@ -93,8 +101,11 @@ def _limits(values: Any, start: int, count: int) -> tuple[float, ...]:
     return tuple(float(v) for v in np.asarray(values)[start : start + count])
 
 
-def describe_joints(model: Any, description: Description) -> tuple[JointInfo, ...]:
+def describe_joints(
+    model: Any, description: Description, mimics: Sequence[MimicDecision] = ()
+) -> tuple[JointInfo, ...]:
     """Describe every joint of ``model`` (index 1 onwards) using the URDF for the rest."""
+    decisions = {decision.joint: decision for decision in mimics}
     records = []
     for index in range(1, model.njoints):
         joint = model.joints[index]
@@ -134,6 +145,7 @@ def describe_joints(model: Any, description: Description) -> tuple[JointInfo, ..
                 mimic_offset=mimic.offset if mimic else None,
                 configuration_labels=q_labels,
                 velocity_labels=v_labels,
+                mimic=decisions.get(name),
             )
         )
     return tuple(records)

@@ -15,10 +15,12 @@ import pinocchio as pin
 
 from jacobcli.errors import ConfigurationError, FrameNotFoundError, UsageError
 from jacobcli.kinematics.joints import JointInfo, describe_joints
+from jacobcli.kinematics.mimic_fold import MimicFold
 from jacobcli.kinematics.reference import Reference
 
 if TYPE_CHECKING:
     from jacobcli.loading.description import Description
+    from jacobcli.loading.mimic_plan import MimicDecision
 
 FRAME_TYPE_NAMES = {
     pin.FrameType.BODY: "link",
@@ -48,7 +50,13 @@ class FrameRef(NamedTuple):
 
 @dataclass
 class Robot:
-    """A loaded robot: the Pinocchio model, one reusable ``Data`` and where it came from."""
+    """A loaded robot: the Pinocchio model, one reusable ``Data`` and where it came from.
+
+    ``mimics`` has one decision per moving ``<mimic>`` joint (honoured, or independent and
+    why); ``mimic_applied`` is True when at least one is honoured. ``full_model`` is the same
+    robot with every joint independent, present when some mimic is honoured: ``dJ/dt`` is
+    computed on it and folded back (:class:`~jacobcli.kinematics.mimic_fold.MimicFold`).
+    """
 
     model: Any
     description: Description
@@ -57,11 +65,18 @@ class Robot:
     root_joint: str = "fixed"
     warnings: list[str] = field(default_factory=list)
     data: Any = None
+    mimics: tuple[MimicDecision, ...] = ()
+    full_model: Any = None
 
     def __post_init__(self) -> None:
         if self.data is None:
             self.data = self.model.createData()
-        self.joints: tuple[JointInfo, ...] = describe_joints(self.model, self.description)
+        self.joints: tuple[JointInfo, ...] = describe_joints(
+            self.model, self.description, self.mimics
+        )
+        self.mimic_fold = (
+            MimicFold(self.model, self.full_model) if self.full_model is not None else None
+        )
 
     # ----- dimensions and labels -------------------------------------------------------------
     @property
@@ -196,9 +211,17 @@ class Robot:
         self, q: np.ndarray, v: np.ndarray, frame: FrameRef, reference: Reference
     ) -> np.ndarray:
         """``dJ/dt`` of the frame Jacobian at ``q`` moving with joint velocity ``v`` (6 x nv,
-        rows [v; w] in ``reference``), from ``computeJointJacobiansTimeVariation``."""
+        rows [v; w] in ``reference``), from ``computeJointJacobiansTimeVariation``.
+
+        With honoured mimic joints it is computed on the model without them and folded
+        (``dJ_full/dt(F(q), G v) G``): Pinocchio 4.1's time variation is wrong on mimic models.
+        """
         if self.nv == 0:
             return np.zeros((6, 0))
+        if self.mimic_fold is not None:
+            return self.mimic_fold.frame_jacobian_time_variation(
+                q, v, frame.frame_id, reference.to_pin()
+            )
         pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
         djac = pin.getFrameJacobianTimeVariation(
             self.model, self.data, frame.frame_id, reference.to_pin()

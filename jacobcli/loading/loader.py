@@ -27,9 +27,9 @@ model intact, so loading warns about them instead of refusing the file (``jacob 
 reports them as errors). Tiago's antennas, for one, have indefinite inertia tensors."""
 
 MIMIC_RULES = frozenset({"J116", "J117", "J118", "J119"})
-"""Mimic defects (missing or fixed target, self-mimic, mimic cycle): Pinocchio cannot honour
-such mimics, so loading builds the model with every joint independent and says so, instead of
-refusing the file (``jacob check`` still reports them as errors)."""
+"""Mimic defects (missing or fixed target, self-mimic, mimic cycle): such a mimic cannot be
+honoured, so loading keeps that joint independent and says so, instead of refusing the file
+(``jacob check`` still reports them as errors)."""
 
 NON_BLOCKING_RULES = NON_KINEMATIC_RULES | MIMIC_RULES
 
@@ -138,25 +138,15 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
     from jacobcli.kinematics.robot import Robot
     from jacobcli.loading.pinocchio_build import build_model
 
-    broken_mimics = [
-        p for p in description.problems if p.severity == "error" and p.rule_id in MIMIC_RULES
-    ]
     built = build_model(
         description.urdf_text,
         root_joint=options.root_joint,
-        mimic=options.mimic and not broken_mimics,
+        mimic=options.mimic,
         file=description.display_name,
         taken_names=frozenset(j.name for j in description.joints)
         | frozenset(link.name for link in description.links),
+        joints=description.joints,
     )
-    mimic_warnings = []
-    if options.mimic and broken_mimics:
-        first = broken_mimics[0]
-        more = f" (and {len(broken_mimics) - 1} more)" if len(broken_mimics) > 1 else ""
-        mimic_warnings.append(
-            f"mimic joints cannot be honoured: line {first.line}: {first.message} "
-            f"[{first.rule_id} {first.rule_name}]{more}; treating them as independent joints"
-        )
     _check_degrees_of_freedom(built.model, description, options.limits)
     inertial = [
         f"line {p.line}: {p.message} [{p.rule_id} {p.rule_name}]; kinematics are unaffected"
@@ -169,7 +159,9 @@ def robot_from_description(description: Description, options: LoadOptions) -> Ro
         mimic_requested=options.mimic,
         mimic_applied=built.mimic_applied,
         root_joint=options.root_joint,
-        warnings=inertial + mimic_warnings + list(built.warnings),
+        warnings=inertial + list(built.warnings),
+        mimics=built.mimics,
+        full_model=built.full_model,
     )
 
 

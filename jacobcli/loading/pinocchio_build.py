@@ -9,20 +9,34 @@ from __future__ import annotations
 
 import contextlib
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from typing import IO, Any, NamedTuple
 
 from jacobcli.errors import ModelBuildError
+from jacobcli.loading.description import UrdfJoint
+from jacobcli.loading.mimic_plan import MimicDecision, plan_mimics
 
 ROOT_JOINTS = ("fixed", "free-flyer", "planar")
 
 
 class BuiltModel(NamedTuple):
-    """A Pinocchio model plus how mimic joints were treated and what the parser said."""
+    """A Pinocchio model, how each mimic joint was treated and what the parser said.
+
+    ``full_model`` is the same robot with every joint independent, kept when some mimic is
+    honoured (quantities Pinocchio gets wrong on mimic models are computed on it and folded
+    back, :mod:`jacobcli.kinematics.mimic_fold`); ``mimics`` has one decision per moving
+    ``<mimic>`` joint (with ``mimic`` False, none is honoured and the reason says so).
+    """
 
     model: Any
-    mimic_applied: bool
-    warnings: tuple[str, ...]
+    mimics: tuple[MimicDecision, ...] = ()
+    warnings: tuple[str, ...] = ()
+    full_model: Any = None
+
+    @property
+    def mimic_applied(self) -> bool:
+        """True when at least one mimic joint follows its target in ``model``."""
+        return any(decision.honoured for decision in self.mimics)
 
 
 def _scratch_file() -> IO[bytes]:
@@ -105,14 +119,15 @@ def build_model(
     mimic: bool,
     file: str,
     taken_names: frozenset[str] = frozenset(),
+    joints: Sequence[UrdfJoint] = (),
 ) -> BuiltModel:
-    """Build a Pinocchio model from URDF text.
+    """Build a Pinocchio model from URDF text (``joints``: the same file's joint records).
 
-    With ``mimic`` True, mimic joints follow their targets (nv counts independent joints only).
-    When Pinocchio cannot honour a mimic, the model is rebuilt with independent joints and a
-    warning says so; it never falls back silently. A free-flyer or planar root joint is named
-    by :func:`root_joint_name` so that it never shares a name in ``taken_names`` (the URDF's
-    joints and links).
+    With ``mimic`` True, every mimic joint jacob can honour follows the independent joint at
+    the end of its chain (nv counts independent joints only; see
+    :mod:`jacobcli.loading.mimic_model`); each one it cannot honour stays independent and one
+    warning names them. A free-flyer or planar root joint is named by :func:`root_joint_name`
+    so that it never shares a name in ``taken_names`` (the URDF's joints and links).
     """
     if root_joint not in ROOT_JOINTS:
         raise ModelBuildError(f"unknown root joint '{root_joint}'", file=file)
@@ -123,29 +138,52 @@ def build_model(
             f"the URDF already has a joint or link named 'root_joint': the {root_joint} root "
             f"joint jacob adds is named '{name}'"
         )
-    if mimic:
-        try:
-            model = _build(urdf_text, root_joint, name, True, file)
-            return BuiltModel(model, True, tuple(warnings))
-        except ModelBuildError as error:
-            warnings.append(
-                f"Pinocchio cannot honour the mimic joints ({error.message}); "
-                "treating them as independent joints"
-            )
-    model = _build(urdf_text, root_joint, name, False, file)
-    return BuiltModel(model, False, tuple(warnings))
+    full = _build(urdf_text, root_joint, name, file)
+    if not any(j.mimic is not None for j in joints):
+        return BuiltModel(full, (), tuple(warnings))
+    if not mimic:
+        asked = {j.name: NO_MIMIC_REASON for j in joints if j.mimic is not None}
+        decisions = plan_mimics(joints, asked)
+        return BuiltModel(full, decisions, tuple(warnings))
+    from jacobcli.loading.mimic_model import MimicModel, build_mimic_model
+
+    try:
+        built = build_mimic_model(full, joints)
+    except (ValueError, RuntimeError, IndexError, KeyError) as error:  # never expected
+        refused = f"Pinocchio refused the model with mimic joints: {_exception_summary(error)}"
+        decisions = plan_mimics(joints, {j.name: refused for j in joints if j.mimic is not None})
+        built = MimicModel(full, decisions)
+    independent = [d for d in built.decisions if not d.honoured]
+    if independent:
+        warnings.append(_independent_warning(independent))
+    if not any(d.honoured for d in built.decisions):
+        return BuiltModel(full, built.decisions, tuple(warnings))
+    return BuiltModel(built.model, built.decisions, tuple(warnings), full)
 
 
-def _build(urdf_text: str, root_joint: str, root_name: str, mimic: bool, file: str) -> Any:
+NO_MIMIC_REASON = "--no-mimic was given"
+
+
+def _independent_warning(independent: Sequence[MimicDecision]) -> str:
+    first = independent[0]
+    more = f" (and {len(independent) - 1} more; J132 names each)" if len(independent) > 1 else ""
+    return (
+        f"mimic joint '{first.joint}' cannot be honoured ({first.reason}){more}: "
+        f"{'it is' if len(independent) == 1 else 'they are'} independent joints"
+    )
+
+
+def _build(urdf_text: str, root_joint: str, root_name: str, file: str) -> Any:
+    """Pinocchio's parse of the text with every joint independent."""
     import pinocchio as pin
 
     root = _root_joint_model(root_joint)
     with captured_stderr_fd() as lines:
         try:
             if root is None:
-                model = pin.buildModelFromXML(urdf_text, mimic=mimic)
+                model = pin.buildModelFromXML(urdf_text)
             else:
-                model = pin.buildModelFromXML(urdf_text, root, root_name, mimic=mimic)
+                model = pin.buildModelFromXML(urdf_text, root, root_name)
         except (ValueError, RuntimeError, IndexError, KeyError) as error:
             failure: Exception | None = error
         else:

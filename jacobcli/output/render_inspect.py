@@ -15,6 +15,7 @@ if TYPE_CHECKING:
     from rich.table import Table
     from rich.tree import Tree
 
+    from jacobcli.commands.model_summary import MimicSummary
     from jacobcli.kinematics.joints import JointInfo
     from jacobcli.kinematics.robot import FrameRef
 
@@ -88,18 +89,27 @@ def tree_rows(node: TreeNode) -> list[dict[str, Any]]:
     return rows
 
 
+def _mimic_entry(j: MimicSummary, *, per_entry: bool) -> str:
+    """``a = m * b + o``, the composed chain when b is itself a mimic, the status if asked."""
+    text = f"{safe(j.joint)} = {number(j.multiplier)} * {safe(j.target)} + {number(j.offset)}"
+    if j.honoured and j.root is not None and j.root != j.target:
+        text += f" = {number(j.root_multiplier or 0.0)} * {safe(j.root)} + "
+        text += number(j.root_offset or 0.0)
+    if per_entry:
+        text += " (honoured)" if j.honoured else f" (independent: {safe(j.reason or '')})"
+    return text
+
+
 def _summary(result: InspectResult, path: str, sha256: str) -> Table:
     m = result.model
     mimic = "none"
     if m.mimic_joints:
-        how = "honoured" if m.mimic_applied else "treated as independent joints"
-        mimic = (
-            ", ".join(
-                f"{safe(j.joint)} = {number(j.multiplier)} * {safe(j.target)} + {number(j.offset)}"
-                for j in m.mimic_joints
+        statuses = {j.honoured for j in m.mimic_joints}
+        mimic = ", ".join(_mimic_entry(j, per_entry=len(statuses) > 1) for j in m.mimic_joints)
+        if len(statuses) == 1:
+            mimic += (
+                " (honoured)" if m.mimic_joints[0].honoured else " (treated as independent joints)"
             )
-            + f" ({how})"
-        )
     return key_value_table(
         [
             ("robot", safe(m.name)),

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- J132 mimic-treated-as-independent, failing sample: Pinocchio visits the mimic joint 'antenna_a_joint' before its target 'antenna_joint' (siblings are visited by name) and cannot honour it.
+<!-- J132 mimic-treated-as-independent, failing sample: a prismatic rack 'antenna_a_joint' mimics the continuous pinion 'antenna_joint'; Pinocchio cannot drive a prismatic joint from a continuous joint's (cos, sin) pair, so the rack is an independent joint.
      expect: J132 warning -->
 <robot name="rule_sample">
   <link name="base_link"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="2.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
@@ -27,21 +27,21 @@
     <limit lower="-2.0" upper="2.0" effort="50" velocity="2"/>
   </joint>
   <link name="hand"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="0.5"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
-  <joint name="antenna_joint" type="revolute">
+  <joint name="antenna_joint" type="continuous">
     <parent link="base_link"/>
     <child link="antenna"/>
     <origin xyz="0.1 0 0.05" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="5" velocity="1"/>
+    <limit effort="5" velocity="1"/>
   </joint>
   <link name="antenna"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="0.05"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial></link>
-  <joint name="antenna_a_joint" type="revolute">  <!-- defect -->
+  <joint name="antenna_a_joint" type="prismatic">  <!-- defect -->
     <parent link="base_link"/>
     <child link="antenna_tip"/>
     <origin xyz="-0.1 0 0.05" rpy="0 0 0"/>
-    <axis xyz="0 1 0"/>
-    <limit lower="-1" upper="1" effort="5" velocity="1"/>
-    <mimic joint="antenna_joint" multiplier="-1" offset="0"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="-0.05" upper="0.05" effort="5" velocity="1"/>
+    <mimic joint="antenna_joint" multiplier="0.01" offset="0"/>
   </joint>
   <link name="antenna_tip"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="0.05"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial></link>
 </robot>

@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
-<!-- J206 jacobian-time-variation-mismatch, failing sample: a mimic joint on a branch before the arm's: Pinocchio's dJ/dt of the arm is wrong (reported as information: not the file's fault).
-     expect: J206 info (no line) -->
+<!-- arm_after_mimic_branch.urdf: a mimic joint on a branch Pinocchio adds before the arm's joints.
+     Pinocchio 4.1's computeJointJacobiansTimeVariation is wrong for the arm's frames on this model
+     (a frame no mimic joint moves); jacob folds dJ/dt through the model without mimics instead. -->
 <robot name="rule_sample">
   <link name="base_link"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="2.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <joint name="shoulder" type="revolute">
