@@ -363,12 +363,20 @@ def test_planar_mimic_time_variation_matches_its_closed_form(tmp_path, q, w) -> 
 
 
 def test_fd_check_and_j206_pass_on_mimic_models(tmp_path) -> None:
+    """Also yourdfpy's FK (--cross-parser) follows the same mimics: the hand's chain composed,
+    the unhonourable file's independent joints free."""
     path = _write(tmp_path, PLANAR_MIMIC)
-    for robot_path, frame in ((path, "tip"), (HAND, "L_thumb_tip")):
-        run = run_jacob(["fd-check", robot_path, "-f", frame, "--json"])
+    partial = _write(tmp_path, _unhonourable(), "partial.urdf")
+    cases = ((path, "tip"), (HAND, "L_thumb_tip"), (HAND, "L_index_tip"), (partial, "follower"))
+    for robot_path, frame in cases:
+        run = run_jacob(["fd-check", robot_path, "-f", frame, "--cross-parser", "--json"])
         assert run.code == 0, run.stdout
-        checks = {c["name"]: c for c in run.json()["result"]["checks"]}
+        result = run.json()["result"]
+        checks = {c["name"]: c for c in result["checks"]}
         assert checks["time-variation"]["passed"] is True
+        assert result["cross_parser"]["passed"] and result["cross_parser"]["mimic_followed"]
+        if robot_path == partial:
+            continue  # its J116/J119 errors stop check before the model rules
         check = run_jacob(["check", robot_path, "--select", "J206", "--format", "json"])
         assert check.code == 0
         assert check.json()["result"]["files"][0]["findings"] == []
