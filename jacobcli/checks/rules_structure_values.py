@@ -181,8 +181,9 @@ _VALUE_DOCS: dict[str, tuple[Severity, str]] = {
 
         What: a chain of mimics (c mimics b, b mimics a).
 
-        Why: the URDF spec does not define chains; some parsers resolve them, others refuse
-        or ignore the second link. Point every mimic at the independent joint instead.
+        Why: the URDF spec does not define chains; some parsers resolve them (jacob composes
+        the chain onto the independent joint), others refuse them (Pinocchio 4.1's parser) or
+        ignore the second link. Point every mimic at the independent joint instead.
 
         Failing::
 
