@@ -32,7 +32,7 @@ class MimicFold:
 
     def __init__(self, model: Any, full: Any) -> None:
         self.full = full
-        self.full_data = full.createData()
+        self._full_data: Any = None  # created on first use: Data costs ~nv³ to build
         self.velocity_map = np.zeros((int(full.nv), int(model.nv)))
         self._copies: list[tuple[slice, slice]] = []
         self._mimics: list[_MimicCoordinate] = []
@@ -87,7 +87,10 @@ class MimicFold:
         """``dJ_full/dt(F(q), G v) G`` for frame ``frame_id`` in Pinocchio ``reference``."""
         import pinocchio as pin
 
-        full, data = self.full, self.full_data
+        full = self.full
+        if self._full_data is None:
+            self._full_data = full.createData()
+        data = self._full_data
         pin.computeJointJacobiansTimeVariation(full, data, self.configuration(q), self.velocity(v))
         djac = pin.getFrameJacobianTimeVariation(full, data, frame_id, reference)
         return np.asarray(djac, dtype=float).reshape(6, int(full.nv)) @ self.velocity_map

@@ -14,6 +14,7 @@ one of them is continuous. Frames keep their indices; only joint indices may cha
 
 from __future__ import annotations
 
+import heapq
 from collections.abc import Mapping, Sequence
 from typing import Any, NamedTuple
 
@@ -49,7 +50,15 @@ def build_mimic_model(full: Any, joints: Sequence[UrdfJoint]) -> MimicModel:
     extra: dict[str, str] = {}
     while True:
         decisions = plan_mimics(joints, extra)
-        honoured = [d for d in decisions if d.honoured and d.joint in ids and d.root in ids]
+        honoured = [d for d in decisions if d.honoured]
+        missing = {
+            d.joint: "Pinocchio's model has no such joint"
+            for d in honoured
+            if d.joint not in ids or d.root not in ids
+        }
+        if missing:  # never expected: every moving URDF joint is a Pinocchio joint
+            extra.update(missing)
+            continue
         order, refused = _joint_order(full, [(ids[d.joint], ids[str(d.root)]) for d in honoured])
         if not refused:
             break
@@ -120,20 +129,23 @@ def _reaches(graph: Mapping[int, set[int]], start: int, goal: int) -> bool:
 
 def _sibling_order(children: list[int], follows: Mapping[int, set[int]]) -> list[int]:
     """``children`` in their order, moved only where ``follows`` demands (stable Kahn)."""
-    incoming = {c: 0 for c in children}
+    if not follows:
+        return children
+    position = {child: index for index, child in enumerate(children)}
+    incoming = dict.fromkeys(children, 0)
     for first in follows:
         for second in follows[first]:
             incoming[second] += 1
+    ready = [(position[c], c) for c in children if incoming[c] == 0]
+    heapq.heapify(ready)
     order: list[int] = []
-    ready = [c for c in children if incoming[c] == 0]
     while ready:
-        ready.sort(key=children.index)
-        node = ready.pop(0)
+        _, node = heapq.heappop(ready)
         order.append(node)
         for second in follows.get(node, ()):
             incoming[second] -= 1
             if incoming[second] == 0:
-                ready.append(second)
+                heapq.heappush(ready, (position[second], second))
     return order
 
 

@@ -56,7 +56,10 @@ def _static_reason(joint: UrdfJoint, by_name: Mapping[str, UrdfJoint]) -> str | 
         return f"it mimics '{target}', which is not a joint of this file"
     kind = by_name[target].type
     if kind not in ONE_DOF:
-        return f"it mimics '{target}', a {kind} joint (only revolute, continuous and prismatic)"
+        return (
+            f"it mimics '{target}', a {kind} joint: only revolute, continuous and prismatic "
+            "joints can be followed"
+        )
     return None
 
 

@@ -167,10 +167,8 @@ NO_MIMIC_REASON = "--no-mimic was given"
 def _independent_warning(independent: Sequence[MimicDecision]) -> str:
     first = independent[0]
     more = f" (and {len(independent) - 1} more; J132 names each)" if len(independent) > 1 else ""
-    return (
-        f"mimic joint '{first.joint}' cannot be honoured ({first.reason}){more}: "
-        f"{'it is' if len(independent) == 1 else 'they are'} independent joints"
-    )
+    what = "it is an independent joint" if len(independent) == 1 else "they are independent joints"
+    return f"mimic joint '{first.joint}' cannot be honoured ({first.reason}){more}: {what}"
 
 
 def _build(urdf_text: str, root_joint: str, root_name: str, file: str) -> Any:

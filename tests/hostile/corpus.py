@@ -372,7 +372,8 @@ def _mimic(target: str) -> str:
 
 
 def _mimic_cases() -> Iterator[Case]:
-    """Mimic defects do not refuse the file: the joints become independent, with a warning."""
+    """Mimic defects do not refuse the file: those joints become independent, with a warning
+    naming the reason; a mimic of a mimic is honoured (composed onto its chain's end)."""
     base = link("base") + link("l1") + link("l2") + link("l3")
     yield urdf(
         "mimic-missing-target",
@@ -383,7 +384,7 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j3", "l2", "l3")
         ),
         exit_code=0,
-        message="j116",
+        message="which is not a joint of this file",
     )
     yield urdf(
         "mimic-self",
@@ -394,7 +395,7 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j3", "l2", "l3")
         ),
         exit_code=0,
-        message="j117",
+        message="it mimics itself",
     )
     yield urdf(
         "mimic-fixed-target",
@@ -405,7 +406,7 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j3", "l2", "l3")
         ),
         exit_code=0,
-        message="j118",
+        message="a fixed joint",
     )
     yield urdf(
         "mimic-cycle",
@@ -416,7 +417,7 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j3", "l2", "l3", extra=_mimic("j2"))
         ),
         exit_code=0,
-        message="j119",
+        message="mimic cycle j2 -> j3 -> j2",
     )
     yield urdf(
         "mimic-of-mimic",
@@ -427,7 +428,7 @@ def _mimic_cases() -> Iterator[Case]:
             + joint("j3", "l2", "l3", extra=_mimic("j2"))
         ),
         exit_code=0,
-        message="cannot honour the mimic joints",
+        names=("j3",),
     )
 
 
