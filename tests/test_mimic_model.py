@@ -380,3 +380,30 @@ def test_fd_check_and_j206_pass_on_mimic_models(tmp_path) -> None:
         check = run_jacob(["check", robot_path, "--select", "J206", "--format", "json"])
         assert check.code == 0
         assert check.json()["result"]["files"][0]["findings"] == []
+
+
+def test_a_three_link_chain_composes_multipliers_and_offsets() -> None:
+    """d = 0.5 c - 0.1, c = 3 b + 0.2, b = -2 a + 0.3: d = -3 a + 0.45 (and the plan keeps the
+    file's order)."""
+    from jacobcli.loading.description import UrdfJoint, UrdfMimic
+    from jacobcli.loading.mimic_plan import plan_mimics
+
+    def revolute(name: str, mimic: UrdfMimic | None = None) -> UrdfJoint:
+        return UrdfJoint(name, "revolute", "p", "c", None, mimic=mimic)
+
+    joints = [
+        revolute("d", UrdfMimic("c", 0.5, -0.1)),
+        revolute("a"),
+        revolute("c", UrdfMimic("b", 3.0, 0.2)),
+        revolute("b", UrdfMimic("a", -2.0, 0.3)),
+    ]
+    decisions = plan_mimics(joints)
+    assert [d.joint for d in decisions] == ["d", "c", "b"]
+    composed = {d.joint: (d.root, d.root_multiplier, d.root_offset) for d in decisions}
+    assert composed["b"] == ("a", -2.0, 0.3)
+    assert composed["c"] == ("a", -6.0, pytest.approx(1.1, abs=1e-15))
+    assert composed["d"] == ("a", -3.0, pytest.approx(0.45, abs=1e-15))
+    freed = plan_mimics(joints, {"c": "asked"})
+    by_joint = {d.joint: d for d in freed}
+    assert by_joint["c"].reason == "asked" and by_joint["d"].root == "c"
+    assert (by_joint["d"].root_multiplier, by_joint["d"].root_offset) == (0.5, -0.1)
