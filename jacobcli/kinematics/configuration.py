@@ -209,7 +209,8 @@ def from_joint_values(robot: Robot, values: Mapping[str, float], degrees: bool) 
         elif joint.nq == 1:
             q[joint.idx_q] = angle
         elif joint.kind == "mimic":
-            driver = joint.mimic.root if joint.mimic is not None else joint.mimic_of
+            decision = joint.mimic_decision
+            driver = decision.root if decision is not None else joint.mimic_of
             raise ConfigurationError(
                 f"joint '{name}' mimics '{joint.mimic_of}'"
                 + (f" (which follows '{driver}')" if driver != joint.mimic_of else "")

@@ -30,9 +30,9 @@ class JointInfo(NamedTuple):
     ``lower``/``upper`` are per configuration coordinate and ``effort``/``velocity`` per
     velocity coordinate, in SI units (rad, m, N m, N, rad/s, m/s); ``None`` where not set.
     ``mimic_of``/``mimic_multiplier``/``mimic_offset`` are the URDF's ``<mimic>`` of an
-    honoured mimic joint (kind ``mimic``); ``mimic`` is the decision for every joint with a
-    ``<mimic>``, honoured (``mimic.root``: the independent joint it follows, composed down a
-    mimic chain) or kept independent (``mimic.reason``).
+    honoured mimic joint (kind ``mimic``); ``mimic_decision`` is the decision for every joint
+    with a ``<mimic>``, honoured (``.root``: the independent joint it follows, composed down a
+    mimic chain) or kept independent (``.reason``).
     """
 
     joint_id: int
@@ -55,7 +55,7 @@ class JointInfo(NamedTuple):
     mimic_offset: float | None = None
     configuration_labels: tuple[str, ...] = ()
     velocity_labels: tuple[str, ...] = ()
-    mimic: MimicDecision | None = None
+    mimic_decision: MimicDecision | None = None
 
     @property
     def is_angular(self) -> bool:
@@ -145,7 +145,7 @@ def describe_joints(
                 mimic_offset=mimic.offset if mimic else None,
                 configuration_labels=q_labels,
                 velocity_labels=v_labels,
-                mimic=decisions.get(name),
+                mimic_decision=decisions.get(name),
             )
         )
     return tuple(records)
