@@ -208,3 +208,25 @@ def test_report_imports_its_modules_but_not_yourdfpy(tmp_path: Path) -> None:
     modules = set(json.loads(line.split(" ", 1)[1]))
     assert "jacobcli.html_report.page" in modules and (tmp_path / "r.html").is_file()
     assert not modules & {"yourdfpy", "trimesh", "scipy", "pydantic"}
+
+
+@pytest.mark.parametrize(
+    "statement",
+    [
+        "import jacobcli",
+        "import jacobcli.api",
+        "import jacobcli; jacobcli.load; jacobcli.check; jacobcli.JacobError",
+        "import jacobcli.pytest_plugin",
+    ],
+)
+def test_the_python_api_and_the_pytest_plugin_import_nothing_heavy(statement: str) -> None:
+    probe = f"{statement}; import sys, json; print(json.dumps(sorted(sys.modules)))"
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=120, cwd=SAMPLES
+    )
+    assert done.returncode == 0, done.stderr
+    modules = {name.split(".")[0] for name in json.loads(done.stdout.splitlines()[-1])}
+    assert "jacobcli" in modules
+    assert not modules & {"pinocchio", "numpy", "typer", "rich", "yourdfpy", "lxml"}, sorted(
+        modules & {"pinocchio", "numpy", "typer", "rich", "yourdfpy", "lxml"}
+    )

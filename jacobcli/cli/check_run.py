@@ -9,7 +9,7 @@ import glob
 import math
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import NamedTuple, TextIO
 
@@ -217,6 +217,27 @@ def run(args: CheckArgs) -> int:
     if not args.quiet:
         for note in notes:
             sys.stderr.write(f"jacob: warning: {note}\n")
+    show_progress = len(files) > 1 and sys.stderr.isatty() and not args.quiet
+    report = check_report(args, rules, settings, files, done=_progress if show_progress else None)
+    if show_progress:
+        sys.stderr.write("\r\x1b[K")
+    style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
+    _write(report, name, style, args.output)
+    return int(report.exit_code())
+
+
+def check_report(
+    args: CheckArgs,
+    rules: Sequence[Rule],
+    settings: Settings,
+    files: Sequence[str],
+    *,
+    done: Callable[[int, int, str], None] | None = None,
+) -> CheckReport:
+    """Check ``files`` with the resolved ``settings``: the report, nothing written.
+
+    ``jacob check`` and the Python API (:func:`jacobcli.api.checking.check`) both run this.
+    """
     selection = RuleSelection(
         select=settings.select or (),
         ignore=settings.ignore or (),
@@ -230,31 +251,25 @@ def run(args: CheckArgs) -> int:
         seconds=settings.file_timeout or DEFAULT_FILE_TIMEOUT,
         memory=settings.file_memory or DEFAULT_FILE_MEMORY,
     )
-    show_progress = len(requests) > 1 and sys.stderr.isatty() and not args.quiet
     collector.resume()  # start-up is over: the files are the work
     results = check_files(
         requests,
         plan,
         jobs=settings.jobs or 1,
         budget=budget,
-        done=_progress if show_progress else None,
+        done=done,
     )
-    if show_progress:
-        sys.stderr.write("\r\x1b[K")
     taking_part = selection.selected(rules)
     internal = internal_error_rule(rules)
     if internal not in taking_part:
         taking_part.append(internal)
-    report = CheckReport(
+    return CheckReport(
         files=tuple(results),
         rules=tuple(sorted(taking_part, key=lambda r: r.id)),
         fail_on=settings.fail_on or parse_severity("error"),
         exit_zero=args.exit_zero,
         settings={**settings.used(), "file_timeout": budget.seconds, "file_memory": budget.memory},
     )
-    style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
-    _write(report, name, style, args.output)
-    return int(report.exit_code())
 
 
 def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | None) -> None:
