@@ -16,7 +16,7 @@ import time
 
 from common import print_table
 
-SECTIONS = ("startup", "kernel", "batch", "corpus")
+SECTIONS = ("startup", "kernel", "api", "batch", "corpus")
 
 
 def _arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -61,6 +61,11 @@ def main(argv: list[str] | None = None) -> int:
 
         calls = 2 if args.quick else 200
         print_table("Finite-difference check, per configuration", kernel.run(repetitions, calls))
+    if "api" in sections:
+        import api
+
+        count = 20 if args.quick else 2000
+        print_table("Python API Jacobians, per configuration", api.run(repetitions, count))
     if "batch" in sections:
         import batch
 

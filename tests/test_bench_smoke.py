@@ -25,6 +25,7 @@ def test_bench_runs_in_quick_mode() -> None:
     for title in (
         "Start-up and whole commands",
         "Finite-difference check, per configuration",
+        "Python API Jacobians, per configuration",
         "Batch --q-file",
         "jacob check over example-robot-data",
     ):

@@ -21,7 +21,6 @@ from jacobcli.api.inputs import (
     reference_of,
 )
 from jacobcli.errors import ConfigurationError
-from jacobcli.kinematics.reference import Reference
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.batched import BatchedFrameJacobian
@@ -34,7 +33,8 @@ FrameLike = Any
 """A frame name (``str``) or a :class:`~jacobcli.kinematics.robot.FrameRef`."""
 
 _FLOAT = np.dtype(float)
-LWA = Reference.LOCAL_WORLD_ALIGNED
+LWA = "local-world-aligned"
+"""The default reference, as a string: a ``str`` hashes in C, an ``Enum`` member in Python."""
 
 
 class Robot:
@@ -188,7 +188,7 @@ class Robot:
         fast = self._fast.get((frame, reference))
         if fast is None:
             return self._jacobian(frame, q, reference)
-        if q.__class__ is not np.ndarray or q.shape != self._q_shape or q.dtype != _FLOAT:
+        if q.__class__ is not np.ndarray or q.dtype is not _FLOAT or q.shape != self._q_shape:
             q = self.configuration(q)
         return self._compute(q, fast[0], fast[1])  # type: ignore[no-any-return]
 

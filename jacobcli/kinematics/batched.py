@@ -66,6 +66,8 @@ class _ChainJoint(NamedTuple):
     """The placement translation as a 3 x 1 column (None: zero)."""
     rodrigues: np.ndarray | None
     """3 x 7 ``[K | a a^T | a]`` of an unaligned revolute or prismatic joint."""
+    placement: np.ndarray
+    """3 x 4 ``[R | t]`` of the placement."""
 
 
 def _chain_joint(joint: Any, placement: Any) -> _ChainJoint | None:
@@ -101,6 +103,7 @@ def _chain_joint(joint: Any, placement: Any) -> _ChainJoint | None:
         rotation=None if np.array_equal(rotation, np.eye(3)) else rotation,
         translation=None if not translation.any() else translation,
         rodrigues=rodrigues,
+        placement=np.hstack([rotation, translation]),
     )
 
 
@@ -223,9 +226,13 @@ class BatchedFrameJacobian:
         cosines, sines = np.cos(angles), np.sin(angles)
         revolute = 0
         for joint in self._chain:
-            before = rotation if joint.rotation is None else _times(rotation, joint.rotation)
-            if joint.translation is not None:
-                position = position + _times(rotation, joint.translation)[0]
+            if joint.rotation is None:
+                before = rotation
+                if joint.translation is not None:
+                    position = position + _times(rotation, joint.translation)[0]
+            else:  # one product for the placement's rotation and translation
+                terms = _times(rotation, joint.placement)
+                before, position = terms[0:3], position + terms[3]
             if joint.kind in _ROTATING:
                 if joint.kind == "revolute":
                     c, s = cosines[revolute], sines[revolute]
