@@ -13,7 +13,6 @@ from jacobcli.cli.options import CommonArgs, shared_options
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
-    from jacobcli.loading.user_jacobians import UserJacobianSet
 
 COMPARE = "Compare"
 compare_option = partial(typer.Option, rich_help_panel=COMPARE)
@@ -27,37 +26,6 @@ def _configuration_given(common: CommonArgs) -> bool:
         or (common.samples or 0) > 0
         or common.config != "neutral"
     )
-
-
-def _with_configurations(
-    robot: Robot, common: CommonArgs, jacobians: UserJacobianSet
-) -> tuple[UserJacobianSet, list[str]]:
-    """Fill in q from the command line for files without configurations (.npy)."""
-
-    from jacobcli.errors import UsageError
-
-    missing = [s for s in jacobians.samples if s.q_vector is None and s.q_joints is None]
-    if not missing:
-        if _configuration_given(common):
-            raise UsageError(
-                "the Jacobian file carries its own configurations: drop --q/--joint/--q-file/"
-                "--config/--samples"
-            )
-        return jacobians, []
-    if len(missing) != len(jacobians.samples):
-        raise UsageError("some samples in the file have a configuration and some do not")
-    resolved = runtime.configurations(robot, common)
-    configs = resolved.configurations
-    if len(configs) != len(jacobians.samples):
-        raise UsageError(
-            f"the file holds {len(jacobians.samples)} Jacobians but {len(configs)} "
-            "configurations were given (--q, --joint, --q-file, --config, --samples)"
-        )
-    samples = tuple(
-        s._replace(label=c.label, q_vector=tuple(float(v) for v in c.q))
-        for s, c in zip(jacobians.samples, configs, strict=True)
-    )
-    return jacobians._replace(samples=samples), list(resolved.warnings)
 
 
 def _export(
@@ -191,7 +159,8 @@ def _compare(
     atol: float,
     rtol: float,
 ) -> int:
-    from jacobcli.commands.compare import compare_jacobians
+    from jacobcli.api.comparing import compare
+    from jacobcli.api.robot import Robot
     from jacobcli.loading.user_jacobians import load_user_jacobians
     from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_compare import compare_json, render_compare
@@ -212,17 +181,22 @@ def _compare(
     if frame.note:
         warnings.append(frame.note)
     reference = _reference(reference_text or jacobians.reference)
-    jacobians, config_warnings = _with_configurations(robot, common, jacobians)
-    warnings += config_warnings
+    missing = any(s.q_vector is None and s.q_joints is None for s in jacobians.samples)
+    configurations = None
+    if missing or _configuration_given(common):  # the API refuses them for files that have q
+        resolved = runtime.configurations(robot, common)
+        configurations = resolved.configurations
+        warnings += resolved.warnings
     runtime.warn(common, warnings, file=robot.description.display_name)
-    result = compare_jacobians(
-        robot,
-        frame,
-        reference,
+    result = compare(
+        Robot(robot),
         jacobians,
-        atol,
-        rtol,
-        rows=rows or jacobians.rows,
+        configurations,
+        frame=frame,
+        reference=reference,
+        rows=rows,
+        atol=atol,
+        rtol=rtol,
         degrees=common.degrees,
     )
     if common.json:

@@ -136,7 +136,6 @@ def diff_command(
     """Report joints/links added, removed, renamed or changed, and how far every frame moves."""
     import sys
 
-    from jacobcli.commands.diff import Gates, diff_robots, gate_violations
     from jacobcli.errors import UsageError
     from jacobcli.output.envelope import input_block, make_envelope
     from jacobcli.output.render_diff import diff_json, render_diff, write_findings
@@ -147,7 +146,6 @@ def diff_command(
     if samples < 0:
         raise UsageError("--samples must be >= 0")
     check_samples("--samples", samples)
-    gates = Gates(max_pose_change, max_rotation_change, max_jacobian_change)
     if any(
         g is not None and g < 0 for g in (max_pose_change, max_rotation_change, max_jacobian_change)
     ):
@@ -166,11 +164,14 @@ def diff_command(
     )
     ref = common.reference_frame()
     old_robot, new_robot = load_revision(old, common), load_revision(new, common)
+    from jacobcli.api.comparing import diff, diff_violations  # after loading: numpy
+    from jacobcli.api.robot import Robot
+
     for label, robot in ((old, old_robot), (new, new_robot)):
         runtime.warn(common, robot.warnings, file=label)
-    result = diff_robots(
-        old_robot,
-        new_robot,
+    result = diff(
+        Robot(old_robot),
+        Robot(new_robot),
         old_label=old,
         new_label=new,
         samples=samples,
@@ -178,7 +179,12 @@ def diff_command(
         reference=ref,
         frames=tuple(frame or ()),
     )
-    violations = gate_violations(result, gates)
+    violations = diff_violations(
+        result,
+        max_pose_change=max_pose_change,
+        max_rotation_change=max_rotation_change,
+        max_jacobian_change=max_jacobian_change,
+    )
     if fmt == "json":
         runtime.emit_json(
             make_envelope(

@@ -47,36 +47,32 @@ def fd_check_command(
     ] = True,
 ) -> int:
     """Check a frame Jacobian against finite differences; exit 1 when it is wrong."""
-    from jacobcli.errors import UsageError
     from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
     step = DEFAULT_EPS if eps is None else eps
     absolute = DEFAULT_ATOL if atol is None else atol
     relative = DEFAULT_RTOL if rtol is None else rtol
-    if not 0.0 < step < 1.0:
-        raise UsageError(f"--eps must be in (0, 1), got {step}")
-    if absolute < 0 or relative < 0:
-        raise UsageError("--atol and --rtol must be non-negative")
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(
         common, default_samples=DEFAULT_SAMPLES
     )
-    runtime.warn(common, warnings, file=robot.description.display_name)
     # Pinocchio's kinematics only for a file that loaded
-    from jacobcli.commands.fd_check import FdChecker
+    from jacobcli.api.analysis import fd_checker
+    from jacobcli.api.robot import Robot
     from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_fd_check import fd_check_json_stream, render_fd_check
 
-    checker = FdChecker(
-        robot,
+    checker = fd_checker(
+        Robot(robot),
         frame,
-        reference,
+        reference=reference,
         eps=step,
         atol=absolute,
         rtol=relative,
         seed=resolved.seed,
         cross_parser=cross_parser,
         extra_checks=extra_checks,
-    )
+    )  # checks --eps, --atol and --rtol
+    runtime.warn(common, warnings, file=robot.description.display_name)
     sweep_over = resolved.configurations if eps_sweep else ()
     if common.json:
         runtime.emit_json(

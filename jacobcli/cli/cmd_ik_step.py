@@ -124,7 +124,7 @@ def ik_step_command(
         # A target position alone asks for no orientation: do not hold the current one.
         position_only = target_xyz is not None and target_rpy is None and target_quat is None
         task = "linear" if position_only else "all"
-    spec = make_task(
+    spec = make_task(  # checked before loading; ik_plan builds the same
         task, parse_numbers(task_weights, "--task-weights") if task_weights else None, length_scale
     )
     twist_values = xyz = rpy = quat = None
@@ -140,47 +140,35 @@ def ik_step_command(
         quat = parse_numbers(target_quat, "--target-quat") if target_quat else None
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     # Pinocchio (and the IK modules) only for a file that loaded
-    from jacobcli.commands.ik_step import IkSettings, PoseTarget, ik_run, rotation_from
+    from jacobcli.api.analysis import ik_plan, ik_runs
+    from jacobcli.api.robot import Robot
     from jacobcli.commands.joint_columns import joint_columns
-    from jacobcli.commands.svd import generic_rank
     from jacobcli.output.render_ik_step import ik_json, render_ik
 
-    target = None
-    if twist_values is None:
-        target = PoseTarget(
-            translation=np.asarray(xyz) if xyz is not None else None,
-            rotation=rotation_from(rpy, quat),
-        )
-    settings = IkSettings(
-        task=spec,
-        damping=damping,
-        adaptive=adaptive_damping,
-        epsilon=damping_epsilon,
-        lambda_max=damping_max,
+    plan = ik_plan(
+        twist=twist_values,
+        target_xyz=xyz,
+        target_rpy=rpy,
+        target_quat=quat,
         gain=gain,
-        dt=dt,
+        task=task,
+        task_weights=parse_numbers(task_weights, "--task-weights") if task_weights else None,
+        length_scale=length_scale,
+        damping=damping,
+        adaptive_damping=adaptive_damping,
+        damping_epsilon=damping_epsilon,
+        damping_max=damping_max,
         nullspace=nullspace,
         nullspace_gain=nullspace_gain,
+        dt=dt,
         respect_velocity_limits=respect_velocity_limits,
+        iterations=iterations,
+        tol=tol,
         rank_tol=rank_tol,
     )
-    generic = generic_rank(robot, frame, reference, spec, seed=common.seed, rank_tol=rank_tol)
-    runs = [
-        ik_run(
-            robot,
-            frame,
-            reference,
-            c.q,
-            settings,
-            twist=twist_values,
-            target=target,
-            iterations=iterations,
-            tol=tol,
-            label=c.label,
-            generic=generic,
-        )
-        for c in resolved.configurations
-    ]
+    generic, runs = ik_runs(
+        Robot(robot), frame, resolved.configurations, plan, reference=reference, seed=common.seed
+    )
     for run in runs:
         if run.step.velocity_exceeded and not respect_velocity_limits:
             warnings.append(

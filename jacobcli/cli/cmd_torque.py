@@ -37,11 +37,12 @@ def torque_command(
         raise UsageError("--wrench expects 6 numbers: fx,fy,fz,tx,ty,tz")
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     # Imported after loading: a refused file costs no Pinocchio import.
-    from jacobcli.commands.torque import torque_report
+    from jacobcli.api.analysis import torque
+    from jacobcli.api.robot import Robot
     from jacobcli.output.render_torque import render_torque, torque_json
 
-    report = torque_report(
-        robot, frame, reference, resolved.configurations, values, gravity=gravity
+    report = torque(
+        Robot(robot), frame, values, resolved.configurations, gravity=gravity, reference=reference
     )
     if report.missing_inertia:
         warnings.append(
