@@ -198,10 +198,10 @@ class IkPlan(NamedTuple):
 
 def ik_plan(
     *,
-    twist: Sequence[float] | None = None,
-    target_xyz: Sequence[float] | None = None,
-    target_rpy: Sequence[float] | None = None,
-    target_quat: Sequence[float] | None = None,
+    twist: Sequence[float] | np.ndarray | None = None,
+    target_xyz: Sequence[float] | np.ndarray | None = None,
+    target_rpy: Sequence[float] | np.ndarray | None = None,
+    target_quat: Sequence[float] | np.ndarray | None = None,
     gain: float = 1.0,
     task: str | None = None,
     task_weights: Sequence[float] | None = None,

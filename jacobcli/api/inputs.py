@@ -37,10 +37,12 @@ ConfigurationLike = np.ndarray | Sequence[float] | Mapping[str, float] | str | N
 (neutral)."""
 
 ConfigurationsLike = (
-    np.ndarray | Sequence[np.ndarray | Sequence[float] | Mapping[str, float] | str] | None
+    np.ndarray
+    | Sequence[np.ndarray | Sequence[float] | Mapping[str, float] | str | Configuration]
+    | None
 )
-"""Several configurations: an (n, nq) array or a sequence of :data:`ConfigurationLike` (a flat
-list of numbers is one configuration)."""
+"""Several configurations: an (n, nq) array or a sequence of :data:`ConfigurationLike` or of
+:class:`Configuration` records (a flat list of numbers is one configuration)."""
 
 ReferenceLike = Reference | str
 """A :class:`~jacobcli.kinematics.reference.Reference` or its name: ``"local"``, ``"world"``,
@@ -89,7 +91,7 @@ def configuration_of(
                 f"a configuration is a vector of nq = {kinematics.nq} values, got shape "
                 f"{values.shape}"
             )
-        return from_vector(kinematics, values, degrees, source="q")
+        return from_vector(kinematics, values.tolist(), degrees, source="q")
     except (TypeError, ValueError) as error:
         raise ConfigurationError(f"not a configuration: {error}") from error
     except ConfigurationError as error:
@@ -107,7 +109,7 @@ def _keyword(kinematics: Kinematics, keyword: str, seed: int) -> np.ndarray:
     raise ConfigurationError(f"unknown configuration keyword '{keyword}' ({', '.join(KEYWORDS)})")
 
 
-def _items(q: ConfigurationsLike) -> list[Any]:
+def _items(q: ConfigurationsLike | ConfigurationLike) -> list[Any]:
     """The configurations in ``q``, one item each (a flat list of numbers is one)."""
     if q is None:
         return []

@@ -246,7 +246,12 @@ class Robot:
                     "configurations contain NaN or infinite values", file=self.source
                 )
             return qs
-        rows = [self.configuration(q) for q in (configurations or ())]
+        from jacobcli.kinematics.configuration import Configuration
+
+        rows = [
+            c.q if isinstance(c, Configuration) else self.configuration(c)
+            for c in (configurations or ())
+        ]
         return np.array(rows, dtype=float).reshape(-1, self.nq)
 
     def placement(self, frame: FrameLike, q: ConfigurationLike = None) -> Placement:
