@@ -29,8 +29,9 @@ if TYPE_CHECKING:
     from jacobcli.kinematics.robot import FrameRef
     from jacobcli.kinematics.robot import Robot as Kinematics
 
-FrameLike = Any
-"""A frame name (``str``) or a :class:`~jacobcli.kinematics.robot.FrameRef`."""
+    FrameLike = str | FrameRef
+    """A frame name or a :class:`~jacobcli.kinematics.robot.FrameRef`."""
+
 
 _FLOAT = np.dtype(float)
 LWA = "local-world-aligned"
@@ -134,7 +135,7 @@ class Robot:
         """
         if isinstance(frame, str):
             return self.kinematics.frame(frame)
-        return frame  # type: ignore[no-any-return]
+        return frame
 
     # ----- configurations ----------------------------------------------------------------------
     def configuration(
