@@ -444,3 +444,36 @@ def test_a_claim_is_confirmed_on_every_sample():
     assert result.diagnosis == ()
     assert result.closest[0].messages == (f"the column of {setup.labels[column]} {SIGN}",)
     assert result.closest[0].residual == pytest.approx(1e-3, rel=1e-6)
+
+
+def test_a_mimic_chain_is_folded_into_the_joint_at_its_end():
+    """A mimic of a mimic (the thumb of an Inspire-style hand): each mimic column folds into the
+    independent joint at the end of the chain, with the composed multiplier (1.6 * 2.4)."""
+    path = Path(__file__).parent / "data" / "mimic" / "hand_mimic_chain.urdf"
+    frame = "L_thumb_distal"
+    rng = np.random.default_rng(3)
+    samples = []
+    for i in range(4):
+        kinematics = IndependentKinematics(path)
+        given = {n: float(rng.uniform(0.05, 0.3)) for n in kinematics.actuated()}
+        values = dict(given)
+        for _ in kinematics.joints:  # compose the chain, whatever order the joints come in
+            for joint in kinematics.joints.values():
+                if joint.mimic is not None:
+                    target, multiplier, offset = joint.mimic
+                    values[joint.name] = multiplier * values.get(target, 0.0) + offset
+        for joint in kinematics.joints.values():
+            joint.mimic = None
+        names = [j.name for j in kinematics.chain(frame) if j.type in MOVING]
+        rotation, position, jac = kinematics.placement_and_jacobian(frame, values, names)
+        jac = in_reference(jac, rotation, position, "local-world-aligned")
+        samples.append(UserSample(f"s{i}", jac, q_joints=given, joints=tuple(names)))
+    robot = load_robot(LoadOptions(str(path)))
+    found = _only(compare_jacobians(robot, frame, LWA, samples))
+    assert found.kinds == ("mimic-columns",)
+    root = "L_thumb_proximal_pitch_joint"
+    assert [(f.mimic, f.target, f.column) for f in found.mimic_folds] == [
+        ("L_thumb_intermediate_joint", root, 2),
+        ("L_thumb_distal_joint", root, 3),
+    ]
+    assert [f.multiplier for f in found.mimic_folds] == pytest.approx([1.6, 1.6 * 2.4])

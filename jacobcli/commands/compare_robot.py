@@ -53,15 +53,26 @@ def _joint_slots(
 
 
 def mimic_columns(robot: Robot) -> tuple[MimicColumn, ...]:
-    """The mimic joints jacob's model folds into a scalar target's column."""
+    """The mimic joints jacob's model folds into a scalar joint's column: the independent joint
+    at the end of the mimic chain, with the composed multiplier and offset."""
     targets = {j.name: j for j in robot.joints if j.nv == 1}
-    return tuple(
-        MimicColumn(
-            j.name, j.mimic_of, targets[j.mimic_of].idx_v, j.mimic_multiplier, j.mimic_offset or 0.0
-        )
-        for j in robot.joints
-        if j.kind == "mimic" and j.mimic_of in targets and j.mimic_multiplier is not None
-    )
+    columns = []
+    for joint in robot.joints:
+        decision = joint.mimic_decision
+        if joint.kind != "mimic" or decision is None or not decision.honoured:
+            continue
+        if decision.root in targets:
+            root = targets[decision.root]
+            columns.append(
+                MimicColumn(
+                    joint.name,
+                    root.name,
+                    root.idx_v,
+                    decision.root_multiplier,
+                    decision.root_offset,
+                )
+            )
+    return tuple(columns)
 
 
 def robot_facts(robot: Robot) -> RobotFacts:
