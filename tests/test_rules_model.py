@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 from rules_support import RULE_SAMPLES, SAMPLES_ROOT, make_context, run_all
 
 from jacobcli.checks.frame_kinematics import FD_OPTIONS, frame_kinematics
@@ -35,8 +36,14 @@ def test_singular_neutral_names_the_lost_direction() -> None:
     context = make_context(RULE_SAMPLES / "J302_singular-at-neutral_fail.urdf", settings=SETTINGS)
     (finding,) = run_rule(context, "J302")
     assert (finding.data["rank"], finding.data["generic_rank"]) == (2, 3)
-    (lost,) = finding.data["lost_directions"]
-    assert abs(lost[0]) > 0.99  # vx: along the stretched arm
+    (lost,) = np.array(finding.data["lost_directions"])
+    robot, frame = context.robot, context.frames[0]
+    assert robot is not None
+    jacobian = robot.frame_jacobian(
+        np.array(finding.data["q"]), frame, Reference.LOCAL_WORLD_ALIGNED
+    )
+    assert np.linalg.norm(jacobian.T @ lost) < 1e-9  # not reached by the current Jacobian
+    assert abs(lost[0]) == pytest.approx(1.0, abs=1e-12)  # +-vx, in the arm's plane
     assert run_rule(context, "J303") == []  # singular is J302's, not J303's
 
 

@@ -116,9 +116,7 @@ def test_weights_scale_the_angular_rows(planar) -> None:
 def test_statistics_are_order_statistics(planar) -> None:
     frame = planar.frame("tip")
     evaluations = [
-        svd_at(
-            planar, frame, LWA, np.array([0.0, q2]), make_task("vx,vy"), generic=2, label=f"q2={q2}"
-        )
+        svd_at(planar, frame, LWA, np.array([0.0, q2]), make_task("vx,vy"), label=f"q2={q2}")
         for q2 in (0.3, 1.0, 2.0, 0.001)
     ]
     stats = svd_statistics(evaluations, near_singular=0.01)

@@ -2,21 +2,33 @@
 
 The *expected rank* of a frame is ``min(n_support, motion_dim)``: ``n_support`` is the number of
 velocity coordinates that move the frame, and ``motion_dim`` the dimension of every twist the
-frame can ever have (the rank of the Jacobian columns stacked over the random samples; 3 for a
-planar arm, 6 for a spatial one). The *generic rank* is the highest rank over the samples
-(:func:`jacobcli.commands.svd.generic_rank`, as ``jacob svd``). Both are independent of the
-reference frame and of row weights; conditioning is not, see J303.
+frame can ever have (its *generic range*: the span of its Jacobian over the random samples; 3
+for a planar arm, 6 for a spatial one). The *generic rank* is the highest rank over the samples
+(:func:`jacobcli.commands.svd.generic_range`, as ``jacob svd``). Both are independent of the
+reference frame and of row weights; conditioning is not, see J303. J302 and J303 judge the
+*reference configuration*: neutral, clamped into the joint limits
+(:func:`jacobcli.kinematics.configuration.reference_configuration`).
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Iterator, Mapping
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
 from jacobcli.checks.model import CheckContext, Finding, Severity
+from jacobcli.checks.rank_facts import (
+    REFERENCE,
+    FrameRank,
+    chains,
+    frame_rank,
+    independent_robot,
+    losing_joint,
+    mimic_joint_names,
+    own_part_joint,
+)
 from jacobcli.checks.rules_common import (
     as_list,
     frame_location,
@@ -26,62 +38,21 @@ from jacobcli.checks.rules_common import (
     registered,
     sample_configurations,
 )
-from jacobcli.commands.svd import generic_rank, svd_at
-from jacobcli.kinematics.configuration import neutral
-from jacobcli.kinematics.reference import Reference
+from jacobcli.commands.svd import GenericRange, SvdEvaluation, svd_at
+from jacobcli.kinematics.configuration import reference_configuration
 from jacobcli.kinematics.robot import FrameRef, Robot
-from jacobcli.numerics.linalg import analyze, dependent_joints
-from jacobcli.numerics.tasks import ROWS, make_task
+from jacobcli.numerics.linalg import (
+    analyze,
+    condition_number,
+    dependent_joints,
+    range_basis,
+    structural_dependencies,
+)
+from jacobcli.numerics.tasks import ROWS, TaskSpec, make_task, task_matrix
 
-REFERENCE = Reference.LOCAL_WORLD_ALIGNED
 RANK_OPTIONS = {"samples": 32, "seed": 0, "rank_tol": 1e-6}
 MIN_LENGTH_SCALE = 0.01
 """Metres; the automatic length scale never goes below this (a frame on its last joint)."""
-
-
-class FrameRank(NamedTuple):
-    """What J301-J303 share for one frame: support, expected and generic rank, a full-rank q."""
-
-    support: np.ndarray
-    labels: tuple[str, ...]
-    expected: int
-    generic: int
-    generic_q: np.ndarray
-    generic_label: str
-
-
-def frame_rank(
-    context: CheckContext, frame: FrameRef, samples: int, seed: int, rank_tol: float
-) -> FrameRank:
-    """The shared rank facts of ``frame`` (computed once per options and kept in the cache)."""
-    key = f"rank:{frame.frame_id}:{samples}:{seed}:{rank_tol}"
-    if key not in context.cache:
-        assert context.robot is not None
-        context.cache[key] = _frame_rank(context.robot, frame, samples, seed, rank_tol)
-    result: FrameRank = context.cache[key]
-    return result
-
-
-def _frame_rank(
-    robot: Robot, frame: FrameRef, samples: int, seed: int, rank_tol: float
-) -> FrameRank:
-    support = robot.supporting_velocity_indices(frame)
-    labels = tuple(robot.velocity_labels()[i] for i in support)
-    configurations = sample_configurations(robot, samples, seed, include_neutral=False)
-    blocks = [robot.frame_jacobian(q, frame, REFERENCE)[:, support] for _, q in configurations]
-    motion_dim = analyze(np.hstack(blocks), rank_tol).rank if blocks else 0
-    ranks = [analyze(block, rank_tol).rank for block in blocks]
-    generic = generic_rank(robot, frame, REFERENCE, samples=samples, seed=seed, rank_tol=rank_tol)
-    best = int(np.argmax(ranks)) if ranks else 0
-    label, q = configurations[best] if configurations else ("neutral", neutral(robot))
-    return FrameRank(
-        support=support,
-        labels=labels,
-        expected=min(len(support), motion_dim),
-        generic=max([generic, *ranks]),
-        generic_q=q,
-        generic_label=label,
-    )
 
 
 def _rank_options(options: Mapping[str, Any]) -> tuple[int, int, float]:
@@ -92,18 +63,33 @@ def _rank_options(options: Mapping[str, Any]) -> tuple[int, int, float]:
 def structural_rank_deficiency(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
-    """The joints that move a frame can never reach the rank they should: some are redundant.
+    """Joints that move a frame cancel out at every configuration, and the frame loses rank.
 
-    What: the generic rank (highest rank of the Jacobian over ``samples`` seeded random
-    configurations, ``seed``, relative tolerance ``rank_tol``) is below the expected rank
-    ``min(n_support, motion_dim)``: the number of joint velocities moving the frame, capped by
-    the dimension of the twists the frame can ever have (6 for a spatial arm, 3 for a planar
-    one, so a planar 2R arm with rank 2 or a planar 4R arm with rank 3 is not deficient).
-    The finding names the joints that combine into zero motion at every configuration, from
-    the right null vectors (e.g. two joints with coincident axes), and points at the last of
-    them; frames sharing the same dependent joints get one finding (``data.frames``).
+    What: some joints moving a checked frame combine into zero motion with the same weights
+    at every one of ``samples`` seeded random configurations (``seed``; relative tolerance
+    ``rank_tol``): two revolute joints with coincident axes, two parallel prismatic joints,
+    and this lowers the frame's generic rank below its expected rank ``min(n_joints,
+    motion_dim)`` (motion_dim: 6 for a spatial arm, 3 for a planar one). The finding names
+    those joints and points at the last of them; frames sharing them get one finding
+    (``data.frames``).
 
-    Why: such a pair of joints duplicates one motion and loses another the designer meant to
+    Not judged, by construction (``data.left_out`` names them per frame):
+
+    - **mimic joints**, honoured or not: a mimic linkage (a parallelogram lever, coupled
+      fingers) repeats an axis by design. The rule looks at the independent joints only,
+      each with a column of its own (a model that honours mimics is rebuilt without them).
+    - **the joint of a part**: a single rigid body at the end of the tree, moved by one joint
+      of its own, hanging from a body that carries something else someone uses (another
+      moving branch, or a tool frame: a link with no visual or collision in a description
+      that has geometry). A servo horn coaxial with the wrist beside a gripper, a spindle, a
+      wheel: its spin duplicates an axis the chain already has, and no frame beside it loses
+      anything.
+    - **redundancy**: joints whose combination into zero motion changes with the
+      configuration (a planar chain of four or more parallel joints, or a finger of six
+      flexion joints on an abduction joint) are a redundant design, not a defect; nor is a
+      duplicate that leaves the rank at its expected value (a coaxial pair in a planar 4R arm).
+
+    Why: a pair of joints that duplicates one motion loses another the designer meant to
     have; usually a copy-paste origin or axis. IK and rank checks on the frame are then
     meaningless.
 
@@ -116,59 +102,95 @@ def structural_rank_deficiency(
 
         <joint name="joint3" ...><origin xyz="0 0 0.4"/><axis xyz="0 1 0"/></joint>
     """
-    robot = context.robot
-    if robot is None:
+    if context.robot is None or context.description is None:
         return
     found = registered("J301")
     samples, seed, rank_tol = _rank_options(options)
-    deficient: dict[str, list[tuple[FrameRef, FrameRank, list[list[str]]]]] = {}
-    for frame in context.frames:
-        facts = frame_rank(context, frame, samples, seed, rank_tol)
-        if facts.generic >= facts.expected:
+    robot = independent_robot(context)
+    mimics = mimic_joint_names(context.description)
+    configurations = sample_configurations(robot, samples, seed, include_neutral=False)
+    deficient: dict[str, list[tuple[str, dict[str, Any]]]] = {}
+    for checked in context.frames:
+        frame = robot.frame(checked.name)
+        part = own_part_joint(context.description, checked.name) if checked.kind == "link" else None
+        moving = {owner_joint(robot, label) for label in _labels(robot, frame)}
+        left_out = {"mimic": sorted(mimics & moving), "part": [part] if part else []}
+        columns = _judged_columns(robot, frame, mimics | {part} if part else mimics)
+        blocks = [robot.frame_jacobian(q, frame, REFERENCE)[:, columns] for _, q in configurations]
+        if not blocks or columns.size == 0:
             continue
-        jacobian = robot.frame_jacobian(facts.generic_q, frame, REFERENCE)[:, facts.support]
-        groups = dependent_joints(jacobian, facts.labels, rank_tol)
+        generic = max(analyze(block, rank_tol).rank for block in blocks)
+        expected = min(columns.size, analyze(np.hstack(blocks), rank_tol).rank)
+        if generic >= expected:
+            continue
+        labels = [robot.velocity_labels()[i] for i in columns]
+        groups = structural_dependencies(blocks, labels, rank_tol)
+        if not groups:
+            continue  # redundancy that changes with the configuration
         shown = "; ".join(" + ".join(f"'{name}'" for name in group) for group in groups)
-        deficient.setdefault(shown, []).append((frame, facts, groups))
+        facts: dict[str, Any] = {
+            "generic_rank": generic,
+            "expected_rank": expected,
+            "joints": labels,
+            "dependent_joints": groups,
+            "left_out": {key: value for key, value in left_out.items() if value},
+        }
+        deficient.setdefault(shown, []).append((frame.name, facts))
     for shown, cases in deficient.items():
-        frame, facts, groups = cases[0]
-        others = f" (and {len(cases) - 1} other frame(s) below them)" if len(cases) > 1 else ""
+        name, facts = cases[0]
+        others = f" (and {len(cases) - 1} other frame(s))" if len(cases) > 1 else ""
         message = (
-            f"frame '{frame.name}'{others}: generic rank {facts.generic} < expected "
-            f"{facts.expected} ({len(facts.support)} joint velocities); dependent joints: {shown}"
+            f"frame '{name}'{others}: generic rank {facts['generic_rank']} < expected "
+            f"{facts['expected_rank']} ({len(facts['joints'])} joint velocities): {shown} "
+            "cancel out at every configuration"
         )
-        last = owner_joint(robot, groups[-1][-1]) if groups else None
-        location = joint_location(context, last) if last else frame_location(context, frame.name)
+        last = owner_joint(robot, facts["dependent_joints"][-1][-1])
         yield found.finding(
             message,
-            location,
-            frame=frame.name,
-            frames=[case[0].name for case in cases],
-            generic_rank=facts.generic,
-            expected_rank=facts.expected,
-            dependent_joints=groups,
+            joint_location(context, last),
+            frame=name,
+            frames=[case[0] for case in cases],
+            **facts,
             samples=samples,
             seed=seed,
             rank_tol=rank_tol,
-            q=as_list(facts.generic_q),
         )
 
 
-@model_rule("J302", "singular-at-neutral", RANK_OPTIONS, Severity.WARNING)
+def _labels(robot: Robot, frame: FrameRef) -> list[str]:
+    labels = robot.velocity_labels()
+    return [labels[int(i)] for i in robot.supporting_velocity_indices(frame)]
+
+
+def _judged_columns(
+    robot: Robot, frame: FrameRef, left_out: set[str] | frozenset[str]
+) -> np.ndarray:
+    """The frame's supporting velocity indices, without those of the ``left_out`` joints."""
+    labels = robot.velocity_labels()
+    support = robot.supporting_velocity_indices(frame)
+    kept = [int(i) for i in support if owner_joint(robot, labels[int(i)]) not in left_out]
+    return np.array(kept, dtype=int)
+
+
+@model_rule("J302", "singular-at-neutral", RANK_OPTIONS, Severity.INFO)
 def singular_at_neutral(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
-    """The frame's Jacobian at the neutral configuration has less than its generic rank.
+    """A kinematic chain is singular at the reference configuration (neutral, within limits).
 
-    What: at q = 0 (Pinocchio's neutral, jacob's default configuration) the numerical rank is
-    below the generic rank over ``samples`` random configurations: the robot starts in a
-    singularity. The finding names the lost task directions (left singular vectors) and the
-    joints that cancel out (right null vectors).
+    What: at the reference configuration (every joint at 0, or at its nearest limit when 0 is
+    outside its limits) the Jacobian's numerical rank is below its generic rank over
+    ``samples`` random configurations. One finding per kinematic chain: frames whose chain
+    first loses rank at the same joint are one finding, reported at the frame with the
+    fewest joints (``data.frames`` lists them all, ``data.joint`` names that joint). The
+    finding names the lost task directions: the part of the frame's generic range the
+    Jacobian no longer reaches (for more than one, a basis aligned with task rows where
+    possible, stated as a subspace) and the joints that cancel out. Information by default.
 
-    Why: a fully stretched or folded zero pose is common, but velocity IK, teleoperation and
-    jacob's own default views start there; choose a zero pose (or a home pose) away from it,
-    or accept the warning knowingly.
+    Why: a fully stretched or folded zero pose is common and often deliberate, but velocity
+    IK, teleoperation and jacob's own default views start there; choose a zero (or home)
+    pose away from it, or raise the severity if a singular start matters to you.
 
     Failing: a planar 3R arm stretched out at q = 0 (every joint origin along x, all axes
-    along z): no joint can move the tip along the arm, so the rank is 2 instead of 3::
+    along z): no joint can move the tip along the arm (vx), so the rank is 2 instead of 3::
 
         <joint name="elbow" type="revolute"><origin xyz="1 0 0" rpy="0 0 0"/>
           <axis xyz="0 0 1"/> ...
@@ -183,38 +205,66 @@ def singular_at_neutral(context: CheckContext, options: Mapping[str, Any]) -> It
         return
     found = registered("J302")
     samples, seed, rank_tol = _rank_options(options)
-    q0 = neutral(robot)
+    q_ref = reference_configuration(robot)
+    evaluated: dict[str, tuple[FrameRank, SvdEvaluation]] = {}
+    keys = []
     for frame in context.frames:
         facts = frame_rank(context, frame, samples, seed, rank_tol)
-        at_zero = svd_at(robot, frame, REFERENCE, q0, rank_tol=rank_tol, generic=facts.generic)
-        if not at_zero.singular:
+        at_ref = svd_at(robot, frame, REFERENCE, q_ref, rank_tol=rank_tol, generic=facts.generic)
+        if not at_ref.singular:
             continue
-        lost = at_zero.left_vectors[:, at_zero.rank : facts.generic]
-        directions = [_direction(lost[:, k]) for k in range(lost.shape[1])]
-        jacobian = robot.frame_jacobian(q0, frame, REFERENCE)[:, facts.support]
-        groups = dependent_joints(jacobian, facts.labels, rank_tol)
+        jacobian = robot.frame_jacobian(q_ref, frame, REFERENCE)
+        joint = losing_joint(
+            robot, facts, jacobian, lambda cols, g: analyze(cols, rank_tol).rank < g, rank_tol
+        )
+        evaluated[frame.name] = (facts, at_ref)
+        keys.append((joint, len(facts.support), frame))
+    for chain in chains(keys):
+        frame = chain[0]
+        facts, at_ref = evaluated[frame.name]
+        joint = next(joint for joint, _, key in keys if key == frame)
+        lost = at_ref.lost_directions
+        jacobian = robot.frame_jacobian(q_ref, frame, REFERENCE)[:, facts.support]
+        others = f" (and {len(chain) - 1} other frame(s) of its chain)" if len(chain) > 1 else ""
         message = (
-            f"frame '{frame.name}': rank {at_zero.rank} at neutral < generic rank "
-            f"{facts.generic}; lost direction(s): {', '.join(directions)}"
+            f"frame '{frame.name}'{others}: rank {at_ref.rank} at the reference configuration "
+            f"< generic rank {at_ref.generic_rank} (the chain loses rank at joint '{joint}'); "
+            f"{describe_lost(lost, at_ref.rank_deficiency)}"
         )
         yield found.finding(
             message,
             frame_location(context, frame.name),
             frame=frame.name,
+            frames=[member.name for member in chain],
+            joint=joint,
             reference=REFERENCE.value,
-            rank=at_zero.rank,
-            generic_rank=facts.generic,
-            singular_values=as_list(at_zero.singular_values),
+            configuration="reference",
+            rank=at_ref.rank,
+            generic_rank=at_ref.generic_rank,
+            singular_values=as_list(at_ref.singular_values),
             lost_directions=[as_list(lost[:, k]) for k in range(lost.shape[1])],
-            dependent_joints=groups,
+            lost_subspace=lost.shape[1] > 1,
+            dependent_joints=dependent_joints(jacobian, facts.labels, rank_tol),
             samples=samples,
             seed=seed,
-            q=as_list(q0),
+            q=as_list(q_ref),
         )
 
 
-def _direction(vector: np.ndarray) -> str:
-    """``+0.71 vx -0.71 wz``: the significant components of a task direction."""
+def describe_lost(lost: np.ndarray, deficiency: int) -> str:
+    """``lost direction: [+1.00 vx]``, or the subspace the lost directions lie in."""
+    shown = ", ".join(direction(lost[:, k]) for k in range(lost.shape[1]))
+    if lost.shape[1] == 0:
+        return "no lost direction within the generic range"
+    if lost.shape[1] == 1:
+        return f"lost direction: {shown}"
+    if lost.shape[1] == deficiency:
+        return f"lost subspace ({lost.shape[1]} directions) spanned by {shown}"
+    return f"{deficiency} direction(s) lost within the subspace spanned by {shown}"
+
+
+def direction(vector: np.ndarray) -> str:
+    """``[+0.71 vx -0.71 wz]``: the significant components of a task direction."""
     parts = [f"{value:+.2f} {ROWS[i]}" for i, value in enumerate(vector) if abs(value) > 0.05]
     return "[" + " ".join(parts) + "]"
 
@@ -228,16 +278,18 @@ def _direction(vector: np.ndarray) -> str:
 def ill_conditioned_at_neutral(
     context: CheckContext, options: Mapping[str, Any]
 ) -> Iterator[Finding]:
-    """The frame's weighted Jacobian at neutral has a condition number above ``threshold``.
+    """A chain's weighted Jacobian at the reference configuration is ill-conditioned.
 
-    What: at q = 0 the condition number ``sigma_1 / sigma_r`` (r = the generic rank) of the
-    Jacobian with its angular rows multiplied by a length scale L (metres) exceeds
-    ``threshold`` (default 1000). Scaling the angular rows makes rad/s comparable with m/s
-    (a rotation of 1 rad moves a point at distance L by L metres), so the number does not
-    depend on whether the robot is measured in metres or millimetres. ``length_scale`` 0
-    (default) picks L automatically: the largest distance at neutral from the frame origin to
-    the origin of a joint moving it (the frame's reach), at least 0.01 m. A singular neutral
-    pose is J302's business and is not reported again here.
+    What: at the reference configuration (neutral, clamped into the joint limits) the
+    condition number ``sigma_1 / sigma_r`` (r = the generic rank) of the Jacobian with its
+    angular rows multiplied by a length scale L (metres) exceeds ``threshold`` (default 1000).
+    Scaling the angular rows makes rad/s comparable with m/s (a rotation of 1 rad moves a
+    point at distance L by L metres), so the number does not depend on whether the robot is
+    measured in metres or millimetres. ``length_scale`` 0 (default) picks L automatically:
+    the largest distance at the reference configuration from the frame origin to the origin
+    of a joint moving it (the frame's reach), at least 0.01 m. One finding per kinematic
+    chain (frames whose chain first exceeds the threshold at the same joint). A singular
+    reference configuration is J302's business and is not reported again here.
 
     Why: near a singularity small task velocities need huge joint velocities and the
     Jacobian's inverse amplifies noise; a zero pose that is nearly singular is a poor default.
@@ -252,34 +304,59 @@ def ill_conditioned_at_neutral(
     found = registered("J303")
     samples, seed, rank_tol = _rank_options(options)
     threshold = float(options["threshold"])
-    q0 = neutral(robot)
+    q_ref = reference_configuration(robot)
+    evaluated: dict[str, tuple[SvdEvaluation, float]] = {}
+    keys = []
     for frame in context.frames:
         facts = frame_rank(context, frame, samples, seed, rank_tol)
-        if facts.generic == 0:
+        if facts.generic.rank == 0:
             continue
-        length = float(options["length_scale"]) or reach(robot, frame, q0)
+        length = float(options["length_scale"]) or reach(robot, frame, q_ref)
         task = make_task(length_scale=length)
-        at_zero = svd_at(
-            robot, frame, REFERENCE, q0, task, rank_tol=rank_tol, generic=facts.generic
+        at_ref = svd_at(
+            robot, frame, REFERENCE, q_ref, task, rank_tol=rank_tol, generic=_weighted(facts, task)
         )
-        if at_zero.singular or not at_zero.condition_number > threshold:
+        if at_ref.singular or not at_ref.condition_number > threshold:
             continue
+        weighted = task_matrix(robot.frame_jacobian(q_ref, frame, REFERENCE), task)
+
+        def loses(columns: np.ndarray, generic: int) -> bool:
+            s = analyze(columns, rank_tol).singular_values
+            return generic > 0 and condition_number(s, generic) > threshold
+
+        joint = losing_joint(robot, facts, weighted, loses, rank_tol)
+        evaluated[frame.name] = (at_ref, length)
+        keys.append((joint, len(facts.support), frame))
+    for chain in chains(keys):
+        frame = chain[0]
+        at_ref, length = evaluated[frame.name]
+        others = f" (and {len(chain) - 1} other frame(s) of its chain)" if len(chain) > 1 else ""
         message = (
-            f"frame '{frame.name}': condition number {at_zero.condition_number:.3g} at neutral "
-            f"(threshold {threshold:g}; angular rows scaled by L = {length:.3g} m)"
+            f"frame '{frame.name}'{others}: condition number {at_ref.condition_number:.3g} at "
+            f"the reference configuration (threshold {threshold:g}; angular rows scaled by "
+            f"L = {length:.3g} m)"
         )
         yield found.finding(
             message,
             frame_location(context, frame.name),
             frame=frame.name,
+            frames=[member.name for member in chain],
             reference=REFERENCE.value,
-            condition_number=at_zero.condition_number,
+            configuration="reference",
+            condition_number=at_ref.condition_number,
             threshold=threshold,
             length_scale=length,
-            singular_values=as_list(at_zero.singular_values),
-            generic_rank=facts.generic,
-            q=as_list(q0),
+            singular_values=as_list(at_ref.singular_values),
+            generic_rank=at_ref.generic_rank,
+            q=as_list(q_ref),
         )
+
+
+def _weighted(facts: FrameRank, task: TaskSpec) -> GenericRange:
+    """The frame's generic range seen through a weighted task (same rank, weighted rows)."""
+    jacobians = tuple(task_matrix(block, task) for block in facts.generic.jacobians)
+    stacked = np.hstack(jacobians) if jacobians else np.zeros((task.size, 0))
+    return GenericRange(facts.generic.rank, range_basis(stacked), facts.generic.sample, jacobians)
 
 
 def reach(robot: Robot, frame: FrameRef, q: np.ndarray) -> float:

@@ -19,10 +19,15 @@ from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import (
     DEFAULT_ABS_TOL,
     DEFAULT_RANK_TOL,
+    SvdAnalysis,
     analyze,
     condition_number,
     dependent_joints,
+    lost_directions,
     manipulability,
+    null_space_basis,
+    range_basis,
+    readable_basis,
 )
 from jacobcli.numerics.tasks import TaskSpec, make_task, task_matrix
 
@@ -38,6 +43,12 @@ class SvdEvaluation(NamedTuple):
     ``left_vectors`` (task rows x k) say which end-effector directions are weak or lost;
     ``right_vectors`` (joint columns x k) which joints combine; k = min(rows, nv). Units follow
     the task (weighted rows); ``min_singular_value`` is the ``generic_rank``-th value.
+    ``lost_directions`` (task rows x k) is a readable orthonormal basis of the part of the
+    task's generic range this configuration does not reach (k = 0 when not singular; k can
+    exceed ``rank_deficiency`` when the reached directions turn with the configuration).
+    ``weakest_direction`` is the weakest task direction within the generic range (the first
+    lost direction when singular) and ``weakest_joints`` its joint combination (nv values, zero
+    for every joint that does not move the frame); both None when the generic rank is 0.
     """
 
     label: str
@@ -54,6 +65,9 @@ class SvdEvaluation(NamedTuple):
     nullspace_dim: int
     left_vectors: np.ndarray
     right_vectors: np.ndarray
+    lost_directions: np.ndarray
+    weakest_direction: np.ndarray | None
+    weakest_joints: np.ndarray | None
 
 
 class SvdStatistics(NamedTuple):
@@ -95,6 +109,59 @@ def task_jacobian(
     return task_matrix(robot.frame_jacobian(q, frame, reference), task)
 
 
+class GenericRange(NamedTuple):
+    """What a task reaches at its generic configurations.
+
+    ``rank`` is the highest numerical rank over the samples, ``basis`` an orthonormal basis
+    (task rows x dimension) of the span of the Jacobian columns over the samples of that rank
+    (every direction the task ever reaches; its dimension exceeds ``rank`` when the reached
+    directions turn with the configuration, as for a 5-joint arm), ``sample`` the first
+    configuration of that rank (None when there was no sample) and ``jacobians`` the task
+    Jacobians at the samples of that rank.
+    """
+
+    rank: int
+    basis: np.ndarray
+    sample: np.ndarray | None
+    jacobians: tuple[np.ndarray, ...] = ()
+
+
+def generic_range(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference = Reference.LOCAL_WORLD_ALIGNED,
+    task: TaskSpec | None = None,
+    *,
+    samples: int = GENERIC_SAMPLES,
+    seed: int = 0,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+) -> GenericRange:
+    """Generic rank and range of the task Jacobian over ``samples`` seeded random configurations.
+
+    Sampling stops early once a sample reaches the full rank ``min(task rows, nv)`` (its
+    columns then span every task direction).
+    """
+    task = task or make_task()
+    rng = np.random.default_rng(seed)
+    plan = sampling_plan(robot)
+    full = min(task.size, robot.nv)
+    best, best_q = 0, None
+    blocks: list[np.ndarray] = []
+    for _ in range(samples):
+        q = random_configuration(robot, rng, plan)
+        jacobian = task_jacobian(robot, frame, reference, q, task)
+        rank = analyze(jacobian, rank_tol, abs_tol).rank
+        if best_q is None or rank > best:
+            best, best_q, blocks = rank, q, []
+        if rank == best:
+            blocks.append(jacobian)
+        if best == full:
+            break
+    stacked = np.hstack(blocks) if blocks else np.zeros((task.size, 0))
+    return GenericRange(best, range_basis(stacked, rank_tol, abs_tol), best_q, tuple(blocks))
+
+
 def generic_rank(
     robot: Robot,
     frame: FrameRef,
@@ -107,33 +174,16 @@ def generic_rank(
     abs_tol: float = DEFAULT_ABS_TOL,
 ) -> int:
     """Highest numerical rank of the task Jacobian over ``samples`` seeded random configurations."""
-    return _best_sample(
-        robot, frame, reference, task or make_task(), samples, seed, rank_tol, abs_tol
-    )[0]
-
-
-def _best_sample(
-    robot: Robot,
-    frame: FrameRef,
-    reference: Reference,
-    task: TaskSpec,
-    samples: int,
-    seed: int,
-    rank_tol: float,
-    abs_tol: float,
-) -> tuple[int, np.ndarray | None]:
-    """The highest rank over the samples and the first configuration reaching it."""
-    rng = np.random.default_rng(seed)
-    plan = sampling_plan(robot)
-    best, best_q = 0, None
-    for _ in range(samples):
-        q = random_configuration(robot, rng, plan)
-        rank = analyze(task_jacobian(robot, frame, reference, q, task), rank_tol, abs_tol).rank
-        if best_q is None or rank > best:
-            best, best_q = rank, q
-        if best == min(task.size, robot.nv):
-            break
-    return best, best_q
+    return generic_range(
+        robot,
+        frame,
+        reference,
+        task,
+        samples=samples,
+        seed=seed,
+        rank_tol=rank_tol,
+        abs_tol=abs_tol,
+    ).rank
 
 
 class StructuralRank(NamedTuple):
@@ -168,7 +218,17 @@ def structural_rank(
 ) -> StructuralRank:
     """Generic rank against the expected one, naming dependent joints when deficient."""
     task = task or make_task()
-    best, q = _best_sample(robot, frame, reference, task, samples, seed, rank_tol, abs_tol)
+    found = generic_range(
+        robot,
+        frame,
+        reference,
+        task,
+        samples=samples,
+        seed=seed,
+        rank_tol=rank_tol,
+        abs_tol=abs_tol,
+    )
+    best, q = found.rank, found.sample
     columns = robot.supporting_velocity_indices(frame)
     labels = robot.velocity_labels()
     expected = min(task.size, len(columns))
@@ -195,36 +255,99 @@ def svd_at(
     *,
     rank_tol: float = DEFAULT_RANK_TOL,
     abs_tol: float = DEFAULT_ABS_TOL,
-    generic: int | None = None,
+    generic: GenericRange | None = None,
     label: str = "q",
 ) -> SvdEvaluation:
-    """SVD analysis of the task Jacobian at ``q`` against the task's generic rank.
+    """SVD analysis of the task Jacobian at ``q`` against the task's generic rank and range.
 
-    ``generic`` is the generic rank (estimated with :func:`generic_rank` when None; never
-    below the rank found at ``q``).
+    ``generic`` is the task's :func:`generic_range` (estimated when None; a configuration of
+    higher rank than the samples raises the generic rank and widens the range).
     """
     task = task or make_task()
-    svd = analyze(task_jacobian(robot, frame, reference, q, task), rank_tol, abs_tol)
+    jacobian = task_jacobian(robot, frame, reference, q, task)
+    svd = analyze(jacobian, rank_tol, abs_tol)
     if generic is None:
-        generic = generic_rank(robot, frame, reference, task, rank_tol=rank_tol, abs_tol=abs_tol)
-    generic = max(generic, svd.rank)
+        generic = generic_range(robot, frame, reference, task, rank_tol=rank_tol, abs_tol=abs_tol)
+    generic = widened(generic, jacobian, svd.rank, rank_tol, abs_tol)
+    rank = generic.rank
     s = svd.singular_values
+    singular = svd.rank < rank
+    lost = (
+        lost_directions(jacobian, generic.basis, rank_tol, abs_tol)
+        if singular
+        else np.zeros((jacobian.shape[0], 0))
+    )
+    weakest, joints = weakest_direction(
+        jacobian, svd, rank, lost, robot.supporting_velocity_indices(frame), rank_tol, abs_tol
+    )
     return SvdEvaluation(
         label=label,
         q=np.asarray(q, dtype=float),
         singular_values=s,
         threshold=svd.threshold,
         rank=svd.rank,
-        generic_rank=generic,
-        rank_deficiency=generic - svd.rank,
-        singular=svd.rank < generic,
-        condition_number=condition_number(s, generic),
-        min_singular_value=float(s[generic - 1]) if generic > 0 else float("nan"),
-        manipulability=manipulability(s, generic),
+        generic_rank=rank,
+        rank_deficiency=rank - svd.rank,
+        singular=singular,
+        condition_number=condition_number(s, rank),
+        min_singular_value=float(s[rank - 1]) if rank > 0 else float("nan"),
+        manipulability=manipulability(s, rank),
         nullspace_dim=robot.nv - svd.rank,
         left_vectors=svd.left,
         right_vectors=svd.right,
+        lost_directions=lost,
+        weakest_direction=weakest,
+        weakest_joints=joints,
     )
+
+
+def widened(
+    generic: GenericRange, jacobian: np.ndarray, rank: int, rank_tol: float, abs_tol: float
+) -> GenericRange:
+    """``generic`` itself, or raised to ``rank`` and widened by ``jacobian``'s columns when a
+    configuration reaches more than the samples did."""
+    if rank <= generic.rank:
+        return generic
+    basis = range_basis(np.hstack([generic.basis, jacobian]), rank_tol, abs_tol)
+    return GenericRange(rank, basis, generic.sample, generic.jacobians)
+
+
+def weakest_direction(
+    jacobian: np.ndarray,
+    svd: SvdAnalysis,
+    generic: int,
+    lost: np.ndarray,
+    moving: np.ndarray,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """The weakest task direction within the generic range and its joint combination.
+
+    Singular (``lost`` not empty): the first lost direction, and the first vector of a
+    readable basis of the null space of the joints that move the frame (``moving``, velocity
+    indices): the joint motion that no longer moves the frame. Otherwise the left singular
+    vector of the ``generic``-th singular value (a readable one if that value is repeated) and
+    the joint velocity producing it, ``J^T u / sigma``, normalised. Both None when
+    ``generic`` is 0.
+    """
+    nv = jacobian.shape[1]
+    if generic == 0:
+        return None, None
+    joints = np.zeros(nv)
+    if lost.shape[1] > 0:
+        columns = jacobian[:, moving]
+        null = null_space_basis(columns, rank_tol, abs_tol)
+        if null.shape[1] > 0:
+            joints[moving] = readable_basis(null @ null.T, 1)[:, 0]
+        return lost[:, 0], joints
+    s = svd.singular_values
+    sigma = float(s[generic - 1])
+    tied = np.flatnonzero(np.abs(s[:generic] - sigma) <= 1e-9 * float(s[0]))
+    vectors = svd.left[:, tied]
+    direction = readable_basis(vectors @ vectors.T, 1)[:, 0]
+    combination = jacobian.T @ direction
+    norm = float(np.linalg.norm(combination))
+    return direction, combination / norm if norm > 0 else joints
 
 
 def svd_statistics(
@@ -265,7 +388,7 @@ def svd_report(
 ) -> SvdReport:
     """SVD analysis at every configuration (one shared generic rank) plus statistics if > 1."""
     task = task or make_task()
-    sampled = generic_rank(
+    shared = generic_range(
         robot,
         frame,
         reference,
@@ -275,37 +398,28 @@ def svd_report(
         rank_tol=rank_tol,
         abs_tol=abs_tol,
     )
-    first = [
-        svd_at(
+
+    def evaluate(q: np.ndarray, label: str) -> SvdEvaluation:
+        return svd_at(
             robot,
             frame,
             reference,
-            c.q,
-            task,
-            rank_tol=rank_tol,
-            abs_tol=abs_tol,
-            generic=sampled,
-            label=c.label,
-        )
-        for c in configurations
-    ]
-    shared = max([sampled] + [e.rank for e in first])
-    evaluations = tuple(
-        e
-        if e.generic_rank == shared
-        else svd_at(
-            robot,
-            frame,
-            reference,
-            e.q,
+            q,
             task,
             rank_tol=rank_tol,
             abs_tol=abs_tol,
             generic=shared,
-            label=e.label,
+            label=label,
         )
-        for e in first
-    )
+
+    first = [evaluate(c.q, c.label) for c in configurations]
+    higher = [e for e in first if e.rank > shared.rank]
+    if higher:  # a configuration reached more than the samples: one wider range for all
+        blocks = [task_jacobian(robot, frame, reference, e.q, task) for e in higher]
+        rank = max(e.rank for e in higher)
+        shared = widened(shared, np.hstack(blocks), rank, rank_tol, abs_tol)
+        first = [evaluate(e.q, e.label) for e in first]
+    evaluations = tuple(first)
     return SvdReport(
         frame=frame,
         reference=reference,
@@ -313,7 +427,7 @@ def svd_report(
         columns=tuple(robot.velocity_labels()),
         rank_tol=rank_tol,
         abs_tol=abs_tol,
-        generic_rank=shared,
+        generic_rank=shared.rank,
         generic_samples=generic_samples,
         seed=seed,
         evaluations=evaluations,

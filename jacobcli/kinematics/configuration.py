@@ -95,6 +95,20 @@ def mid_range(robot: Robot) -> np.ndarray:
     return q
 
 
+def reference_configuration(robot: Robot) -> np.ndarray:
+    """Neutral clamped into the limits: the pose the neutral-pose rules (J302, J303) judge.
+
+    Every bounded scalar joint whose neutral value (0) lies outside ``[lower, upper]`` is
+    moved to the nearest limit; every other coordinate keeps its neutral value. It equals the
+    neutral configuration whenever neutral is reachable.
+    """
+    q = neutral(robot)
+    for joint in robot.joints:
+        if joint.nq == 1 and joint.nv == 1 and _bounded(joint):
+            q[joint.idx_q] = min(max(q[joint.idx_q], joint.lower[0]), joint.upper[0])
+    return q
+
+
 class SamplingPlan(NamedTuple):
     """What :func:`random_configuration` draws for one robot, worked out once.
 

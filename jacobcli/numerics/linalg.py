@@ -125,13 +125,42 @@ def dependent_joints(
 ) -> list[list[str]]:
     """Groups of columns (joint labels) that combine into zero motion.
 
-    Built from the basis-independent null-space projector ``P = N N^T``: a column takes part
-    when ``P_ii > involvement_tol`` and two columns are in the same group when
-    ``|P_ij| > involvement_tol`` (connected components). A one-joint group is a column that is
-    zero (the joint does not move the frame); a redundant arm's self-motion gives one group
-    of all the joints involved. Groups are in column order, labels de-duplicated.
+    Built from the basis-independent null-space projector ``P = N N^T`` (see
+    :func:`joint_groups`). A one-joint group is a column that is zero (the joint does not move
+    the frame); a redundant arm's self-motion gives one group of all the joints involved.
     """
     projector = null_space_projector(jacobian, rank_tol, abs_tol)
+    return joint_groups(projector, labels, involvement_tol)
+
+
+def structural_dependencies(
+    jacobians: Sequence[np.ndarray],
+    labels: Sequence[str],
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+    *,
+    involvement_tol: float = 1e-6,
+) -> list[list[str]]:
+    """Groups of columns that combine into zero motion with the same weights in every matrix.
+
+    The null space of the stacked ``jacobians`` (the same columns at several configurations)
+    holds the joint combinations that cancel out everywhere: coincident or parallel-duplicate
+    axes. A redundant chain's self-motion changes with the configuration and is not in it.
+    """
+    if not jacobians:
+        return []
+    stacked = np.vstack(list(jacobians))
+    return dependent_joints(stacked, labels, rank_tol, abs_tol, involvement_tol=involvement_tol)
+
+
+def joint_groups(
+    projector: np.ndarray, labels: Sequence[str], involvement_tol: float = 1e-6
+) -> list[list[str]]:
+    """Connected groups of the columns a null-space projector ``P`` involves.
+
+    A column takes part when ``P_ii > involvement_tol`` and two columns are in the same group
+    when ``|P_ij| > involvement_tol``. Groups are in column order, labels de-duplicated.
+    """
     involved = [i for i in range(projector.shape[0]) if projector[i, i] > involvement_tol]
     groups: list[list[str]] = []
     seen: set[int] = set()
@@ -150,3 +179,72 @@ def dependent_joints(
         names = list(dict.fromkeys(labels[i] for i in sorted(component)))
         groups.append(names)
     return groups
+
+
+TIE_TOLERANCE = 1e-9
+"""Candidate axes whose projections differ by less than this are tied (the lower index wins)."""
+
+
+def range_basis(
+    matrix: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL, abs_tol: float = DEFAULT_ABS_TOL
+) -> np.ndarray:
+    """Orthonormal basis (m x rank) of the column space of ``matrix`` (an m x n matrix)."""
+    svd = analyze(matrix, rank_tol, abs_tol)
+    return np.asarray(svd.left[:, : svd.rank])
+
+
+def readable_basis(projector: np.ndarray, dimension: int) -> np.ndarray:
+    """An orthonormal basis (m x ``dimension``) of the subspace ``projector`` projects onto.
+
+    The basis depends on the subspace only, never on how it was computed: at each step the
+    coordinate axis ``e_i`` with the largest remaining projection is taken (ties, within
+    :data:`TIE_TOLERANCE`, go to the lower index), and its projection, minus the parts along
+    the vectors already chosen, normalised with a positive ``i`` component, is the next
+    vector. A subspace that contains a coordinate axis (a task row such as ``vx``) therefore
+    gets that axis itself as a basis vector.
+    """
+    m = projector.shape[0]
+    chosen: list[np.ndarray] = []
+    remaining = np.array(projector, dtype=float)
+    for _ in range(min(dimension, m)):
+        norms = np.linalg.norm(remaining, axis=0)
+        best = int(np.flatnonzero(norms >= norms.max() - TIE_TOLERANCE)[0])
+        if norms[best] <= TIE_TOLERANCE:
+            break
+        vector = remaining[:, best] / norms[best]
+        vector = vector if vector[best] >= 0 else -vector
+        chosen.append(vector)
+        remaining = remaining - np.outer(vector, vector @ remaining)
+    return np.array(chosen).T.reshape(m, len(chosen))
+
+
+def lost_directions(
+    matrix: np.ndarray,
+    generic_range: np.ndarray,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+) -> np.ndarray:
+    """The part of ``generic_range`` that the columns of ``matrix`` do not reach.
+
+    ``generic_range`` is an orthonormal basis (m x g) of every direction the task reaches over
+    its generic configurations. The left singular vectors of ``matrix`` for its zero singular
+    values, projected into that range, span the lost subspace; it is returned as a
+    :func:`readable_basis` (m x k, k = 0 when nothing is lost). Directions the task never
+    reaches (a planar arm's vz) are never reported, whatever basis LAPACK picks for them.
+    """
+    matrix = np.asarray(matrix, dtype=float)
+    m = matrix.shape[0]
+    if m == 0 or generic_range.shape[1] == 0:
+        return np.zeros((m, 0))
+    if matrix.shape[1] == 0:
+        left_null = np.eye(m)
+    else:
+        u, s, _ = np.linalg.svd(matrix, full_matrices=True)
+        rank = int(np.count_nonzero(s > rank_threshold(s, rank_tol, abs_tol)))
+        left_null = u[:, rank:]
+    projected = generic_range @ (generic_range.T @ left_null)
+    if projected.shape[1] == 0:
+        return np.zeros((m, 0))
+    pu, ps, _ = np.linalg.svd(projected, full_matrices=False)
+    lost = pu[:, ps > 0.5]  # projections of a lost direction have norm ~1, the others ~0
+    return readable_basis(lost @ lost.T, lost.shape[1])

@@ -37,7 +37,24 @@ def _evaluation_json(report: SvdReport, e: SvdEvaluation) -> dict[str, Any]:
         "nullspace_dim": e.nullspace_dim,
         "left_vectors": labelled_matrix(e.left_vectors, report.task.labels, sigmas),
         "right_vectors": labelled_matrix(e.right_vectors, report.columns, sigmas),
+        "lost_directions": labelled_matrix(
+            e.lost_directions,
+            report.task.labels,
+            [f"lost{i + 1}" for i in range(e.lost_directions.shape[1])],
+        ),
+        "weakest_direction": _labelled(e.weakest_direction, report.task.labels),
+        "weakest_joint_combination": _labelled(e.weakest_joints, report.columns),
     }
+
+
+def _labelled(values: Any, labels: tuple[str, ...]) -> dict[str, float] | None:
+    """``{label: value}`` (None stays None); repeated labels keep their first value."""
+    if values is None:
+        return None
+    pairs: dict[str, float] = {}
+    for label, value in zip(labels, values, strict=True):
+        pairs.setdefault(label, float(value))
+    return pairs
 
 
 def svd_json(report: SvdReport) -> dict[str, Any]:
@@ -86,14 +103,18 @@ def _evaluation(console: Console, report: SvdReport, e: SvdEvaluation) -> None:
         ("manipulability", number(e.manipulability)),
         ("null-space dim", str(e.nullspace_dim)),
     ]
-    if e.generic_rank > 0:
-        index = e.generic_rank - 1
-        pairs.append(
-            ("weakest task direction", _dominant(e.left_vectors[:, index], report.task.labels))
+    lost = e.lost_directions
+    if lost.shape[1] > 0:
+        shown = ", ".join(
+            f"[{_dominant(lost[:, k], report.task.labels)}]" for k in range(lost.shape[1])
         )
-        pairs.append(
-            ("its joint combination", _dominant(e.right_vectors[:, index], report.columns))
+        name = (
+            "lost direction" if lost.shape[1] == 1 else f"lost subspace ({lost.shape[1]}-D), basis"
         )
+        pairs.append((name, shown))
+    if e.weakest_direction is not None and e.weakest_joints is not None:
+        pairs.append(("weakest task direction", _dominant(e.weakest_direction, report.task.labels)))
+        pairs.append(("its joint combination", _dominant(e.weakest_joints, report.columns)))
     console.print(key_value_table(pairs))
     sigmas = _sigma_labels(e.singular_values.size)
     console.print(

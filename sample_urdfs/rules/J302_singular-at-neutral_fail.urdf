@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- J302 singular-at-neutral, failing sample: planar 3R arm stretched out at q = 0.
-     expect: J302 warning -->
+     expect: J302 info -->
 <robot name="planar_3r">
   <link name="base_link"><inertial><origin xyz="0 0 0.1" rpy="0 0 0"/><mass value="2.0"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <joint name="shoulder" type="revolute">

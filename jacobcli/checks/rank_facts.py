@@ -1,0 +1,201 @@
+"""What the rank rules (J301-J303) compute about a checked frame, once per file.
+
+* :func:`frame_rank`: the joints moving a frame, its generic rank and range over seeded
+  samples, and the rank it should have.
+* :func:`losing_joint`: along a frame's chain (its moving joints, root first), the joint at
+  which a configuration first loses rank (or conditioning): frames that lose it at the same
+  joint are one kinematic chain for J302 and J303, and get one finding.
+* :func:`independent_robot` and :func:`own_part_joint`: what J301 leaves out (mimic joints,
+  honoured or not, and the joint of a part that only spins beside the rest of the robot).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+from jacobcli.checks.model import CheckContext
+from jacobcli.checks.rules_common import owner_joint
+from jacobcli.commands.svd import GenericRange, generic_range
+from jacobcli.kinematics.reference import Reference
+from jacobcli.kinematics.robot import FrameRef, Robot
+from jacobcli.numerics.linalg import analyze
+
+if TYPE_CHECKING:
+    from jacobcli.loading.description import Description, UrdfJoint
+
+REFERENCE = Reference.LOCAL_WORLD_ALIGNED
+
+
+class FrameRank(NamedTuple):
+    """What J301-J303 share for one frame.
+
+    ``support`` are the velocity indices of the joints moving the frame (root first),
+    ``labels`` their labels, ``generic`` the frame's :class:`GenericRange` (rank, range, the
+    sampled Jacobians of that rank), ``expected`` ``min(len(support), dim range)``: the rank
+    the frame should have (6 for a spatial arm, 3 for a planar one).
+    """
+
+    support: np.ndarray
+    labels: tuple[str, ...]
+    generic: GenericRange
+    expected: int
+
+
+def frame_rank(
+    context: CheckContext, frame: FrameRef, samples: int, seed: int, rank_tol: float
+) -> FrameRank:
+    """The shared rank facts of ``frame`` (computed once per options, kept in the cache)."""
+    key = f"rank:{frame.frame_id}:{samples}:{seed}:{rank_tol}"
+    if key not in context.cache:
+        assert context.robot is not None
+        robot = context.robot
+        support = robot.supporting_velocity_indices(frame)
+        found = generic_range(
+            robot, frame, REFERENCE, samples=samples, seed=seed, rank_tol=rank_tol
+        )
+        labels = tuple(robot.velocity_labels()[i] for i in support)
+        expected = min(len(support), found.basis.shape[1])
+        context.cache[key] = FrameRank(support, labels, found, expected)
+    result: FrameRank = context.cache[key]
+    return result
+
+
+def losing_joint(
+    robot: Robot,
+    facts: FrameRank,
+    jacobian: np.ndarray,
+    loses: Callable[[np.ndarray, int], bool],
+    rank_tol: float,
+) -> str:
+    """The first joint along the frame's chain at which ``jacobian`` (6 x nv) loses.
+
+    ``loses(columns, generic)`` judges the leading columns of the chain (root first, the
+    frame's supporting columns only) against their generic rank over the sampled Jacobians;
+    the answer is the joint owning the last column of the shortest losing prefix (the last
+    joint of the chain when no prefix loses on its own).
+    """
+    support = facts.support
+    labels = robot.velocity_labels()
+    for count in range(1, len(support) + 1):
+        columns = support[:count]
+        generic = max(
+            (analyze(block[:, columns], rank_tol).rank for block in facts.generic.jacobians),
+            default=0,
+        )
+        if loses(jacobian[:, columns], generic):
+            return owner_joint(robot, labels[int(columns[-1])])
+    return owner_joint(robot, labels[int(support[-1])]) if len(support) else ""
+
+
+def chains(keys: Sequence[tuple[str, int, FrameRef]]) -> list[list[FrameRef]]:
+    """Frames grouped by their losing joint (``(joint, support size, frame)`` triples).
+
+    Each group lists its frames with the fewest supporting joints first (the frame closest to
+    the joint that loses; ties keep the checked order): the first is the one reported.
+    """
+    groups: dict[str, list[tuple[int, int, FrameRef]]] = {}
+    for order, (joint, size, frame) in enumerate(keys):
+        groups.setdefault(joint, []).append((size, order, frame))
+    return [[frame for _, _, frame in sorted(group)] for group in groups.values()]
+
+
+def mimic_joint_names(description: Description) -> frozenset[str]:
+    """Joints with a ``<mimic>`` element (whether Pinocchio honours them or not)."""
+    return frozenset(joint.name for joint in description.joints if joint.mimic is not None)
+
+
+def independent_robot(context: CheckContext) -> Robot:
+    """The checked robot with every mimic joint an independent joint of its own column.
+
+    ``context.robot`` itself unless it honours some mimic joint; otherwise the same
+    description is built again without mimics (kept in the cache), so a mimic joint's motion
+    is a column apart from its target's instead of being folded into it.
+    """
+    robot = context.robot
+    assert robot is not None
+    if not any(joint.kind == "mimic" for joint in robot.joints):
+        return robot
+    if "rank:independent-robot" not in context.cache:
+        from jacobcli.loading.loader import robot_from_description
+
+        options = context.load_options._replace(mimic=False)
+        context.cache["rank:independent-robot"] = robot_from_description(robot.description, options)
+    independent: Robot = context.cache["rank:independent-robot"]
+    return independent
+
+
+def own_part_joint(description: Description, link: str) -> str | None:
+    """The joint of ``link`` when ``link`` is a *part* that moves beside the robot, else None.
+
+    A part is one rigid body at the end of the tree (``link`` and the links fixed to it, no
+    moving joint below) moved by one joint of its own, and hanging from a body that carries
+    something else someone uses: another moving branch (beside the part), or a tool frame (a
+    link with no ``<visual>`` or ``<collision>``, like ``ee_link``, in a description that has
+    geometry). A servo horn beside a gripper (Interbotix ``gripper_prop_link``), a finger
+    beside a tool frame, a wheel or a spindle are parts; the last body of a single serial
+    chain is not.
+    """
+    parent_joint = {joint.child: joint for joint in description.joints}
+    below: dict[str, list[UrdfJoint]] = {}
+    for joint in description.joints:
+        below.setdefault(joint.parent, []).append(joint)
+    head = link
+    while head in parent_joint and parent_joint[head].type == "fixed":
+        head = parent_joint[head].parent
+    mover = parent_joint.get(head)
+    if mover is None or any(j.type != "fixed" for j in _subtree_joints(head, below)):
+        return None
+    body = _rigid_body(mover.parent, parent_joint, below)
+    bare = _links_without_geometry(description)
+    for member in body:
+        if member in bare:
+            return mover.name
+        if any(j.type != "fixed" and j.child != head for j in below.get(member, ())):
+            return mover.name
+    return None
+
+
+def _subtree_joints(link: str, below: dict[str, list[UrdfJoint]]) -> list[UrdfJoint]:
+    found, pending = [], [link]
+    while pending:  # iterative: a 1000-deep chain must not recurse
+        for joint in below.get(pending.pop(), ()):
+            found.append(joint)
+            pending.append(joint.child)
+    return found
+
+
+def _rigid_body(
+    link: str, parent_joint: dict[str, UrdfJoint], below: dict[str, list[UrdfJoint]]
+) -> list[str]:
+    """The links fixed together with ``link``: up fixed joints to the head, then down them."""
+    head = link
+    while head in parent_joint and parent_joint[head].type == "fixed":
+        head = parent_joint[head].parent
+    body, pending = [], [head]
+    while pending:
+        member = pending.pop()
+        body.append(member)
+        pending.extend(j.child for j in below.get(member, ()) if j.type == "fixed")
+    return body
+
+
+def _links_without_geometry(description: Description) -> frozenset[str]:
+    """Links with no ``<visual>`` and no ``<collision>`` (frames: ``tool0``, ``ee_link``).
+
+    Empty for a description without any geometry (kinematics only): there a bare link says
+    nothing about what it is for.
+    """
+    from jacobcli.loading.xml_strict import parse_strict
+
+    root = parse_strict(description.urdf_text.encode(), description.display_name)
+    shaped = {
+        str(link.get("name", "")): link.find("visual") is not None
+        or link.find("collision") is not None
+        for link in root.iterfind("link")
+    }
+    if not any(shaped.values()):
+        return frozenset()
+    return frozenset(name for name, has_shape in shaped.items() if not has_shape)
