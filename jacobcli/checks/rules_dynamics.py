@@ -11,7 +11,9 @@ from collections.abc import Iterator, Mapping
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from lxml import etree
 
+from jacobcli.checks.actuation import Actuation, read_actuation
 from jacobcli.checks.model import CheckContext, Finding, Severity, Stage
 from jacobcli.checks.registry import rule
 from jacobcli.checks.rules_common import (
@@ -20,6 +22,7 @@ from jacobcli.checks.rules_common import (
     file_location,
     link_location,
     model_rule,
+    owner_joint,
     registered,
     sample_configurations,
 )
@@ -28,6 +31,7 @@ from jacobcli.commands.torque import gravity_torques
 from jacobcli.numerics.statics import effort_ratios
 
 if TYPE_CHECKING:
+    from jacobcli.kinematics.robot import Robot
     from jacobcli.loading.description import Description
 
 
@@ -105,7 +109,7 @@ def missing_inertial(context: CheckContext, options: Mapping[str, Any]) -> Itera
     "J401", "effort-below-gravity", {"samples": 16, "seed": 0, "margin": 1.0}, Severity.WARNING
 )
 def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
-    """A joint's effort limit cannot hold the robot against gravity at some configuration.
+    """A joint's motor alone cannot hold the robot against gravity at some configuration.
 
     What: the gravity torque ``g(q)`` (``pinocchio.computeGeneralizedGravity``, the torque
     library of ``jacob torque --gravity``) is evaluated at the neutral configuration and at
@@ -113,6 +117,20 @@ def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> I
     each joint whose ``|g_i(q)|`` exceeds ``margin`` times its URDF ``effort`` limit, at its
     worst configuration. Joints without a finite positive effort limit are skipped (a zero
     limit is J115's finding); a robot with no inertial data at all is skipped (see J133).
+
+    Only what a motor must hold is judged, as far as the description tells:
+
+    - a joint with no actuator is skipped: the description names its actuated joints (a
+      ``<transmission>``, or a ``<ros2_control>`` joint with a command interface) and not
+      this one (TIAGo's passive suspension), or a spring holds it (``<dynamics
+      spring_stiffness>``, Gazebo ``<springStiffness>``), or it is a mimic joint Pinocchio
+      could not honour (its target's actuator drives it);
+    - the weight of a link whose gravity the description turns off (Gazebo
+      ``<turnGravityOff>true</turnGravityOff>`` or ``<gravity>false</gravity>``: a spring
+      counterbalance, as on PR2's arms) is left out of ``g(q)``.
+
+    Every finding's data says what was left out and why (``skipped``: joint -> reason;
+    ``counterbalanced_links``).
 
     Why: a robot that cannot hold itself up cannot do anything else; usually the effort is
     in the wrong unit, or a mass is (kg written as g).
@@ -131,13 +149,21 @@ def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> I
     if all(link.mass is None for link in robot.description.links):
         return
     samples, seed, margin = int(options["samples"]), int(options["seed"]), float(options["margin"])
+    actuation = read_actuation(robot.description)
+    skipped = unactuated_joints(robot, actuation)
+    held = sorted(
+        link.name
+        for link in robot.description.links
+        if link.name in actuation.weightless and link.mass
+    )
+    loaded = robot_without_weight(context, frozenset(held)) if held else robot
     columns = joint_columns(robot)
     configurations = sample_configurations(robot, samples, seed)
-    torques = np.array([gravity_torques(robot, q) for _, q in configurations])
+    torques = np.array([gravity_torques(loaded, q) for _, q in configurations])
     ratios = np.array([effort_ratios(t, columns.effort_limits) for t in torques])
     found = registered("J401")
     for column, label in enumerate(columns.labels):
-        if not columns.effort_limits[column] > 0:
+        if not columns.effort_limits[column] > 0 or owner_joint(robot, label) in skipped:
             continue  # a zero or negative effort is J115's finding
         column_ratios = np.nan_to_num(ratios[:, column], nan=-1.0)
         worst = int(np.argmax(column_ratios))
@@ -146,9 +172,11 @@ def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> I
         torque, limit = float(torques[worst, column]), float(columns.effort_limits[column])
         unit = columns.effort_units[column]
         where, q = configurations[worst]
+        left_out = f" (the weight of {len(held)} counterbalanced link(s) left out)" if held else ""
         message = (
-            f"joint '{label}': gravity needs {abs(torque):.4g} {unit} at {where}, "
-            f"above its effort limit {limit:.4g} {unit} (x{column_ratios[worst]:.3g})"
+            f"joint '{label}': the motor alone cannot hold the robot against gravity at "
+            f"{where}: it needs {abs(torque):.4g} {unit}, above its effort limit {limit:.4g} "
+            f"{unit} (x{column_ratios[worst]:.3g}){left_out}"
         )
         yield column_finding(
             found,
@@ -163,4 +191,43 @@ def effort_below_gravity(context: CheckContext, options: Mapping[str, Any]) -> I
             q=as_list(q),
             samples=samples,
             seed=seed,
+            skipped=skipped,
+            counterbalanced_links=held,
         )
+
+
+def unactuated_joints(robot: Robot, actuation: Actuation) -> dict[str, str]:
+    """``joint -> why no motor holds it`` for the moving joints the description says so of."""
+    skipped: dict[str, str] = {}
+    for joint in robot.joints:
+        if joint.nv == 0:
+            continue
+        urdf = robot.description.urdf_joint(joint.name)
+        if urdf is not None and urdf.mimic is not None:
+            skipped[joint.name] = f"mimics '{urdf.mimic.joint}': its target's actuator drives it"
+        elif joint.name in actuation.springs:
+            stiffness = actuation.springs[joint.name]
+            skipped[joint.name] = f"a spring holds it (stiffness {stiffness:g})"
+        elif actuation.actuated and joint.name not in actuation.actuated:
+            skipped[joint.name] = (
+                "no <transmission> or <ros2_control> command interface names it, while "
+                f"{len(actuation.actuated)} other joint(s) have one"
+            )
+    return skipped
+
+
+def robot_without_weight(context: CheckContext, links: frozenset[str]) -> Robot:
+    """The checked robot rebuilt with the ``<inertial>`` of ``links`` removed (for g(q) only)."""
+    from jacobcli.loading.loader import robot_from_description
+    from jacobcli.loading.xml_strict import parse_strict
+
+    robot = context.robot
+    assert robot is not None
+    description = robot.description
+    root = parse_strict(description.urdf_text.encode(), description.display_name)
+    for link in root.iterfind("link"):
+        inertial = link.find("inertial")
+        if link.get("name") in links and inertial is not None:
+            link.remove(inertial)
+    text = etree.tostring(root, encoding="unicode")
+    return robot_from_description(description._replace(urdf_text=text), context.load_options)
