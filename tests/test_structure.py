@@ -603,10 +603,14 @@ def _rotation_x(angle: float) -> np.ndarray:
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
-@pytest.mark.parametrize(("mass", "severity"), [("-1", "error"), ("0", "warning")])
-def test_non_positive_mass(mass: str, severity: str) -> None:
-    problem = only(check(_inertial_link(mass, np.eye(3))), "J121")
-    assert (problem.severity, problem.line, problem.element) == (severity, 4, "mass")
+def test_negative_mass() -> None:
+    problem = only(check(_inertial_link("-1", np.eye(3))), "J121")
+    assert (problem.severity, problem.line, problem.element) == ("error", 4, "mass")
+
+
+def test_zero_mass_is_not_a_structure_problem() -> None:
+    """J134 judges a zero mass with the tree in view (tests/test_rules_mass.py)."""
+    assert not [p for p in check(_inertial_link("0", np.eye(3))).problems if p.rule_id == "J121"]
 
 
 def test_indefinite_inertia() -> None:

@@ -1,14 +1,15 @@
-"""Dynamics rules: J133 missing-inertial and J401 effort-below-gravity.
+"""Dynamics rules: J133 missing-inertial, J134 massless-joint-load, J401 effort-below-gravity.
 
-A *body* is what Pinocchio simulates as one rigid body: the child link of a moving joint plus
-every link attached below it through fixed joints (their inertias are merged). With a
-``free-flyer`` or ``planar`` root joint the root link's body moves too.
+J133 and J134 judge masses where they matter: a moving joint that moves no mass at all (a
+singular joint-space inertia matrix). A massless link fixed to a massive one, or between two
+joints whose child carries mass, is a normal modelling choice and not reported.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Iterator, Mapping
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from lxml import etree
@@ -20,6 +21,7 @@ from jacobcli.checks.rules_common import (
     as_list,
     column_finding,
     file_location,
+    joint_location,
     link_location,
     model_rule,
     owner_joint,
@@ -32,43 +34,62 @@ from jacobcli.numerics.statics import effort_ratios
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
-    from jacobcli.loading.description import Description
+    from jacobcli.loading.description import Description, UrdfJoint, UrdfLink
 
 
-def moving_bodies(description: Description, root_moves: bool) -> dict[str, list[str]]:
-    """``body link -> links merged into it`` for every body that some joint moves."""
-    fixed_children: dict[str, list[str]] = {}
-    heads: list[str] = [description.root_link] if root_moves and description.root_link else []
+class MasslessLoad(NamedTuple):
+    """A moving joint whose every moved link is massless (J133, J134)."""
+
+    joint: UrdfJoint
+    links: list[str]
+    zero_mass_links: list[str]
+
+
+def massless_loads(description: Description) -> list[MasslessLoad]:
+    """The topmost moving joints that move no mass at all.
+
+    Every link a joint moves (its child and everything below it, through any joint) has no
+    ``<inertial>`` or a zero mass, and, for a joint that only rotates, no rotational inertia
+    either: the joint-space inertia matrix then has a zero row (it is singular). A joint
+    below one already found is not listed again.
+    """
+    links = {link.name: link for link in description.links}
+    below: dict[str, list[UrdfJoint]] = {}
     for joint in description.joints:
-        if joint.type == "fixed":
-            fixed_children.setdefault(joint.parent, []).append(joint.child)
-        else:
-            heads.append(joint.child)
-    bodies: dict[str, list[str]] = {}
-    for head in heads:
-        merged, pending = [], [head]
-        while pending:
-            link = pending.pop()
-            merged.append(link)
-            pending.extend(fixed_children.get(link, ()))
-        bodies[head] = merged
-    return bodies
+        below.setdefault(joint.parent, []).append(joint)
+    found: list[MasslessLoad] = []
+    covered: set[str] = set()
+    for joint in _top_down(description.root_link, below):
+        if joint.type == "fixed" or joint.parent in covered:
+            continue
+        moved = [name for name in _subtree_links(joint.child, below) if name in links]
+        if any(links[name].mass for name in moved):
+            continue
+        if joint.type in ("revolute", "continuous") and any(_moment(links[n]) for n in moved):
+            continue
+        covered.update(moved)
+        zeros = [name for name in moved if links[name].mass == 0.0]
+        found.append(MasslessLoad(joint, moved, zeros))
+    return found
 
 
 @rule("J133", "missing-inertial", severity=Severity.WARNING, stage=Stage.DESCRIPTION)
 def missing_inertial(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
-    """A moving body has no ``<inertial>``: gravity and dynamics leave it out.
+    """A moving joint moves no mass: no link it moves has an ``<inertial>``.
 
-    What: the child link of a moving joint, and every link fixed to it, lack ``<inertial>``,
-    so Pinocchio gives that rigid body zero mass (a link without ``<inertial>`` that is fixed
-    to a link with one is fine: their inertias are merged). Warning. If *no* link of the robot
+    What: the child link of a moving joint and every link below it (through any joint) lack
+    ``<inertial>``, so Pinocchio gives everything the joint moves zero mass and its
+    joint-space inertia matrix is singular. One finding per topmost such joint, at its child
+    link. A link without ``<inertial>`` fixed to a massive link (their inertias are merged),
+    or between two joints whose child has mass (a spherical joint written as three revolute
+    joints with massless "virtual" links between them) is a normal modelling choice and not
+    reported; a zero written as ``<mass value="0"/>`` is J134's. If *no* link of the robot
     has an ``<inertial>`` the description is kinematics-only: one information finding for the
     file instead, and J401 does not run.
 
     Why: gravity torques, inverse dynamics and simulation silently ignore the body; a gripper
-    or tool without mass makes every torque check optimistic. Massless intermediate links
-    (two joints with coincident origins) are a common modelling choice: give them a small
-    inertial, or lower this rule's severity in the configuration.
+    or tool without mass makes every torque check optimistic, and forward dynamics divides
+    by zero.
 
     Failing::
 
@@ -90,19 +111,90 @@ def missing_inertial(context: CheckContext, options: Mapping[str, Any]) -> Itera
         message = f"no link has an <inertial> ({len(description.links)} links): kinematics only"
         yield found.finding(message, file_location(context), severity=Severity.INFO)
         return
-    masses = {link.name: link.mass for link in description.links}
-    movers = {joint.child: joint.name for joint in description.joints if joint.type != "fixed"}
-    root_moves = context.load_options.root_joint != "fixed"
-    for head, merged in moving_bodies(description, root_moves).items():
-        if any(masses.get(link) is not None for link in merged):
-            continue
-        mover = movers.get(head, f"{context.load_options.root_joint} root joint")
-        fixed = f" nor the {len(merged) - 1} link(s) fixed to it" if len(merged) > 1 else ""
+    for load in massless_loads(description):
+        if load.zero_mass_links:
+            continue  # a mass written as 0: J134's
+        joint, head = load.joint, load.joint.child
+        more = f" nor the {len(load.links) - 1} link(s) below it" if len(load.links) > 1 else ""
         message = (
-            f"link '{head}' (moved by '{mover}') has no <inertial>{fixed}: "
-            "it is massless for gravity and dynamics"
+            f"link '{head}' (moved by '{joint.name}') has no <inertial>{more}: the joint "
+            "moves no mass (gravity and dynamics leave it out; its inertia matrix is singular)"
         )
-        yield found.finding(message, link_location(context, head), joint=mover, merged=merged)
+        yield found.finding(
+            message, link_location(context, head), joint=joint.name, links=load.links
+        )
+
+
+@rule("J134", "massless-joint-load", severity=Severity.WARNING, stage=Stage.DESCRIPTION)
+def massless_joint_load(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
+    """A moving joint carries no mass at all, and a link it moves says ``<mass value="0"/>``.
+
+    What: every link a moving joint moves (its child and everything below it, through any
+    joints) has zero mass, at least one of them written as ``<mass value="0"/>`` (a subtree
+    with no ``<inertial>`` at all is J133's finding), and, for a joint that only rotates,
+    zero rotational inertia too. Then the joint-space inertia matrix has a zero row: it is
+    singular, and forward dynamics (simulation, computed-torque control) divides by zero.
+    One finding per topmost such joint, at the joint, naming the zero-mass links. A massless
+    link elsewhere is normal and not reported: a marker or tool frame on a fixed joint, or an
+    intermediate link between two joints whose child carries mass (J121 reports negative
+    masses).
+
+    Why: a zero mass on the last moving body (a finger, a wheel, a sensor on a joint) is
+    usually a placeholder left in; give the body its real (or a small) mass.
+
+    Failing (the last joint moves only this link)::
+
+        <link name="hand"><inertial><mass value="0"/>
+          <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+
+    Passing::
+
+        <link name="hand"><inertial><mass value="0.3"/>
+          <inertia ixx="1e-4" ixy="0" ixz="0" iyy="1e-4" iyz="0" izz="1e-4"/></inertial></link>
+    """
+    description = context.description
+    if description is None or all(link.mass is None for link in description.links):
+        return  # kinematics only: J133 says so
+    found = registered("J134")
+    for load in massless_loads(description):
+        if not load.zero_mass_links:
+            continue  # no <inertial> at all: J133's
+        zeros = load.zero_mass_links
+        shown = ", ".join(f"'{name}'" for name in zeros[:5]) + (" ..." if len(zeros) > 5 else "")
+        message = (
+            f"joint '{load.joint.name}' moves no mass: {len(load.links)} link(s) below it, mass 0 "
+            f"written on {shown}; the joint-space inertia matrix is singular"
+        )
+        yield found.finding(
+            message,
+            joint_location(context, load.joint.name),
+            links=load.links,
+            zero_mass_links=zeros,
+        )
+
+
+def _top_down(root: str, below: dict[str, list[UrdfJoint]]) -> Iterator[UrdfJoint]:
+    """Every joint below ``root``, parents before children."""
+    pending = deque([root])
+    while pending:
+        for joint in below.get(pending.popleft(), ()):
+            yield joint
+            pending.append(joint.child)
+
+
+def _subtree_links(link: str, below: dict[str, list[UrdfJoint]]) -> list[str]:
+    """``link`` and every link below it, in depth-first order."""
+    found, pending = [], [link]
+    while pending:  # iterative: a 1000-deep chain must not recurse
+        name = pending.pop()
+        found.append(name)
+        pending.extend(reversed([joint.child for joint in below.get(name, ())]))
+    return found
+
+
+def _moment(link: UrdfLink) -> bool:
+    """True when the link declares a non-zero rotational inertia."""
+    return link.inertia is not None and any(value != 0.0 for value in link.inertia)
 
 
 @model_rule(

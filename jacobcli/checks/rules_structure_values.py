@@ -196,13 +196,12 @@ _VALUE_DOCS: dict[str, tuple[Severity, str]] = {
     ),
     "J121": (
         Severity.ERROR,
-        """A link has a negative mass (error) or a zero mass (warning).
+        """A link has a negative mass.
 
-        What: ``<mass value=...>`` below zero, or exactly zero.
+        What: ``<mass value=...>`` below zero. A zero mass is not this rule's: J134
+        (``massless-joint-load``) reports it where a moving joint then carries no mass at all.
 
-        Why: negative mass is physically impossible and breaks every dynamics algorithm; zero
-        mass with an ``<inertial>`` is usually a placeholder (remove the ``<inertial>`` if the
-        link really is massless).
+        Why: negative mass is physically impossible and breaks every dynamics algorithm.
 
         Failing::
 

@@ -1,11 +1,13 @@
-"""Link checks: visual/collision numbers, masses (J121) and inertia tensors (J122, J123)."""
+"""Link checks: visual/collision numbers, negative masses (J121) and inertia tensors (J122, J123).
+
+A zero mass is judged where it matters, with the tree in view: J134 (``checks/rules_dynamics``).
+"""
 
 from __future__ import annotations
 
 from lxml import etree
 
 from jacobcli.loading.structure_pass import RELATIVE_TOLERANCE, ValidationPass
-from jacobcli.loading.structure_report import Severity
 
 INERTIA_ABS_TOLERANCE = 1e-12  # kg m^2: below this a principal moment counts as zero
 
@@ -35,9 +37,8 @@ def check_link(state: ValidationPass, link: etree._Element) -> None:
         if child is None:
             state.error("J110", inertial, f"<inertial> of {state.owner} has no <{tag}>")
     mass = state.scalar(mass_element, "value", required=True)
-    if mass is not None and mass_element is not None and mass <= 0:
-        severity: Severity = "error" if mass < 0 else "warning"
-        state.add("J121", severity, mass_element, f"{state.owner} has mass {mass:g} kg")
+    if mass is not None and mass_element is not None and mass < 0:
+        state.add("J121", "error", mass_element, f"{state.owner} has mass {mass:g} kg")
     if inertia is not None:
         values = [state.scalar(inertia, key, required=True) for key in _INERTIA_KEYS]
         if all(value is not None for value in values):
