@@ -1,7 +1,8 @@
 """Count `jacob check` findings per rule and severity over a corpus (default: example-robot-data).
 
-Usage: python bench/corpus_findings.py [DIR_OR_FILE ...] [-- extra jacob check args]
-Prints one line per (rule, severity) and the totals; never fails. Used to measure rule noise
+Usage: python bench/corpus_findings.py [FILE_OR_DIR ...] [-- extra jacob check args]
+Runs one ``jacob check -F json --exit-zero`` over the targets and prints one line per (rule,
+severity) and the totals; never fails. Used to measure rule noise
 before and after a change (issue 11, "Noise on the corpus").
 """
 
@@ -27,33 +28,25 @@ def erd_robots() -> Path:
 
 def main(argv: list[str]) -> None:
     extra = argv[argv.index("--") + 1 :] if "--" in argv else []
-    targets = [Path(a) for a in (argv[: argv.index("--")] if "--" in argv else argv)]
-    files = sorted(
-        f
-        for t in (targets or [erd_robots()])
-        for f in ([t] if t.is_file() else t.rglob("*.urdf"))
-    )
+    targets = argv[: argv.index("--")] if "--" in argv else argv
+    if not targets:  # every .urdf of example-robot-data, as issue 11 counted them
+        targets = [str(path) for path in sorted(erd_robots().rglob("*.urdf"))]
     jacob = str(Path(sys.executable).with_name("jacob"))
+    run = subprocess.run(
+        [jacob, "check", "-F", "json", "--exit-zero", *extra, "--", *targets],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    report = json.loads(run.stdout)
     counts: collections.Counter[tuple[str, str, str]] = collections.Counter()
-    for path in files:
-        run = subprocess.run(
-            [jacob, "check", "-F", "json", "--exit-zero", *extra, str(path)],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        try:
-            report = json.loads(run.stdout)
-        except json.JSONDecodeError:
-            counts[("parse-failure", "-", "error")] += 1
-            continue
-        for result in report["result"]["files"]:
-            for finding in result["findings"]:
-                counts[(finding["id"], finding["name"], finding["severity"])] += 1
-    print(f"{len(files)} files")
+    for result in report["result"]["files"]:
+        for finding in result["findings"]:
+            counts[(finding["id"], finding["name"], finding["severity"])] += 1
+    print(f"{len(report['result']['files'])} files")
     for (rule_id, name, severity), count in sorted(counts.items()):
         print(f"{rule_id} {name:36} {severity:8} {count}")
-    totals = collections.Counter()
+    totals: collections.Counter[str] = collections.Counter()
     for (_, _, severity), count in counts.items():
         totals[severity] += count
     print("totals:", dict(sorted(totals.items())))
