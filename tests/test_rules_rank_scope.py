@@ -14,7 +14,7 @@ from typing import NamedTuple
 import pytest
 from rules_support import SAMPLES_ROOT, make_context
 
-from jacobcli.checks.rank_facts import own_part_joint
+from jacobcli.checks.rank_facts import part_joints
 from jacobcli.checks.rules_common import run_rule
 
 
@@ -117,8 +117,8 @@ def test_a_servo_horn_beside_a_gripper_is_a_part(tmp_path: Path) -> None:
     path = urdf(tmp_path, [*FIVE_DOF, *gripper])
     context = make_context(path)
     assert context.description is not None
-    assert own_part_joint(context.description, "horn_link") == "horn"
-    assert own_part_joint(context.description, "tool0") is None
+    assert part_joints(context.description).get("horn_link") == "horn"
+    assert "tool0" not in part_joints(context.description)
     assert j301(path) == []
     # Alone at the end of the chain it is the end effector: the duplicate is reported.
     alone = urdf(tmp_path, [*FIVE_DOF[:5], gripper[0]])

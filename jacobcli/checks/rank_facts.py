@@ -5,7 +5,7 @@
 * :func:`losing_joint`: along a frame's chain (its moving joints, root first), the joint at
   which a configuration first loses rank (or conditioning): frames that lose it at the same
   joint are one kinematic chain for J302 and J303, and get one finding.
-* :func:`independent_robot` and :func:`own_part_joint`: what J301 leaves out (mimic joints,
+* :func:`independent_robot` and :func:`part_joints`: what J301 leaves out (mimic joints,
   honoured or not, and the joint of a part that only spins beside the rest of the robot).
 """
 
@@ -127,10 +127,10 @@ def independent_robot(context: CheckContext) -> Robot:
     return independent
 
 
-def own_part_joint(description: Description, link: str) -> str | None:
-    """The joint of ``link`` when ``link`` is a *part* that moves beside the robot, else None.
+def part_joints(description: Description) -> dict[str, str]:
+    """``link -> its own joint`` for every link that is a *part* spinning beside the robot.
 
-    A part is one rigid body at the end of the tree (``link`` and the links fixed to it, no
+    A part is one rigid body at the end of the tree (the link and the links fixed to it, no
     moving joint below) moved by one joint of its own, and hanging from a body that carries
     something else someone uses: another moving branch (beside the part), or a tool frame (a
     link with no ``<visual>`` or ``<collision>``, like ``ee_link``, in a description that has
@@ -142,20 +142,24 @@ def own_part_joint(description: Description, link: str) -> str | None:
     below: dict[str, list[UrdfJoint]] = {}
     for joint in description.joints:
         below.setdefault(joint.parent, []).append(joint)
-    head = link
-    while head in parent_joint and parent_joint[head].type == "fixed":
-        head = parent_joint[head].parent
-    mover = parent_joint.get(head)
-    if mover is None or any(j.type != "fixed" for j in _subtree_joints(head, below)):
-        return None
-    body = _rigid_body(mover.parent, parent_joint, below)
     bare = _links_without_geometry(description)
-    for member in body:
-        if member in bare:
-            return mover.name
-        if any(j.type != "fixed" and j.child != head for j in below.get(member, ())):
-            return mover.name
-    return None
+    parts: dict[str, str] = {}
+    for mover in description.joints:
+        if mover.type == "fixed":
+            continue
+        body = _subtree_joints(mover.child, below)
+        if any(joint.type != "fixed" for joint in body):
+            continue  # something moves below: not a single rigid body
+        carrier = _rigid_body(mover.parent, parent_joint, below)
+        beside = any(
+            member in bare
+            or any(j.type != "fixed" and j.child != mover.child for j in below.get(member, ()))
+            for member in carrier
+        )
+        if beside:
+            for link in [mover.child, *(joint.child for joint in body)]:
+                parts[link] = mover.name
+    return parts
 
 
 def _subtree_joints(link: str, below: dict[str, list[UrdfJoint]]) -> list[UrdfJoint]:

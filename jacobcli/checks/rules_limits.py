@@ -27,8 +27,9 @@ def neutral_outside_limits(context: CheckContext, options: Mapping[str, Any]) ->
     Joints with inverted limits are left to J114. Option ``tolerance`` (rad or m, default 1e-9).
 
     Why: q = 0 is Pinocchio's ``neutral`` configuration and jacob's default (``--config
-    neutral``), the pose the singularity and conditioning rules (J302, J303) look at, and the
-    pose many simulators spawn the robot in. A neutral pose outside the limits is either a
+    neutral``), the pose the singularity and conditioning rules (J302, J303) look at (clamped
+    into the limits: the reference configuration), and the pose many simulators spawn the
+    robot in. A neutral pose outside the limits is either a
     limit typo (degrees, a sign) or a robot whose zero really is out of range (then use
     ``--config mid`` and document it).
 

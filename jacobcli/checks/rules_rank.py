@@ -27,7 +27,7 @@ from jacobcli.checks.rank_facts import (
     independent_robot,
     losing_joint,
     mimic_joint_names,
-    own_part_joint,
+    part_joints,
 )
 from jacobcli.checks.rules_common import (
     as_list,
@@ -109,10 +109,11 @@ def structural_rank_deficiency(
     robot = independent_robot(context)
     mimics = mimic_joint_names(context.description)
     configurations = sample_configurations(robot, samples, seed, include_neutral=False)
+    parts = part_joints(context.description)
     deficient: dict[str, list[tuple[str, dict[str, Any]]]] = {}
     for checked in context.frames:
         frame = robot.frame(checked.name)
-        part = own_part_joint(context.description, checked.name) if checked.kind == "link" else None
+        part = parts.get(checked.name) if checked.kind == "link" else None
         moving = {owner_joint(robot, label) for label in _labels(robot, frame)}
         left_out = {"mimic": sorted(mimics & moving), "part": [part] if part else []}
         columns = _judged_columns(robot, frame, mimics | {part} if part else mimics)
