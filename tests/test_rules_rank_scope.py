@@ -88,6 +88,7 @@ def test_parallelogram_lever_mimic_is_not_a_defect(tmp_path: Path, mimic: bool) 
     path = urdf(tmp_path, [*ARM, LEVER])
     assert j301(path, mimic) == []
     context = make_context(path, mimic=mimic)
+    assert context.robot is not None and context.robot.mimic_applied is mimic  # both paths
     assert "lever_link" in [frame.name for frame in context.frames]
 
 
