@@ -19,6 +19,7 @@ import numpy as np
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import owner_joint
 from jacobcli.commands.svd import GenericRange, generic_range
+from jacobcli.errors import JacobError
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import analyze
@@ -122,7 +123,11 @@ def independent_robot(context: CheckContext) -> Robot:
         from jacobcli.loading.loader import robot_from_description
 
         options = context.load_options._replace(mimic=False)
-        context.cache["rank:independent-robot"] = robot_from_description(robot.description, options)
+        try:
+            rebuilt = robot_from_description(robot.description, options)
+        except JacobError:  # not expected for a model that built with mimics; stay safe
+            rebuilt = robot
+        context.cache["rank:independent-robot"] = rebuilt
     independent: Robot = context.cache["rank:independent-robot"]
     return independent
 
