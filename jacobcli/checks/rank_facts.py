@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
+from jacobcli.checks.link_tree import LinkTree
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import owner_joint
 from jacobcli.commands.svd import GenericRange, generic_range
@@ -25,7 +26,7 @@ from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import analyze
 
 if TYPE_CHECKING:
-    from jacobcli.loading.description import Description, UrdfJoint
+    from jacobcli.loading.description import Description
 
 REFERENCE = Reference.LOCAL_WORLD_ALIGNED
 
@@ -143,52 +144,26 @@ def part_joints(description: Description) -> dict[str, str]:
     beside a tool frame, a wheel or a spindle are parts; the last body of a single serial
     chain is not.
     """
-    parent_joint = {joint.child: joint for joint in description.joints}
-    below: dict[str, list[UrdfJoint]] = {}
-    for joint in description.joints:
-        below.setdefault(joint.parent, []).append(joint)
+    tree = LinkTree(description)
     bare = _links_without_geometry(description)
+    order = tree.top_down()
+    moves_below: dict[str, bool] = {}
+    for joint in reversed(order):  # children before parents: does anything move below?
+        below = joint.type != "fixed" or moves_below.get(joint.child, False)
+        moves_below[joint.parent] = moves_below.get(joint.parent, False) or below
     parts: dict[str, str] = {}
-    for mover in description.joints:
-        if mover.type == "fixed":
-            continue
-        body = _subtree_joints(mover.child, below)
-        if any(joint.type != "fixed" for joint in body):
-            continue  # something moves below: not a single rigid body
-        carrier = _rigid_body(mover.parent, parent_joint, below)
+    for mover in order:
+        if mover.type == "fixed" or moves_below.get(mover.child, False):
+            continue  # a fixed joint, or something moves below: not a single rigid body
         beside = any(
             member in bare
-            or any(j.type != "fixed" and j.child != mover.child for j in below.get(member, ()))
-            for member in carrier
+            or any(j.type != "fixed" and j.child != mover.child for j in tree.below.get(member, ()))
+            for member in tree.rigid_body(mover.parent)
         )
         if beside:
-            for link in [mover.child, *(joint.child for joint in body)]:
+            for link in tree.subtree(mover.child):
                 parts[link] = mover.name
     return parts
-
-
-def _subtree_joints(link: str, below: dict[str, list[UrdfJoint]]) -> list[UrdfJoint]:
-    found, pending = [], [link]
-    while pending:  # iterative: a 1000-deep chain must not recurse
-        for joint in below.get(pending.pop(), ()):
-            found.append(joint)
-            pending.append(joint.child)
-    return found
-
-
-def _rigid_body(
-    link: str, parent_joint: dict[str, UrdfJoint], below: dict[str, list[UrdfJoint]]
-) -> list[str]:
-    """The links fixed together with ``link``: up fixed joints to the head, then down them."""
-    head = link
-    while head in parent_joint and parent_joint[head].type == "fixed":
-        head = parent_joint[head].parent
-    body, pending = [], [head]
-    while pending:
-        member = pending.pop()
-        body.append(member)
-        pending.extend(j.child for j in below.get(member, ()) if j.type == "fixed")
-    return body
 
 
 def _links_without_geometry(description: Description) -> frozenset[str]:

@@ -7,7 +7,6 @@ joints whose child carries mass, is a normal modelling choice and not reported.
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Iterator, Mapping
 from typing import TYPE_CHECKING, Any, NamedTuple
 
@@ -15,6 +14,7 @@ import numpy as np
 from lxml import etree
 
 from jacobcli.checks.actuation import Actuation, read_actuation
+from jacobcli.checks.link_tree import LinkTree
 from jacobcli.checks.model import CheckContext, Finding, Severity, Stage
 from jacobcli.checks.registry import rule
 from jacobcli.checks.rules_common import (
@@ -51,22 +51,24 @@ def massless_loads(description: Description) -> list[MasslessLoad]:
     Every link a joint moves (its child and everything below it, through any joint) has no
     ``<inertial>`` or a zero mass, and, for a joint that only rotates, no rotational inertia
     either: the joint-space inertia matrix then has a zero row (it is singular). A joint
-    below one already found is not listed again.
+    below one already found is not listed again. Linear in the number of links.
     """
     links = {link.name: link for link in description.links}
-    below: dict[str, list[UrdfJoint]] = {}
-    for joint in description.joints:
-        below.setdefault(joint.parent, []).append(joint)
+    tree = LinkTree(description)
+    order = tree.top_down()
+    massive = {name: bool(link.mass) for name, link in links.items()}
+    turning = {name: _moment(link) for name, link in links.items()}
+    for joint in reversed(order):  # children before parents: subtree sums
+        massive[joint.parent] = massive.get(joint.parent, False) or massive.get(joint.child, False)
+        turning[joint.parent] = turning.get(joint.parent, False) or turning.get(joint.child, False)
     found: list[MasslessLoad] = []
     covered: set[str] = set()
-    for joint in _top_down(description.root_link, below):
-        if joint.type == "fixed" or joint.parent in covered:
+    for joint in order:
+        if joint.type == "fixed" or joint.parent in covered or massive.get(joint.child, False):
             continue
-        moved = [name for name in _subtree_links(joint.child, below) if name in links]
-        if any(links[name].mass for name in moved):
+        if joint.type in ("revolute", "continuous") and turning.get(joint.child, False):
             continue
-        if joint.type in ("revolute", "continuous") and any(_moment(links[n]) for n in moved):
-            continue
+        moved = [name for name in tree.subtree(joint.child) if name in links]
         covered.update(moved)
         zeros = [name for name in moved if links[name].mass == 0.0]
         found.append(MasslessLoad(joint, moved, zeros))
@@ -171,25 +173,6 @@ def massless_joint_load(context: CheckContext, options: Mapping[str, Any]) -> It
             links=load.links,
             zero_mass_links=zeros,
         )
-
-
-def _top_down(root: str, below: dict[str, list[UrdfJoint]]) -> Iterator[UrdfJoint]:
-    """Every joint below ``root``, parents before children."""
-    pending = deque([root])
-    while pending:
-        for joint in below.get(pending.popleft(), ()):
-            yield joint
-            pending.append(joint.child)
-
-
-def _subtree_links(link: str, below: dict[str, list[UrdfJoint]]) -> list[str]:
-    """``link`` and every link below it, in depth-first order."""
-    found, pending = [], [link]
-    while pending:  # iterative: a 1000-deep chain must not recurse
-        name = pending.pop()
-        found.append(name)
-        pending.extend(reversed([joint.child for joint in below.get(name, ())]))
-    return found
 
 
 def _moment(link: UrdfLink) -> bool:
