@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from jacobcli.commands.svd import SvdEvaluation, generic_rank, svd_at
+from jacobcli.commands.svd import GenericRange, SvdEvaluation, generic_range, svd_at
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.tasks import make_task
@@ -56,14 +56,16 @@ class StickFigure(NamedTuple):
     ellipsoids: tuple[Ellipsoid, ...]
 
 
-def linear_svd(robot: Robot, frame: FrameRef, q: np.ndarray, generic: int) -> SvdEvaluation:
+def linear_svd(
+    robot: Robot, frame: FrameRef, q: np.ndarray, generic: GenericRange
+) -> SvdEvaluation:
     """``jacob svd --task linear --reference local-world-aligned`` at ``q``."""
     return svd_at(robot, frame, Reference.LOCAL_WORLD_ALIGNED, q, LINEAR, generic=generic)
 
 
-def linear_generic_rank(robot: Robot, frame: FrameRef, seed: int) -> int:
-    """The generic rank of the frame's linear rows (as ``jacob svd --task linear``)."""
-    return generic_rank(robot, frame, Reference.LOCAL_WORLD_ALIGNED, LINEAR, seed=seed)
+def linear_generic_rank(robot: Robot, frame: FrameRef, seed: int) -> GenericRange:
+    """The generic rank and range of the frame's linear rows (as ``jacob svd --task linear``)."""
+    return generic_range(robot, frame, Reference.LOCAL_WORLD_ALIGNED, LINEAR, seed=seed)
 
 
 def ellipsoid(robot: Robot, frame: FrameRef, evaluation: SvdEvaluation) -> Ellipsoid:
