@@ -79,16 +79,30 @@ class NotARobotError(XacroError):
 
 
 class PackageNotFoundError(InputError):
-    """A ``package://`` URI or ``$(find pkg)`` could not be resolved."""
+    """``package://`` URIs or ``$(find pkg)`` could not be resolved (every such package named).
 
-    def __init__(self, package: str, searched: Sequence[str], *, file: str | None = None) -> None:
+    ``package`` is the first unresolved package, ``packages`` all of them.
+    """
+
+    def __init__(
+        self,
+        package: str,
+        searched: Sequence[str],
+        *,
+        file: str | None = None,
+        also: Sequence[str] = (),
+    ) -> None:
         where = ", ".join(searched) if searched else "nowhere (no search roots configured)"
+        names = list(dict.fromkeys([package, *also]))
+        shown = ", ".join(f"'{name}'" for name in names)
+        what = f"package {shown}" if len(names) == 1 else f"packages {shown}"
+        fix = " ".join(f"--package {name}=DIR" for name in names)
         super().__init__(
-            f"package '{package}' not found; looked in: {where}. "
-            f"Pass --package {package}=DIR or --package-path DIR",
+            f"{what} not found; looked in: {where}. Pass {fix} or --package-path DIR",
             file=file,
         )
         self.package = package
+        self.packages = names
         self.searched = list(searched)
 
 

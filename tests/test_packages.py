@@ -88,13 +88,13 @@ def test_crawl_is_cached_per_resolver(tmp_path: Path, monkeypatch: pytest.Monkey
     make_package(tmp_path / "dir_one", "one")  # names differ from directories: lookups crawl
     make_package(tmp_path / "dir_two", "two")
     calls: list[Path] = []
-    original = packages.crawl_packages
+    original = packages.crawl_all_packages
 
-    def counting(root: Path) -> dict[str, Path]:
+    def counting(root: Path) -> dict[str, list[Path]]:
         calls.append(root)
         return original(root)
 
-    monkeypatch.setattr(packages, "crawl_packages", counting)
+    monkeypatch.setattr(packages, "crawl_all_packages", counting)
     search = resolver(package_paths=[str(tmp_path)])
     assert search.find("two") == tmp_path / "dir_two"
     assert search.find("one") == tmp_path / "dir_one"
@@ -112,7 +112,7 @@ def test_manifest_entities_are_not_expanded(tmp_path: Path) -> None:
     assert read_package_name(manifest) is None
 
 
-def test_precedence_explicit_then_search_then_env_then_walk_up(tmp_path: Path) -> None:
+def test_precedence_explicit_then_enclosing_then_search_then_env(tmp_path: Path) -> None:
     start = make_package(tmp_path / "walk" / "dup", "dup") / "urdf" / "robot.urdf"
     start.parent.mkdir()
     start.write_text("<robot/>")
@@ -121,10 +121,16 @@ def test_precedence_explicit_then_search_then_env_then_walk_up(tmp_path: Path) -
     explicit_dir = tmp_path / "explicit"
     explicit_dir.mkdir()
     environ = {"ROS_PACKAGE_PATH": str(tmp_path / "env")}
-    assert resolver(start_file=start, environ=environ).find("dup") == env_dir
-    assert resolver(start_file=start).find("dup") == tmp_path / "walk" / "dup"
-    with_search = resolver(package_paths=[str(tmp_path / "search")], start_file=start)
+    enclosing = tmp_path / "walk" / "dup"
+    assert resolver(start_file=start, environ=environ).find("dup") == enclosing
+    assert resolver(environ=environ).find("dup") == env_dir
+    with_search = resolver(package_paths=[str(tmp_path / "search")], environ=environ)
     assert with_search.find("dup") == search_dir
+    assert with_search.shadowed() == [
+        packages.PackageShadow(
+            "dup", (str(search_dir), "--package-path"), ((str(env_dir), "environment"),)
+        )
+    ]
     everything = resolver(
         packages=[f"dup={explicit_dir}"],
         package_paths=[str(tmp_path / "search")],
@@ -132,6 +138,64 @@ def test_precedence_explicit_then_search_then_env_then_walk_up(tmp_path: Path) -
         environ=environ,
     )
     assert everything.find("dup") == explicit_dir
+    assert everything.shadowed() == []
+
+
+def test_the_checkout_wins_over_an_installed_copy_and_both_are_named(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    checkout = make_package(tmp_path / "repo" / "robot_description", "robot_description")
+    installed = make_package(tmp_path / "opt" / "share" / "robot_description", "robot_description")
+    start = checkout / "urdf" / "r.urdf.xacro"
+    environ = {"AMENT_PREFIX_PATH": str(tmp_path / "opt")}
+    found = resolver(start_file=start, environ=environ)
+    assert found.find("robot_description") == checkout
+    (shadow,) = found.shadowed()
+    assert shadow.used == (str(checkout), "the input's package")
+    assert shadow.others == ((str(installed), "environment"),)
+    monkeypatch.chdir(tmp_path)
+    assert shadow.message() == (
+        "package 'robot_description' found in 2 places: repo/robot_description (the input's "
+        "package), opt/share/robot_description (environment); using repo/robot_description"
+    )
+
+
+def test_sibling_packages_of_a_swept_directory_win_over_the_environment(tmp_path: Path) -> None:
+    sweep = tmp_path / "repo"
+    start = make_package(sweep / "arm_description", "arm_description") / "urdf" / "a.xacro"
+    gripper = make_package(sweep / "grippers" / "gripper_description", "gripper_description")
+    installed = make_package(tmp_path / "ros" / "gripper_description", "gripper_description")
+    environ = {"ROS_PACKAGE_PATH": str(tmp_path / "ros")}
+    swept = resolver(start_file=start, environ=environ, workspace=[str(sweep)])
+    assert swept.find("gripper_description") == gripper
+    assert swept.shadowed()[0].others == ((str(installed), "environment"),)
+    assert resolver(start_file=start, environ=environ).find("gripper_description") == installed
+    with pytest.raises(PackageNotFoundError):
+        resolver(start_file=start).find("gripper_description")
+    rebuilt = PackageResolver.from_dict(swept.to_dict())
+    assert rebuilt._crawls[sweep] == {  # handed over: the xacro sandbox may not list sweep/
+        "arm_description": [sweep / "arm_description"],
+        "gripper_description": [gripper],
+    }
+
+
+def test_two_packages_of_one_name_in_one_root_are_named(tmp_path: Path) -> None:
+    first = make_package(tmp_path / "a" / "pkg", "pkg")
+    second = make_package(tmp_path / "b" / "pkg", "pkg")
+    search = resolver(package_paths=[str(tmp_path)])
+    assert search.find("pkg") == first
+    assert search.shadowed()[0].others == ((str(second), "--package-path"),)
+
+
+def test_a_symlinked_copy_of_the_same_package_is_not_a_duplicate(tmp_path: Path) -> None:
+    real = make_package(tmp_path / "src" / "pkg", "pkg")
+    (tmp_path / "share").mkdir()
+    (tmp_path / "share" / "pkg").symlink_to(real)
+    search = resolver(
+        package_paths=[str(tmp_path / "src")], environ={"ROS_PACKAGE_PATH": str(tmp_path / "share")}
+    )
+    assert search.find("pkg") == real
+    assert search.shadowed() == []
 
 
 def test_environment_roots_ros_package_path_and_ament(tmp_path: Path) -> None:
@@ -163,10 +227,11 @@ def test_not_found_lists_every_place_searched(tmp_path: Path) -> None:
     with pytest.raises(PackageNotFoundError) as caught:
         lost.find("ghost_pkg")
     assert caught.value.package == "ghost_pkg"
-    assert caught.value.searched == [
+    searched = caught.value.searched
+    assert searched[0] == f"ancestors of {ARM_XACRO.absolute()}"
+    assert searched[-2:] == [
         f"{tmp_path / 'search'} (--package-path)",
         f"{tmp_path / 'ros'} (environment)",
-        f"ancestors of {ARM_XACRO.absolute()}",
     ]
     assert "--package ghost_pkg=DIR" in caught.value.one_line()
 

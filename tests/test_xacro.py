@@ -53,7 +53,7 @@ def resolver_for(path: Path, packages: list[str] | None = None, **environ: str) 
 def expand(path: Path, args: dict[str, str] | None = None, **kwargs: object) -> str:
     limits = kwargs.pop("limits", FAST)
     resolver = kwargs.pop("resolver", None) or resolver_for(path)
-    return expand_xacro(path, args or {}, resolver, limits)  # type: ignore[arg-type]
+    return expand_xacro(path, args or {}, resolver, limits).xml  # type: ignore[arg-type]
 
 
 def links_of(xml: str) -> list[str]:
@@ -99,10 +99,9 @@ def test_unresolvable_package_lists_where_it_looked(tmp_path: Path) -> None:
     with pytest.raises(PackageNotFoundError) as caught:
         expand(STANDALONE, resolver=resolver)
     assert caught.value.package == "arm_pkg"
-    assert caught.value.searched == [
-        f"{tmp_path} (environment)",
-        f"ancestors of {STANDALONE.absolute()}",
-    ]
+    searched = caught.value.searched
+    assert searched[0] == f"ancestors of {STANDALONE.absolute()}"
+    assert searched[-1] == f"{tmp_path} (environment)"
 
 
 @pytest.mark.parametrize(
@@ -213,7 +212,10 @@ def test_missing_arg_is_a_clean_xacro_error() -> None:
     with pytest.raises(XacroError) as caught:
         expand(path)
     assert type(caught.value) is XacroError
-    assert caught.value.one_line() == f"{path}: xacro: Undefined substitution argument base_name"
+    assert caught.value.one_line() == (
+        f"{path}: xacro: Undefined substitution argument base_name; "
+        "pass --xacro-arg base_name:=VALUE"
+    )
     assert links_of(expand(path, {"base_name": "root"})) == ["root"]
 
 

@@ -117,12 +117,23 @@ def check_file(
             runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, reason) for r in stage_rules)
     return FileResult(
         path=display,
-        findings=tuple(plan.selection.apply_severity(f) for f in findings),
+        findings=tuple(
+            plan.selection.apply_severity(_at_source(f, context.description)) for f in findings
+        ),
         runs=tuple(runs),
         frames=tuple(frame.name for frame in context.frames),
         sha256=context.description.sha256 if context.description else None,
         seconds=time.monotonic() - started,
     )
+
+
+def _at_source(finding: Finding, description: Description | None) -> Finding:
+    """``finding`` located where its element was written (xacro: the source file and line)."""
+    where = finding.location
+    if description is None or where.file != description.display_name:
+        return finding
+    file, line = description.locate(where.line)
+    return finding._replace(location=where._replace(file=file, line=line))
 
 
 def _load(

@@ -47,6 +47,7 @@ class CheckArgs(NamedTuple):
     frames: tuple[str, ...] = ()
     xacro: bool | None = None
     xacro_args: tuple[str, ...] = ()
+    xacro_env: tuple[str, ...] = ()
     packages: tuple[str, ...] = ()
     package_paths: tuple[str, ...] = ()
     root_joint: str | None = None
@@ -187,8 +188,16 @@ def file_request(args: CheckArgs, settings: Settings, location: str) -> FileRequ
         root_joint=args.root_joint or entry.root_joint or "fixed",
         mimic=True if mimic is None else mimic,
         untrusted=untrusted,
+        xacro_env=args.xacro_env,
+        workspace=swept_directories(args.inputs, location),
     )
     return FileRequest(options, args.frames or entry.frames, settings.rule_settings())
+
+
+def swept_directories(inputs: Sequence[str], location: str) -> tuple[str, ...]:
+    """The directories given to ``check`` that hold ``location`` (crawled for its packages)."""
+    path = Path(location).absolute()
+    return tuple(i for i in inputs if Path(i).is_dir() and Path(i).absolute() in path.parents)
 
 
 def _entry_for(robots: Sequence[RobotEntry], location: str) -> RobotEntry | None:

@@ -47,6 +47,12 @@ def check_command(
         list[str],
         input_option("--xacro-arg", metavar="NAME:=VALUE", help="xacro argument name:=value."),
     ] = [],  # noqa: B006
+    xacro_env: Annotated[
+        list[str],
+        input_option(
+            "--xacro-env", metavar="NAME", help="Pass environment variable NAME to xacro."
+        ),
+    ] = [],  # noqa: B006
     package: Annotated[
         list[str],
         input_option("--package", metavar="NAME=DIR", help="Package location NAME=DIR."),
@@ -150,6 +156,7 @@ def check_command(
             frames=tuple(frame),
             xacro=xacro,
             xacro_args=tuple(xacro_arg),
+            xacro_env=tuple(xacro_env),
             packages=tuple(package),
             package_paths=tuple(package_path),
             root_joint=root_joint,

@@ -30,6 +30,7 @@ class CommonArgs(NamedTuple):
     location: str | None = None
     xacro: bool | None = None
     xacro_args: tuple[str, ...] = ()
+    xacro_env: tuple[str, ...] = ()
     packages: tuple[str, ...] = ()
     package_paths: tuple[str, ...] = ()
     root_joint: str = "fixed"
@@ -70,6 +71,7 @@ class CommonArgs(NamedTuple):
             location=self.location,
             xacro=self.xacro,
             xacro_args=parse_xacro_args(self.xacro_args),
+            xacro_env=self.xacro_env,
             packages=self.packages,
             package_paths=self.package_paths,
             root_joint=self.root_joint,
@@ -147,6 +149,7 @@ def common_from(
         location=urdf or path,
         xacro=values.get("xacro"),
         xacro_args=tuple(values.get("xacro_arg", ())),
+        xacro_env=tuple(values.get("xacro_env", ())),
         packages=tuple(values.get("package", ())),
         package_paths=tuple(values.get("package_path", ())),
         root_joint=values.get("root_joint", "fixed"),

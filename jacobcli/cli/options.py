@@ -73,6 +73,20 @@ def _input_parameters() -> list[inspect.Parameter]:
             [],
         ),
         _p(
+            "xacro_env",
+            Annotated[
+                list[str],
+                typer.Option(
+                    "--xacro-env",
+                    metavar="NAME",
+                    help="Pass environment variable NAME through to xacro ($(env)/$(optenv); "
+                    "repeatable). xacro's environment is scrubbed otherwise.",
+                    rich_help_panel=INPUT,
+                ),
+            ],
+            [],
+        ),
+        _p(
             "package",
             Annotated[
                 list[str],
@@ -310,6 +324,7 @@ _SHARED_NAMES = {
     "urdf",
     "xacro",
     "xacro_arg",
+    "xacro_env",
     "package",
     "package_path",
     "root_joint",

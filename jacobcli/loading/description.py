@@ -67,6 +67,15 @@ class Description(NamedTuple):
     from_xacro: bool = False
     xacro_args: Mapping[str, str] = MappingProxyType({})
     problems: tuple[Any, ...] = ()
+    source_map: Any = None
+    """For xacro, a :class:`~jacobcli.loading.source_map.SourceMap` from lines of
+    ``urdf_text`` to source files and lines; None for a plain URDF (its lines are its own)."""
+
+    def locate(self, line: int | None) -> tuple[str, int | None]:
+        """The file and line where line ``line`` of ``urdf_text`` was written."""
+        if self.source_map is None:
+            return self.display_name, line
+        return self.source_map.locate(line)
 
     @property
     def base_dir(self) -> Path | None:

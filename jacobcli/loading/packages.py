@@ -1,13 +1,19 @@
 """Resolving ROS package names to directories, for ``package://`` URIs and xacro's ``$(find)``.
 
-One :class:`PackageResolver` answers both questions, with this precedence (first hit wins):
+One :class:`PackageResolver` answers both questions, with this precedence (first hit wins), so
+that a check of a checkout reads the checkout and never an installed copy of the same package:
 
 1. explicit mappings given as ``--package NAME=DIR``;
-2. search roots given as ``--package-path DIR``, crawled for ``package.xml`` manifests;
-3. environment roots from ``ROS_PACKAGE_PATH`` (crawled) and ``AMENT_PREFIX_PATH``
-   (``<prefix>/share/<pkg>``, i.e. the root ``<prefix>/share`` is crawled);
-4. walking up from the input file to an ancestor directory that is the package.
+2. the package that contains the input: walking up from the input file to an ancestor
+   directory that is the package;
+3. the workspace: the directories being swept by ``jacob check DIR`` that hold the input,
+   crawled for ``package.xml``, so sibling packages of one repository resolve without flags;
+4. search roots given as ``--package-path DIR``, crawled the same way;
+5. environment roots from ``ROS_PACKAGE_PATH`` (crawled) and ``AMENT_PREFIX_PATH``
+   (``<prefix>/share/<pkg>``, i.e. the root ``<prefix>/share`` is crawled).
 
+A package found in more than one place (other than by ``--package``) is recorded
+(:meth:`PackageResolver.shadowed`) so the caller can warn, naming every place and the one used.
 No ROS installation is needed. Manifests are read with a locked-down lxml parser (no entities,
 no DTD, no network) and only their ``<name>`` is used.
 """
@@ -20,7 +26,7 @@ from collections import deque
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 from urllib.parse import unquote, urlparse
 
 from lxml import etree
@@ -70,15 +76,23 @@ def _is_within(path: Path, root: Path) -> bool:
 
 
 def crawl_packages(root: Path) -> dict[str, Path]:
-    """Map package names to directories found under ``root``.
+    """Map package names to directories found under ``root`` (the first of each name wins).
+
+    See :func:`crawl_all_packages` for the order and what is skipped.
+    """
+    return {name: found[0] for name, found in crawl_all_packages(root).items()}
+
+
+def crawl_all_packages(root: Path) -> dict[str, list[Path]]:
+    """Map package names to every directory under ``root`` whose ``package.xml`` names them.
 
     Breadth-first and sorted, so the shallowest (then alphabetically first) package of a name
-    wins. A directory holding a ``package.xml`` is a package and is not descended into (ROS
-    convention). Hidden directories, ``.venv``, ``node_modules`` and symlinks leading outside
-    ``root`` are skipped; at most ``MAX_CRAWL_DEPTH`` levels and ``MAX_CRAWL_DIRS`` directories
-    are visited.
+    comes first. A directory holding a ``package.xml`` is a package and is not descended into
+    (ROS convention). Hidden directories, ``.venv``, ``node_modules`` and symlinks leading
+    outside ``root`` are skipped; at most ``MAX_CRAWL_DEPTH`` levels and ``MAX_CRAWL_DIRS``
+    directories are visited.
     """
-    found: dict[str, Path] = {}
+    found: dict[str, list[Path]] = {}
     real_root = Path(os.path.realpath(root))
     queue: deque[tuple[Path, int]] = deque([(root, 0)])
     visited = 0
@@ -89,7 +103,7 @@ def crawl_packages(root: Path) -> dict[str, Path]:
         if _is_readable_file(manifest):
             name = read_package_name(manifest)
             if name:
-                found.setdefault(name, directory)
+                found.setdefault(name, []).append(directory)
             continue
         if depth >= MAX_CRAWL_DEPTH:
             continue
@@ -125,6 +139,43 @@ def _is_package_dir(directory: Path) -> bool:
     return _is_readable_file(directory / MANIFEST)
 
 
+class PackageShadow(NamedTuple):
+    """A package name found in more than one place: the directory used and the others.
+
+    Each place is ``(directory, where)``, ``where`` naming how it was found (``the input's
+    package``, ``workspace``, ``--package-path``, ``environment``).
+    """
+
+    package: str
+    used: tuple[str, str]
+    others: tuple[tuple[str, str], ...]
+
+    def message(self) -> str:
+        """One line naming every place and the one used (paths relative to the cwd)."""
+        places = [self.used, *self.others]
+        listed = ", ".join(f"{display_path(path)} ({where})" for path, where in places)
+        return (
+            f"package '{self.package}' found in {len(places)} places: {listed}; "
+            f"using {display_path(self.used[0])}"
+        )
+
+
+def display_path(path: str | Path) -> str:
+    """``path`` relative to the working directory when it lies inside it, else as given."""
+    text = os.fspath(path)
+    try:
+        cwd = os.getcwd()
+    except OSError:
+        return text
+    absolute = os.path.normpath(os.path.join(cwd, text))
+    if _is_within(Path(absolute), Path(cwd)):
+        return os.path.relpath(absolute, cwd)
+    return text
+
+
+_ENCLOSING = "the input's package"
+
+
 @dataclass(frozen=True)
 class PackageResolver:
     """Finds package directories; see the module docstring for the precedence.
@@ -134,14 +185,20 @@ class PackageResolver:
         search_roots: ``--package-path`` directories, crawled for ``package.xml``.
         env_roots: Roots from ``ROS_PACKAGE_PATH`` and ``AMENT_PREFIX_PATH`` (as
             ``<prefix>/share``), crawled the same way.
-        start_file: The input file; its ancestors are tried last.
+        start_file: The input file; its ancestors are tried right after ``explicit``.
+        workspace_roots: Swept directories holding the input, crawled after the ancestors
+            and before ``search_roots``.
     """
 
     explicit: Mapping[str, Path]
     search_roots: Sequence[Path]
     env_roots: Sequence[Path]
     start_file: Path | None
-    _crawls: dict[Path, dict[str, Path]] = field(
+    workspace_roots: Sequence[Path] = ()
+    _crawls: dict[Path, dict[str, list[Path]]] = field(
+        default_factory=dict, init=False, repr=False, compare=False, hash=False
+    )
+    _shadowed: dict[str, PackageShadow] = field(
         default_factory=dict, init=False, repr=False, compare=False, hash=False
     )
 
@@ -152,6 +209,7 @@ class PackageResolver:
         package_paths: Sequence[str],
         start_file: Path | None,
         environ: Mapping[str, str] | None = None,
+        workspace: Sequence[str] = (),
     ) -> PackageResolver:
         """Build a resolver from ``--package``/``--package-path`` values and the environment.
 
@@ -161,6 +219,7 @@ class PackageResolver:
             start_file: The input file (None for stdin).
             environ: Environment to read ``ROS_PACKAGE_PATH``/``AMENT_PREFIX_PATH`` from
                 (defaults to ``os.environ``). Missing directories there are ignored.
+            workspace: Directories being swept that hold the input (``jacob check DIR``).
 
         Raises:
             UsageError: Bad ``NAME=DIR`` syntax, invalid name, or a missing directory.
@@ -168,20 +227,24 @@ class PackageResolver:
         environ = os.environ if environ is None else environ
         explicit = dict(_parse_mapping(text) for text in packages)
         search_roots = [_existing_dir(text, "--package-path") for text in package_paths]
+        roots = [Path(text).absolute() for text in workspace if Path(text).is_dir()]
         return cls(
             explicit=explicit,
             search_roots=search_roots,
             env_roots=env_roots_from(environ),
             start_file=start_file.absolute() if start_file is not None else None,
+            workspace_roots=list(dict.fromkeys(roots)),
         )
 
     def find(self, package: str) -> Path:
         """Return the directory of ``package``.
 
-        Tries explicit mappings, then search roots, then environment roots, then the ancestors
-        of the start file (an ancestor matches if its ``package.xml`` names the package, or if
-        its directory name is the package and it is or lies inside a package, which covers
-        example-robot-data's ``share/example-robot-data`` and ``robots/<pkg>_description``).
+        Tries explicit mappings, then the ancestors of the start file (an ancestor matches if
+        its ``package.xml`` names the package, or if its directory name is the package and it
+        is or lies inside a package, which covers example-robot-data's
+        ``share/example-robot-data`` and ``robots/<pkg>_description``), then the workspace,
+        search and environment roots. Other places holding the package are recorded (see
+        :meth:`shadowed`).
 
         Raises:
             PackageNotFoundError: Listing every place that was searched.
@@ -190,19 +253,49 @@ class PackageResolver:
         check_package_name(package)
         if package in self.explicit:
             return self.explicit[package]
-        searched: list[str] = []
-        for kind, roots in (("--package-path", self.search_roots), ("environment", self.env_roots)):
-            for root in roots:
-                hit = self._find_under(root, package)
-                if hit is not None:
-                    return hit
-                searched.append(f"{root} ({kind})")
+        places = self._places(package)
+        if not places:
+            raise PackageNotFoundError(package, self.searched())
+        used, *rest = places
+        real = os.path.realpath(used[0])
+        others = tuple((str(path), where) for path, where in rest if os.path.realpath(path) != real)
+        if others:
+            self._shadowed[package] = PackageShadow(package, (str(used[0]), used[1]), others)
+        return used[0]
+
+    def searched(self) -> list[str]:
+        """Every place :meth:`find` looks in, in order (for the not-found message)."""
+        searched = [] if self.start_file is None else [f"ancestors of {self.start_file}"]
+        searched += [
+            f"{root} ({kind})" for kind, roots in self._crawled_sources() for root in roots
+        ]
+        return searched
+
+    def shadowed(self) -> list[PackageShadow]:
+        """The packages found so far in more than one place, in the order they were found."""
+        return list(self._shadowed.values())
+
+    def _crawled_sources(self) -> list[tuple[str, Sequence[Path]]]:
+        return [
+            ("workspace", self.workspace_roots),
+            ("--package-path", self.search_roots),
+            ("environment", self.env_roots),
+        ]
+
+    def _places(self, package: str) -> list[tuple[Path, str]]:
+        """Every directory holding ``package``, in precedence order, with how it was found."""
+        places: list[tuple[Path, str]] = []
         if self.start_file is not None:
             hit = self._find_upwards(package)
             if hit is not None:
-                return hit
-            searched.append(f"ancestors of {self.start_file}")
-        raise PackageNotFoundError(package, searched)
+                places.append((hit, _ENCLOSING))
+        for kind, roots in self._crawled_sources():
+            for root in roots:
+                places.extend((hit, kind) for hit in self._find_under(root, package))
+        unique: dict[str, tuple[Path, str]] = {}
+        for path, where in places:
+            unique.setdefault(os.path.realpath(path), (path, where))
+        return list(unique.values())
 
     def resolve_uri(self, uri: str, base_dir: Path | None) -> Path:
         """Turn a mesh or include URI into a path (not checked for existence).
@@ -242,7 +335,8 @@ class PackageResolver:
 
         The start file's directory and nearest enclosing package (for both the path as given
         and its symlink-resolved target), every explicit package directory, every search root
-        and every environment root.
+        and every environment root. Workspace roots are not included (a repository may hold
+        more than packages): only the packages found in them are, through ``$(find)``.
         """
         roots: list[Path] = []
         if self.start_file is not None:
@@ -265,11 +359,23 @@ class PackageResolver:
         return list(unique)
 
     def to_dict(self) -> dict[str, Any]:
-        """Return a JSON-ready form (for handing the resolver to the xacro worker)."""
+        """Return a JSON-ready form (for handing the resolver to the xacro worker).
+
+        The workspace roots are crawled here and their packages handed over: the xacro
+        sandbox may not list directories outside its allowed roots.
+        """
+        workspace = {
+            str(root): {
+                name: [str(path) for path in paths] for name, paths in self._crawl(root).items()
+            }
+            for root in self.workspace_roots
+        }
         return {
+            "workspace_crawls": workspace,
             "explicit": {name: str(path) for name, path in self.explicit.items()},
             "search_roots": [str(path) for path in self.search_roots],
             "env_roots": [str(path) for path in self.env_roots],
+            "workspace_roots": [str(path) for path in self.workspace_roots],
             "start_file": None if self.start_file is None else str(self.start_file),
         }
 
@@ -277,20 +383,30 @@ class PackageResolver:
     def from_dict(cls, data: Mapping[str, Any]) -> PackageResolver:
         """Rebuild a resolver from :meth:`to_dict` output."""
         start = data.get("start_file")
-        return cls(
+        resolver = cls(
             explicit={name: Path(path) for name, path in data["explicit"].items()},
             search_roots=[Path(path) for path in data["search_roots"]],
             env_roots=[Path(path) for path in data["env_roots"]],
             start_file=None if start is None else Path(start),
+            workspace_roots=[Path(path) for path in data.get("workspace_roots", ())],
         )
+        for root, crawl in data.get("workspace_crawls", {}).items():
+            resolver._crawls[Path(root)] = {
+                name: [Path(path) for path in paths] for name, paths in crawl.items()
+            }
+        return resolver
 
-    def _find_under(self, root: Path, package: str) -> Path | None:
+    def _find_under(self, root: Path, package: str) -> list[Path]:
         direct = root / package
+        hits = []
         if _is_package_dir(direct) and read_package_name(direct / MANIFEST) == package:
-            return direct
+            hits.append(direct)
+        return hits + self._crawl(root).get(package, [])
+
+    def _crawl(self, root: Path) -> dict[str, list[Path]]:
         if root not in self._crawls:
-            self._crawls[root] = crawl_packages(root)
-        return self._crawls[root].get(package)
+            self._crawls[root] = crawl_all_packages(root)
+        return self._crawls[root]
 
     def _find_upwards(self, package: str) -> Path | None:
         assert self.start_file is not None

@@ -22,6 +22,7 @@ from lxml import etree
 
 from jacobcli.errors import ResourceLimitError
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
+from jacobcli.loading.source_map import SourceMap
 from jacobcli.loading.structure_joints import check_joint
 from jacobcli.loading.structure_links import check_inertias, check_link
 from jacobcli.loading.structure_mimic import check_mimics
@@ -48,7 +49,10 @@ _CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 def validate_structure(
-    root: etree._Element, file: str, limits: InputLimits = DEFAULT_LIMITS
+    root: etree._Element,
+    file: str,
+    limits: InputLimits = DEFAULT_LIMITS,
+    source_map: SourceMap | None = None,
 ) -> StructureReport:
     """Check a ``<robot>`` element returned by ``parse_strict`` and report every problem.
 
@@ -58,11 +62,14 @@ def validate_structure(
     a missing link, a link with two parents, a cycle) is present, so the first error is the one
     to fix.
 
+    ``source_map`` (xacro) only changes how messages name other elements' places; problem
+    lines stay lines of ``root``'s text.
+
     Raises:
         ResourceLimitError: The kinematic tree is deeper than ``limits.max_tree_depth`` or
             has more links/joints than allowed.
     """
-    state = ValidationPass(root, file, limits)
+    state = ValidationPass(root, file, limits, source_map)
     link_elements = [e for e in root if e.tag == "link"]
     joint_elements = [e for e in root if e.tag == "joint"]
     _check_counts(state, len(link_elements), len(joint_elements))
@@ -130,8 +137,7 @@ def _declare(
         )
         state.error("J101", element, message)
     if name in seen:
-        first = seen[name].sourceline
-        message = f"{kind} '{name}' declared again (first at line {first})"
+        message = f"{kind} '{name}' declared again (first at {state.where(seen[name])})"
         state.error(duplicate_rule, element, message)
     else:
         seen[name] = element

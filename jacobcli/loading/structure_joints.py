@@ -41,8 +41,8 @@ def check_joint(state: ValidationPass, joint: etree._Element) -> None:
             state.warn(
                 "J126",
                 element,
-                f"{state.owner} has a second <{tag}> (the first is at line "
-                f"{first[tag].sourceline}); parsers read only the first",
+                f"{state.owner} has a second <{tag}> (the first is at "
+                f"{state.where(first[tag])}); parsers read only the first",
             )
         first.setdefault(tag, element)
         for attribute in _JOINT_SCALARS.get(tag, ()):

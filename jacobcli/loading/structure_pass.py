@@ -13,6 +13,7 @@ import re
 from lxml import etree
 
 from jacobcli.loading.limits import InputLimits
+from jacobcli.loading.source_map import SourceMap
 from jacobcli.loading.structure_report import RULES, Severity, StructureProblem
 
 RELATIVE_TOLERANCE = 1e-6
@@ -33,8 +34,15 @@ class ValidationPass:
         inertias: ``(link name, <inertia> element, [ixx, ixy, ixz, iyy, iyz, izz])``.
     """
 
-    def __init__(self, root: etree._Element, file: str, limits: InputLimits) -> None:
+    def __init__(
+        self,
+        root: etree._Element,
+        file: str,
+        limits: InputLimits,
+        source_map: SourceMap | None = None,
+    ) -> None:
         self.root, self.file, self.limits = root, file, limits
+        self.source_map = source_map
         self.problems: list[StructureProblem] = []
         self.links: dict[str, etree._Element] = {}
         self.joints: dict[str, etree._Element] = {}
@@ -44,6 +52,15 @@ class ValidationPass:
         self.inertias: list[tuple[str, etree._Element, list[float]]] = []
         self.root_link: str | None = None
         self.owner, self.subject = "", ""
+
+    def where(self, element: etree._Element) -> str:
+        """Where ``element`` was written, for a message: ``line 12``, ``macro.xacro line 40``."""
+        if self.source_map is None:
+            return f"line {element.sourceline}"
+        file, line = self.source_map.locate(element.sourceline)
+        if line is None:
+            return file
+        return f"line {line}" if file == self.source_map.top else f"{file} line {line}"
 
     def error(self, rule_id: str, element: etree._Element, message: str) -> None:
         """Record an error about the current subject."""

@@ -38,6 +38,9 @@ RULES: Mapping[str, str] = MappingProxyType(
         "J124": "suspicious-origin",
         "J125": "suspicious-angle-limits",
         "J126": "duplicate-joint-element",
+        "J127": "urdf-schema",
+        "J128": "package-found-twice",
+        "J129": "xacro-environment",
     }
 )
 """Rule id -> kebab-case rule name; ids are stable (``jacob check`` uses them)."""

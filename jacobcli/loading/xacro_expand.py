@@ -10,9 +10,11 @@ What is protected:
 
 - Secrets in the environment: the child gets a scrubbed environment (only ``PATH``, ``LANG``,
   ``LC_ALL``, ``LC_CTYPE``, plus the ``PYTHONPATH`` it needs to import jacob and
-  ``PYTHONNOUSERSITE``), so ``$(env VAR)`` and ``$(optenv VAR)`` see none of the parent's other
-  variables. stdin is a pipe carrying only the request; the working directory is ``/`` and is
-  kept off ``sys.path``.
+  ``PYTHONNOUSERSITE``, and the variables the user named with ``--xacro-env NAME``), so
+  ``$(env VAR)`` and ``$(optenv VAR)`` see none of the parent's other variables. The
+  expansion reports which variables the file read (:attr:`XacroExpansion.environment`).
+  stdin is a pipe carrying only the request; the working directory is ``/`` and is kept off
+  ``sys.path``.
 - File reads by xacro: includes (also globbed and ``$(find)``-based) and ``load_yaml`` may only
   read files inside the input file's directory tree, its nearest enclosing package, the
   ``--package`` directories, the ``--package-path`` roots, the ``ROS_PACKAGE_PATH`` and
@@ -53,13 +55,14 @@ import contextlib
 import json
 import math
 import os
+import re
 import resource
 import selectors
 import signal
 import subprocess
 import sys
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, NamedTuple, NoReturn
@@ -76,7 +79,7 @@ from jacobcli.errors import (
     UsageError,
     XacroError,
 )
-from jacobcli.loading.packages import PackageResolver
+from jacobcli.loading.packages import PackageResolver, PackageShadow
 
 MIB = 1024 * 1024
 _PASSED_ENVIRONMENT = ("PATH", "LANG", "LC_ALL", "LC_CTYPE")
@@ -135,13 +138,61 @@ def is_xacro_path(path: Path) -> bool:
     return path.name.lower().endswith(".xacro")
 
 
-def refuse_untrusted_xacro(path: Path) -> NoReturn:
-    """Raise the ``--untrusted`` refusal for a xacro input."""
+_COMMENT = re.compile(rb"<!--.*?-->", re.DOTALL)
+_XACRO_MARKERS = (
+    (re.compile(rb"\bxmlns:xacro\s*="), "declares xmlns:xacro"),
+    (re.compile(rb"<\s*xacro:"), "has <xacro:...> elements"),
+    (re.compile(rb"\$\{"), "has ${...} expressions"),
+    (re.compile(rb"\$\((?:arg|find|env|optenv|eval|dirname)\s"), "has $(...) substitutions"),
+)
+
+
+def xacro_marker(data: bytes) -> str | None:
+    """Why ``data`` (a file not named ``.xacro``) is xacro, or None if it holds no xacro.
+
+    Comments are ignored: xacro leaves them alone, and URDFs often quote xacro in them.
+    """
+    text = _COMMENT.sub(b"", data)
+    return next((why for pattern, why in _XACRO_MARKERS if pattern.search(text)), None)
+
+
+def refuse_untrusted_xacro(path: Path, why: str | None = None) -> NoReturn:
+    """Raise the ``--untrusted`` refusal for a xacro input (``why``: a ``.urdf`` holding xacro)."""
+    what = "is xacro" if why is None else f"holds xacro (it {why})"
     raise RefusedInputError(
-        f"{path.name} is xacro, which is code; --untrusted refuses it; "
+        f"{path.name} {what}, which is code; --untrusted refuses it; "
         "expand it yourself with xacro and pass the URDF",
         file=str(path),
     )
+
+
+class EnvironmentRead(NamedTuple):
+    """One variable the file read with ``$(env NAME)`` or ``$(optenv NAME default)``.
+
+    ``passed`` says whether the user passed it through (``--xacro-env``); ``set`` whether the
+    child saw a value; ``default`` is the optenv default used when it did not.
+    """
+
+    name: str
+    how: str
+    set: bool
+    passed: bool
+    default: str | None = None
+
+
+class XacroExpansion(NamedTuple):
+    """The expanded URDF text and what is known about where it came from.
+
+    ``origins`` holds, per element of ``xml`` in document order, ``(index into files, line)``
+    of the source element, or None. ``files`` are absolute paths (symlinks resolved).
+    ``shadowed`` lists packages ``$(find)`` found in more than one place.
+    """
+
+    xml: str
+    files: tuple[str, ...] = ()
+    origins: tuple[tuple[int, int] | None, ...] = ()
+    environment: tuple[EnvironmentRead, ...] = ()
+    shadowed: tuple[PackageShadow, ...] = ()
 
 
 def expand_xacro(
@@ -149,13 +200,16 @@ def expand_xacro(
     args: Mapping[str, str],
     resolver: PackageResolver,
     limits: XacroLimits = DEFAULT_XACRO_LIMITS,
-) -> str:
-    """Expand ``path`` with xacro ``args`` in a sandboxed child and return the URDF XML text.
+    environment: Sequence[str] = (),
+) -> XacroExpansion:
+    """Expand ``path`` with xacro ``args`` in a sandboxed child (see the module docstring).
+
+    ``environment`` names the variables of jacob's environment passed through to the child.
 
     Raises:
         XacroError: xacro failed (one line: file, xacro's message, line if xacro gives one).
         NotARobotError: The file expands to no ``<link>`` (a macro-only file).
-        PackageNotFoundError: ``$(find pkg)`` could not be resolved.
+        PackageNotFoundError: ``$(find pkg)`` could not be resolved (every such package named).
         RefusedInputError: An include or ``load_yaml`` left the allowed directories.
         ResourceLimitError: A limit was hit; ``limit`` names it.
         InternalError: The child died in an unexpected way.
@@ -170,7 +224,8 @@ def expand_xacro(
             "max_include_depth": limits.max_include_depth,
         },
     }
-    outcome = _run_worker(json.dumps(request).encode(), limits)
+    passed = {name: os.environ[name] for name in environment if name in os.environ}
+    outcome = _run_worker(json.dumps(request).encode(), limits, passed)
     if outcome.limit is not None:
         raise ResourceLimitError(outcome.limit, _LIMIT_MESSAGES[outcome.limit](limits), file=shown)
     try:
@@ -179,8 +234,30 @@ def expand_xacro(
         response = None
     if outcome.returncode != 0 or not isinstance(response, dict):
         raise _crash_error(outcome, limits, shown)
+    reads = tuple(
+        EnvironmentRead(
+            name=str(read["name"]),
+            how=str(read["how"]),
+            set=bool(read["set"]),
+            passed=str(read["name"]) in environment,
+            default=read.get("default"),
+        )
+        for read in response.get("environment", ())
+    )
     if response.get("ok"):
-        return str(response["xml"])
+        return XacroExpansion(
+            xml=str(response["xml"]),
+            files=tuple(str(file) for file in response["files"]),
+            origins=tuple(
+                None if origin is None else (int(origin[0]), int(origin[1]))
+                for origin in response["origins"]
+            ),
+            environment=reads,
+            shadowed=tuple(
+                PackageShadow(name, (used[0], used[1]), tuple((p, w) for p, w in others))
+                for name, used, others in response["shadowed"]
+            ),
+        )
     raise _error_from_payload(response["error"], limits, shown, str(path.absolute()))
 
 
@@ -207,7 +284,9 @@ def _error_from_payload(
     kind = error["kind"]
     message = str(error.get("message", ""))
     if kind == "package_not_found":
-        return PackageNotFoundError(error["package"], error["searched"], file=file)
+        return PackageNotFoundError(
+            error["package"], error["searched"], file=file, also=error.get("also", ())
+        )
     if kind == "refused":
         return RefusedInputError(message, file=file)
     if kind == "limit":
@@ -251,8 +330,9 @@ def _signal_name(number: int) -> str:
         return str(number)
 
 
-def _child_environment() -> dict[str, str]:
+def _child_environment(passed: Mapping[str, str]) -> dict[str, str]:
     environment = {key: os.environ[key] for key in _PASSED_ENVIRONMENT if key in os.environ}
+    environment.update(passed)
     environment["PYTHONPATH"] = str(Path(jacobcli.__file__).resolve().parent.parent)
     environment["PYTHONNOUSERSITE"] = "1"
     return environment
@@ -272,7 +352,7 @@ def _kill_group(process: subprocess.Popen[bytes]) -> None:
     process.wait()
 
 
-def _run_worker(request: bytes, limits: XacroLimits) -> _Outcome:
+def _run_worker(request: bytes, limits: XacroLimits, passed: Mapping[str, str]) -> _Outcome:
     command = [sys.executable, "-s"]
     if sys.version_info >= (3, 11):
         command.append("-P")  # keep the working directory off sys.path
@@ -282,7 +362,7 @@ def _run_worker(request: bytes, limits: XacroLimits) -> _Outcome:
         stdin=subprocess.PIPE,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
-        env=_child_environment(),
+        env=_child_environment(passed),
         cwd="/",
         start_new_session=True,
         preexec_fn=lambda: _limit_child(limits),  # the CLI is single-threaded

@@ -16,14 +16,13 @@ then adds an irremovable audit hook as a second line of defence.
 from __future__ import annotations
 
 import builtins
+import contextlib
 import gc
 import json
 import os
 import re
 import sys
 import types
-import xml.dom.expatbuilder  # minidom imports it lazily; load it before the audit hook
-import xml.parsers.expat
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from glob import glob as _glob
@@ -35,6 +34,9 @@ from xacro import substitution_args
 
 from jacobcli.errors import InputError, PackageNotFoundError
 from jacobcli.loading.packages import PackageResolver
+from jacobcli.loading.xacro_failures import causes, error_payload
+from jacobcli.loading.xacro_origins import OriginTagger, collect_origins, tagging_parse
+from jacobcli.loading.xacro_reads import EnvironmentReads, MissingPackages, environment_hook
 
 _MEMORY_RESPONSE = (
     json.dumps(
@@ -54,7 +56,6 @@ _EVAL_BUILTIN_NAMES = (
 EVAL_BUILTINS: dict[str, Any] = {name: getattr(builtins, name) for name in _EVAL_BUILTIN_NAMES}
 """The only builtins ``$(eval ...)`` can reach (no ``open``, ``exec``, ``eval``, ``__import__``)."""
 
-_CLASS_PREFIX = re.compile(r"<class '(?:[\w.]*\.)?(\w+)'>: ")
 _WRITE_FLAGS = os.O_WRONLY | os.O_RDWR | os.O_CREAT | os.O_APPEND | os.O_TRUNC
 _BLOCKED_EVENT_PREFIXES = (
     "os.system", "os.exec", "os.posix_spawn", "os.spawn", "os.fork", "os.forkpty", "os.kill",
@@ -172,8 +173,15 @@ def find_hook(find: Callable[[str], str]) -> Iterator[None]:
 
 
 @contextmanager
-def xacro_hooks(resolver: PackageResolver, confinement: Confinement) -> Iterator[None]:
-    """Install every xacro patch (find, open, glob, eval builtins, no ``python.vars``); restore."""
+def xacro_hooks(
+    resolver: PackageResolver, confinement: Confinement, missing: MissingPackages | None = None
+) -> Iterator[None]:
+    """Install every xacro patch (find, open, glob, eval builtins, no ``python.vars``); restore.
+
+    An unresolved ``$(find)`` is recorded in ``missing`` and expands to a directory holding
+    nothing, so the expansion goes on and every missing package can be named; without
+    ``missing`` it stops the expansion.
+    """
     python_namespace = xacro._global_symbols["python"]
     saved_vars = python_namespace.pop("vars", None)
 
@@ -181,6 +189,8 @@ def xacro_hooks(resolver: PackageResolver, confinement: Confinement) -> Iterator
         try:
             directory = resolver.find(package)
         except PackageNotFoundError as error:
+            if missing is not None:
+                return missing.add(package, error.searched, _current_file())
             raise WorkerAbort(
                 {
                     "kind": "package_not_found",
@@ -240,54 +250,6 @@ def install_audit_hook(confinement: Confinement) -> None:
     sys.addaudithook(hook)
 
 
-def _line_of(error: BaseException, message: str) -> int | None:
-    if isinstance(error, xml.parsers.expat.ExpatError):
-        return error.lineno
-    match = re.search(r"\bline (\d+)", message)
-    return int(match.group(1)) if match else None
-
-
-def _causes(error: BaseException) -> Iterator[BaseException]:
-    seen: set[int] = set()
-    pending: list[BaseException | None] = [error]
-    while pending:
-        current = pending.pop()
-        if current is None or id(current) in seen:
-            continue
-        seen.add(id(current))
-        yield current
-        pending += [getattr(current, "exc", None), current.__cause__, current.__context__]
-
-
-def _error_payload(error: Exception, path: str) -> dict[str, Any]:
-    causes = list(_causes(error))
-    if any(isinstance(cause, RecursionError) for cause in causes):
-        return {
-            "kind": "limit",
-            "limit": "xacro_recursion_depth",
-            "message": "macro or property recursion too deep",
-            "file": _current_file() or path,
-        }
-    message = _xacro_message(error)
-    macros = [m.body.getAttribute("name") for m in (xacro.macrostack or []) if m.body]
-    if macros:
-        message += f" (in macro {' < '.join(reversed(macros))})"
-    line = next((n for n in (_line_of(c, message) for c in causes) if n is not None), None)
-    return {"kind": "xacro", "message": message, "file": _current_file() or path, "line": line}
-
-
-def _xacro_message(error: BaseException) -> str:
-    """One line from a (possibly nested) XacroException, without repeats or ``<class ...>``."""
-    parts: list[str] = []
-    for part in (*error.args[:1], getattr(error, "exc", None), getattr(error, "suffix", None)):
-        if part is None:
-            continue
-        text = " ".join(_CLASS_PREFIX.sub(r"\1: ", str(part)).split())
-        if text and text != "None" and not any(text in earlier for earlier in parts):
-            parts.append(text)
-    return " ".join(parts) or type(error).__name__
-
-
 def _has_links(document: Any) -> bool:
     root = document.documentElement
     return any(
@@ -302,22 +264,34 @@ def expand(request: dict[str, Any]) -> dict[str, Any]:
     limits = request["limits"]
     confinement = Confinement(resolver.allowed_roots(), limits["max_include_depth"])
     install_audit_hook(confinement)
-    with xacro_hooks(resolver, confinement):
+    tagger, reads, missing = OriginTagger(), EnvironmentReads(), MissingPackages()
+    with (
+        xacro_hooks(resolver, confinement, missing),
+        tagging_parse(tagger),
+        environment_hook(reads),
+    ):
         try:
             document = xacro.process_file(path, mappings=dict(request["args"]))
+            failure = None
         except WorkerAbort as abort:
             payload = {key: value for key, value in abort.payload.items() if value is not None}
-            return {"ok": False, "error": {"file": path, **payload}}
+            failure = {"file": path, **payload}
         except MemoryError:
             raise
         except Exception as error:  # xacro raises plain Exceptions of many kinds
-            if any(isinstance(cause, MemoryError) for cause in _causes(error)):
+            if any(isinstance(cause, MemoryError) for cause in causes(error)):
                 raise MemoryError from None
-            return {"ok": False, "error": _error_payload(error, path)}
+            failure = error_payload(error, _current_file() or path, reads)
+    if missing.names:
+        missing.add_referenced(_texts(tagger.files, confinement), resolver.find)
+        failure = {"file": path, **{k: v for k, v in missing.payload().items() if v is not None}}
+    if failure is not None:
+        return {"ok": False, "error": failure, "environment": reads.as_list()}
     if not _has_links(document):
         message = "expands to no <link>: a macro-only xacro file, not a robot"
         return {"ok": False, "error": {"kind": "not_a_robot", "message": message, "file": path}}
-    text = document.toxml()
+    origins = collect_origins(document, tagger.attribute)
+    text = document.toprettyxml(indent="  ")  # as the xacro command writes it: one element a line
     size = len(text.encode("utf-8"))
     if size > limits["max_output_bytes"]:
         message = f"expanded URDF is {size} bytes, more than {limits['max_output_bytes']}"
@@ -325,7 +299,25 @@ def expand(request: dict[str, Any]) -> dict[str, Any]:
             "ok": False,
             "error": {"kind": "limit", "limit": "xacro_output_bytes", "message": message},
         }
-    return {"ok": True, "xml": text}
+    return {
+        "ok": True,
+        "xml": text,
+        "files": tagger.files,
+        "origins": origins,
+        "environment": reads.as_list(),
+        "shadowed": [list(shadow) for shadow in resolver.shadowed()],
+    }
+
+
+def _texts(files: list[str], confinement: Confinement) -> Iterator[str]:
+    """The text of each file xacro parsed (they were all allowed reads)."""
+    for file in files:
+        if confinement.allows(file):
+            with (
+                contextlib.suppress(OSError, UnicodeDecodeError),
+                builtins.open(file, encoding="utf-8") as handle,
+            ):
+                yield handle.read()
 
 
 def main() -> int:
