@@ -160,22 +160,35 @@ def test_the_checkout_wins_over_an_installed_copy_and_both_are_named(
     )
 
 
-def test_sibling_packages_of_a_swept_directory_win_over_the_environment(tmp_path: Path) -> None:
-    sweep = tmp_path / "repo"
-    start = make_package(sweep / "arm_description", "arm_description") / "urdf" / "a.xacro"
-    gripper = make_package(sweep / "grippers" / "gripper_description", "gripper_description")
+def test_sibling_packages_of_the_repository_win_over_the_environment(tmp_path: Path) -> None:
+    repo = tmp_path / "repo"
+    start = make_package(repo / "arm_description", "arm_description") / "urdf" / "a.xacro"
+    gripper = make_package(repo / "gripper_description", "gripper_description")
     installed = make_package(tmp_path / "ros" / "gripper_description", "gripper_description")
     environ = {"ROS_PACKAGE_PATH": str(tmp_path / "ros")}
-    swept = resolver(start_file=start, environ=environ, workspace=[str(sweep)])
-    assert swept.find("gripper_description") == gripper
-    assert swept.shadowed()[0].others == ((str(installed), "environment"),)
-    assert resolver(start_file=start, environ=environ).find("gripper_description") == installed
+    in_repo = resolver(start_file=start, environ=environ)
+    assert in_repo.workspace_roots == [repo]  # the directory holding the input's package
+    assert in_repo.find("gripper_description") == gripper
+    assert in_repo.shadowed()[0].others == ((str(installed), "environment"),)
+    (repo / "arm_description" / ".git").mkdir()  # a repository of its own: siblings are not
+    alone = resolver(start_file=start, environ=environ)
+    assert alone.workspace_roots == [repo / "arm_description"]
+    assert alone.find("gripper_description") == installed
+    assert resolver(start_file=tmp_path / "loose.urdf").workspace_roots == []
+
+
+def test_sibling_packages_of_a_swept_directory(tmp_path: Path) -> None:
+    sweep = tmp_path / "sweep"
+    start = make_package(sweep / "arms" / "a_description", "a_description") / "urdf" / "a.xacro"
+    gripper = make_package(sweep / "grippers" / "g_description", "g_description")
     with pytest.raises(PackageNotFoundError):
-        resolver(start_file=start).find("gripper_description")
+        resolver(start_file=start).find("g_description")
+    swept = resolver(start_file=start, workspace=[str(sweep)])
+    assert swept.find("g_description") == gripper
     rebuilt = PackageResolver.from_dict(swept.to_dict())
     assert rebuilt._crawls[sweep] == {  # handed over: the xacro sandbox may not list sweep/
-        "arm_description": [sweep / "arm_description"],
-        "gripper_description": [gripper],
+        "a_description": [sweep / "arms" / "a_description"],
+        "g_description": [gripper],
     }
 
 

@@ -17,6 +17,7 @@ RULE_MODULES: tuple[str, ...] = (
     "rules_input",
     "rules_structure",
     "rules_structure_values",
+    "rules_structure_loading",
     "rules_assets",
     "rules_limits",
     "rules_dynamics",

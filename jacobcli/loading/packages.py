@@ -6,8 +6,10 @@ that a check of a checkout reads the checkout and never an installed copy of the
 1. explicit mappings given as ``--package NAME=DIR``;
 2. the package that contains the input: walking up from the input file to an ancestor
    directory that is the package;
-3. the workspace: the directories being swept by ``jacob check DIR`` that hold the input,
-   crawled for ``package.xml``, so sibling packages of one repository resolve without flags;
+3. the workspace: the directories being swept by ``jacob check DIR`` that hold the input, and
+   the input's repository (:func:`repository_root`: the nearest ancestor of its package with
+   ``.git``, else the directory holding its package), crawled for ``package.xml``, so sibling
+   packages of one repository resolve without flags;
 4. search roots given as ``--package-path DIR``, crawled the same way;
 5. environment roots from ``ROS_PACKAGE_PATH`` (crawled) and ``AMENT_PREFIX_PATH``
    (``<prefix>/share/<pkg>``, i.e. the root ``<prefix>/share`` is crawled).
@@ -127,6 +129,27 @@ def crawl_all_packages(root: Path) -> dict[str, list[Path]]:
     return found
 
 
+def repository_root(start: Path) -> Path | None:
+    """The repository of the package holding ``start``: its nearest ancestor with ``.git``, or
+    else the directory that holds the package (a repository of several packages, or a
+    workspace's ``src``). None when ``start`` lies in no package."""
+    ancestors = list(start.absolute().parents)
+    package = next((d for d in ancestors if _is_package_dir(d)), None)
+    if package is None:
+        return None
+    for directory in (package, *package.parents):
+        try:
+            if (directory / ".git").exists():
+                return directory
+        except OSError:
+            break
+    return package.parent
+
+
+_CRAWL_CACHE: dict[Path, dict[str, list[Path]]] = {}
+"""Workspace crawls of this process (a sweep checks many files of one repository)."""
+
+
 def _is_readable_file(path: Path) -> bool:
     """``path.is_file()``, False where the directory cannot be searched (``/proc/1/fdinfo``)."""
     try:
@@ -186,8 +209,8 @@ class PackageResolver:
         env_roots: Roots from ``ROS_PACKAGE_PATH`` and ``AMENT_PREFIX_PATH`` (as
             ``<prefix>/share``), crawled the same way.
         start_file: The input file; its ancestors are tried right after ``explicit``.
-        workspace_roots: Swept directories holding the input, crawled after the ancestors
-            and before ``search_roots``.
+        workspace_roots: Swept directories holding the input and its repository, crawled
+            after the ancestors and before ``search_roots``.
     """
 
     explicit: Mapping[str, Path]
@@ -219,7 +242,8 @@ class PackageResolver:
             start_file: The input file (None for stdin).
             environ: Environment to read ``ROS_PACKAGE_PATH``/``AMENT_PREFIX_PATH`` from
                 (defaults to ``os.environ``). Missing directories there are ignored.
-            workspace: Directories being swept that hold the input (``jacob check DIR``).
+            workspace: Directories being swept that hold the input (``jacob check DIR``);
+                the input's :func:`repository_root` is added to them.
 
         Raises:
             UsageError: Bad ``NAME=DIR`` syntax, invalid name, or a missing directory.
@@ -228,6 +252,9 @@ class PackageResolver:
         explicit = dict(_parse_mapping(text) for text in packages)
         search_roots = [_existing_dir(text, "--package-path") for text in package_paths]
         roots = [Path(text).absolute() for text in workspace if Path(text).is_dir()]
+        repository = repository_root(start_file) if start_file is not None else None
+        if repository is not None:
+            roots.append(repository)
         return cls(
             explicit=explicit,
             search_roots=search_roots,
@@ -405,7 +432,12 @@ class PackageResolver:
 
     def _crawl(self, root: Path) -> dict[str, list[Path]]:
         if root not in self._crawls:
-            self._crawls[root] = crawl_all_packages(root)
+            if root in self.workspace_roots:
+                if root not in _CRAWL_CACHE:
+                    _CRAWL_CACHE[root] = crawl_all_packages(root)
+                self._crawls[root] = _CRAWL_CACHE[root]
+            else:
+                self._crawls[root] = crawl_all_packages(root)
         return self._crawls[root]
 
     def _find_upwards(self, package: str) -> Path | None:

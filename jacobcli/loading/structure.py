@@ -28,6 +28,7 @@ from jacobcli.loading.structure_links import check_inertias, check_link
 from jacobcli.loading.structure_mimic import check_mimics
 from jacobcli.loading.structure_pass import ValidationPass
 from jacobcli.loading.structure_report import RULES, Severity, StructureProblem, StructureReport
+from jacobcli.loading.structure_schema import check_schema
 from jacobcli.loading.structure_tree import check_tree
 
 __all__ = [
@@ -80,6 +81,7 @@ def validate_structure(
         _declare(state, element, "joint", state.joints, "J103")
         check_joint(state, element)
     state.owner, state.subject = "", ""
+    check_schema(state, root)
     check_mimics(state)
     check_inertias(state)
     children = check_tree(state, link_elements)

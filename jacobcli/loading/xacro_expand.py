@@ -140,7 +140,6 @@ def is_xacro_path(path: Path) -> bool:
 
 _COMMENT = re.compile(rb"<!--.*?-->", re.DOTALL)
 _XACRO_MARKERS = (
-    (re.compile(rb"\bxmlns:xacro\s*="), "declares xmlns:xacro"),
     (re.compile(rb"<\s*xacro:"), "has <xacro:...> elements"),
     (re.compile(rb"\$\{"), "has ${...} expressions"),
     (re.compile(rb"\$\((?:arg|find|env|optenv|eval|dirname)\s"), "has $(...) substitutions"),
@@ -150,6 +149,8 @@ _XACRO_MARKERS = (
 def xacro_marker(data: bytes) -> str | None:
     """Why ``data`` (a file not named ``.xacro``) is xacro, or None if it holds no xacro.
 
+    xacro constructs count (``<xacro:...>`` elements, ``${...}``, ``$(arg ...)`` and the other
+    substitutions); a bare ``xmlns:xacro`` declaration does not (xacro's own output keeps it).
     Comments are ignored: xacro leaves them alone, and URDFs often quote xacro in them.
     """
     text = _COMMENT.sub(b"", data)
