@@ -29,6 +29,7 @@ COMMANDS = {
     "report": "cmd_report",
     "check": "cmd_check",
     "rule": "cmd_rule",
+    "expand": "cmd_expand",
 }
 """Subcommand name -> the ``jacobcli.cli`` module whose ``register(app)`` adds it."""
 COMMAND_MODULES = tuple(COMMANDS.values())

@@ -53,7 +53,8 @@ def _input_parameters() -> list[inspect.Parameter]:
                 bool | None,
                 typer.Option(
                     "--xacro/--no-xacro",
-                    help="Force xacro expansion on or off (default: by extension).",
+                    help="Force xacro expansion on or off (default: a .xacro name, or xacro "
+                    "constructs in the file).",
                     rich_help_panel=INPUT,
                 ),
             ],

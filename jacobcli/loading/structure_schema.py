@@ -152,15 +152,18 @@ def check_schema(state: ValidationPass, root: etree._Element) -> None:
     """Report every element and attribute of ``root`` that the URDF specification lacks."""
     extensions: set[tuple[str, str]] = set()
     pending: list[tuple[etree._Element, ElementSpec]] = [(root, ROBOT)]
-    while pending:
-        element, spec = pending.pop(0)
-        _check_attributes(state, element, spec, extensions)
+    while pending:  # linear and flat: descriptions have hundreds of thousands of elements
+        element, spec = pending.pop()
+        allowed = spec.attributes
+        for name in element.attrib:
+            if name not in allowed:
+                _unknown_attribute(state, element, str(name), spec, extensions)
+        children = spec.children
         for child in element:
-            if not isinstance(child.tag, str):
-                continue
-            child_spec = spec.children.get(child.tag)
+            child_spec = children.get(child.tag)
             if child_spec is None:
-                _unknown_element(state, child, spec, extensions)
+                if isinstance(child.tag, str):
+                    _unknown_element(state, child, spec, extensions)
             elif not child_spec.opaque:
                 pending.append((child, child_spec))
 
@@ -175,28 +178,27 @@ def _where(element: etree._Element) -> str:
     return f"<{element.tag}>" + (f" of {_where(owner)}" if owner is not None else "")
 
 
-def _check_attributes(
+def _unknown_attribute(
     state: ValidationPass,
     element: etree._Element,
+    name: str,
     spec: ElementSpec,
     extensions: set[tuple[str, str]],
 ) -> None:
+    if name.startswith("{"):
+        return  # namespaced attributes (xmlns-bound extensions) are not URDF's
     missing = [a for a in spec.attributes if a not in element.attrib]
-    for attribute in element.attrib:
-        name = str(attribute)
-        if name in spec.attributes or name.startswith("{"):
-            continue  # namespaced attributes (xmlns-bound extensions) are not URDF's
-        message = f"{_where(element)} has an attribute '{name}' URDF does not define"
-        meant = _near_miss(name, missing)
-        if meant is None and len(spec.attributes) == 1 and missing:
-            meant = missing[0]  # <axis v="0 0 1">: the element's one attribute is missing
-        if meant is not None:
-            default = spec.attributes[meant]
-            used = f', so the default {meant}="{default}" is used' if default else ""
-            message += f": did you mean '{meant}'? It is missing{used}"
-            state.add("J127", "error", element, message, subject=_subject(element))
-        else:
-            _extension(state, element, f"{element.tag}@{name}", message, extensions)
+    message = f"{_where(element)} has an attribute '{name}' URDF does not define"
+    meant = _near_miss(name, missing)
+    if meant is None and len(spec.attributes) == 1 and missing:
+        meant = missing[0]  # <axis v="0 0 1">: the element's one attribute is missing
+    if meant is None:
+        _extension(state, element, f"{element.tag}@{name}", message, extensions)
+        return
+    default = spec.attributes[meant]
+    used = f', so the default {meant}="{default}" is used' if default else ""
+    message += f": did you mean '{meant}'? It is missing{used}"
+    state.add("J127", "error", element, message, subject=_subject(element))
 
 
 def _unknown_element(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from jacobcli.commands.inspect import FrameMotion, FrameReport, InspectResult, TreeNode
@@ -155,18 +156,47 @@ def _joint_table(result: InspectResult) -> Table:
         table.add_row(
             safe(j.name),
             kind,
-            f"{safe(j.parent_link or '?')} -> {safe(j.child_link or '?')}",
+            _ends(j, result.model.root_link),
             vector(j.axis, 3) if j.axis else "-",
-            ", ".join(number(v, 4) for v in j.lower) or "-",
-            ", ".join(number(v, 4) for v in j.upper) or "-",
-            ", ".join(number(v, 4) for v in j.effort) or "-",
-            ", ".join(number(v, 4) for v in j.velocity) or "-",
+            bounds(j.lower, j.configuration_labels),
+            bounds(j.upper, j.configuration_labels),
+            bounds(j.effort, j.velocity_labels),
+            bounds(j.velocity, j.velocity_labels),
             str(j.idx_q),
             str(j.idx_v),
             str(j.nq),
             str(j.nv),
         )
     return table
+
+
+UNBOUNDED = 1e300
+"""Above this a bound is Pinocchio's "no limit" (it stores the largest double, 1.798e308)."""
+_NORMALISED_COORDINATES = frozenset({"cos", "sin", "qx", "qy", "qz", "qw"})
+"""Coordinates of a unit complex number or quaternion: their bounds (±1.01) are Pinocchio's
+storage, not limits of the joint."""
+
+
+def bounds(values: Sequence[float], labels: Sequence[str] = ()) -> str:
+    """Limits for display: ``-`` for each unbounded or normalised coordinate, one ``-`` if all."""
+    suffixes = [label.rsplit(":", 1)[-1] for label in labels]
+    shown = [
+        "-"
+        if abs(value) >= UNBOUNDED
+        or (index < len(suffixes) and suffixes[index] in _NORMALISED_COORDINATES)
+        else number(value, 4)
+        for index, value in enumerate(values)
+    ]
+    if all(item == "-" for item in shown):
+        return "-"
+    return ", ".join(shown)
+
+
+def _ends(joint: JointInfo, root_link: str | None) -> str:
+    """``parent -> child``; the root joint jacob adds (no URDF joint) holds the root link."""
+    if joint.parent_link is None and joint.child_link is None and joint.joint_id == 1:
+        return f"universe -> {safe(root_link or '-')}"
+    return f"{safe(joint.parent_link or '-')} -> {safe(joint.child_link or '-')}"
 
 
 def _tree(node: TreeNode) -> Tree:
