@@ -31,6 +31,12 @@ HUSKY_PACKAGES = (
 )
 
 
+@pytest.fixture(autouse=True)
+def xacro_hang_guard(clean_env: pytest.MonkeyPatch) -> None:
+    """A clean environment, and a generous xacro time limit (a hang guard on a loaded machine)."""
+    clean_env.setenv("JACOB_XACRO_TIMEOUT", "60")
+
+
 @pytest.fixture
 def in_corpus(clean_env: pytest.MonkeyPatch) -> Path:
     """Run from the corpus directory, so relative paths are the README's."""

@@ -224,6 +224,9 @@ class PackageResolver:
     _shadowed: dict[str, PackageShadow] = field(
         default_factory=dict, init=False, repr=False, compare=False, hash=False
     )
+    _found: dict[str, Path] = field(
+        default_factory=dict, init=False, repr=False, compare=False, hash=False
+    )
 
     @classmethod
     def from_options(
@@ -280,6 +283,8 @@ class PackageResolver:
         check_package_name(package)
         if package in self.explicit:
             return self.explicit[package]
+        if package in self._found:
+            return self._found[package]
         places = self._places(package)
         if not places:
             raise PackageNotFoundError(package, self.searched())
@@ -288,6 +293,7 @@ class PackageResolver:
         others = tuple((str(path), where) for path, where in rest if os.path.realpath(path) != real)
         if others:
             self._shadowed[package] = PackageShadow(package, (str(used[0]), used[1]), others)
+        self._found[package] = used[0]
         return used[0]
 
     def searched(self) -> list[str]:
