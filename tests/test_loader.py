@@ -99,8 +99,7 @@ def test_malformed_xml_names_file_and_line() -> None:
     assert caught.value.line == 27
     run = run_jacob(["inspect", path])
     assert run.code == 2
-    shown = path.relative_to(Path.cwd()) if path.is_relative_to(Path.cwd()) else path
-    assert run.stderr.startswith(f"jacob: error: {shown}:27: ")
+    assert run.stderr.startswith(f"jacob: error: {path}:27: ")
     assert len(run.stderr.splitlines()) == 1
 
 

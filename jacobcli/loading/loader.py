@@ -143,13 +143,12 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     into source files and lines (:func:`source_location`).
     """
     from jacobcli.loading.load_notes import load_notes
-    from jacobcli.loading.packages import display_path
     from jacobcli.loading.source_map import SourceMap, build_source_map
     from jacobcli.loading.structure import validate_structure
     from jacobcli.loading.xml_strict import parse_strict
 
     source = read_source(options.location, options.limits.max_bytes)
-    name = source.display_name if source.path is None else display_path(source.display_name)
+    name = source.display_name  # as the user spelt it; included files: relative to the cwd
     resolver = make_resolver(options, source.path)
     expansion = _expand(options, source, resolver)
     data = source.data if expansion is None else expansion.xml.encode("utf-8")

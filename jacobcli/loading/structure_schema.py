@@ -154,18 +154,29 @@ def check_schema(state: ValidationPass, root: etree._Element) -> None:
     pending: list[tuple[etree._Element, ElementSpec]] = [(root, ROBOT)]
     while pending:  # linear and flat: descriptions have hundreds of thousands of elements
         element, spec = pending.pop()
-        allowed = spec.attributes
-        for name in element.attrib:
-            if name not in allowed:
-                _unknown_attribute(state, element, str(name), spec, extensions)
+        _check_attributes(state, element, spec, extensions)
         children = spec.children
         for child in element:
             child_spec = children.get(child.tag)
             if child_spec is None:
                 if isinstance(child.tag, str):
                     _unknown_element(state, child, spec, extensions)
-            elif not child_spec.opaque:
+            elif child_spec.children:
                 pending.append((child, child_spec))
+            elif not child_spec.opaque:  # a leaf (<parent>, <axis>, ...): no need to queue it
+                _check_attributes(state, child, child_spec, extensions)
+
+
+def _check_attributes(
+    state: ValidationPass,
+    element: etree._Element,
+    spec: ElementSpec,
+    extensions: set[tuple[str, str]],
+) -> None:
+    allowed = spec.attributes
+    for name in element.keys():  # noqa: SIM118 - lxml: keys() lists attributes, not children
+        if name not in allowed:
+            _unknown_attribute(state, element, str(name), spec, extensions)
 
 
 def _where(element: etree._Element) -> str:

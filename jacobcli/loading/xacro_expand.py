@@ -79,7 +79,7 @@ from jacobcli.errors import (
     UsageError,
     XacroError,
 )
-from jacobcli.loading.packages import PackageResolver, PackageShadow
+from jacobcli.loading.packages import PackageResolver, PackageShadow, display_path
 
 MIB = 1024 * 1024
 _PASSED_ENVIRONMENT = ("PATH", "LANG", "LC_ALL", "LC_CTYPE")
@@ -280,8 +280,7 @@ def _error_from_payload(
     error: Mapping[str, Any], limits: XacroLimits, shown: str, absolute: str
 ) -> JacobError:
     file = error.get("file") or shown
-    if file == absolute:
-        file = shown
+    file = shown if file == absolute else display_path(file)  # included files: cwd-relative
     kind = error["kind"]
     message = str(error.get("message", ""))
     if kind == "package_not_found":
