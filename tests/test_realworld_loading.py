@@ -91,6 +91,16 @@ def test_ur5e_ros1_findings_point_at_real_lines_of_the_files_that_hold_them(
     )
 
 
+def test_abb_findings_in_included_macros_point_at_real_lines(in_corpus: Path) -> None:
+    _run, result = check_json(
+        "abb/abb_irb2400_support/urdf/irb2400_12_155.xacro", "--package-path", "abb"
+    )
+    # J301 on the parallelogram lever is the rank rules' business (issue 11, section 2)
+    files = {f["location"]["file"] for f in result["findings"]}
+    assert "abb/abb_irb2400_support/urdf/irb2400_12_155_macro.xacro" in files
+    assert_real_lines(result["findings"], in_corpus)
+
+
 def test_ur_ros2_needs_the_name_argument_and_says_so(in_corpus: Path) -> None:
     run, result = check_json(UR_ROS2, "--xacro-arg", "ur_type:=ur5e")
     assert run.code == 1
