@@ -53,7 +53,8 @@ def _input_parameters() -> list[inspect.Parameter]:
                 bool | None,
                 typer.Option(
                     "--xacro/--no-xacro",
-                    help="Force xacro expansion on or off (default: by extension).",
+                    help="Force xacro expansion on or off (default: a .xacro name, or xacro "
+                    "constructs in the file).",
                     rich_help_panel=INPUT,
                 ),
             ],
@@ -67,6 +68,20 @@ def _input_parameters() -> list[inspect.Parameter]:
                     "--xacro-arg",
                     metavar="NAME:=VALUE",
                     help="xacro argument name:=value (repeatable).",
+                    rich_help_panel=INPUT,
+                ),
+            ],
+            [],
+        ),
+        _p(
+            "xacro_env",
+            Annotated[
+                list[str],
+                typer.Option(
+                    "--xacro-env",
+                    metavar="NAME",
+                    help="Pass environment variable NAME through to xacro ($(env)/$(optenv); "
+                    "repeatable). xacro's environment is scrubbed otherwise.",
                     rich_help_panel=INPUT,
                 ),
             ],
@@ -310,6 +325,7 @@ _SHARED_NAMES = {
     "urdf",
     "xacro",
     "xacro_arg",
+    "xacro_env",
     "package",
     "package_path",
     "root_joint",
