@@ -79,13 +79,13 @@ def test_exclude_filters_glob_matches_by_name_and_by_path(tree: Path) -> None:
 def test_exclude_never_drops_a_file_named_explicitly(tree: Path) -> None:
     found = discover(["robots/legacy/old.urdf", "robots"], ["legacy", "*.urdf"])
     assert found.files == ("robots/legacy/old.urdf",)
-    assert found.notes == ("robots: no URDF or robot xacro files in this directory",)
+    assert found.notes == ("robots: no URDF or xacro files in this directory",)
 
 
 def test_excluding_every_glob_match_leaves_a_note(tree: Path) -> None:
     found = discover(["robots/legacy/*.urdf"], ["old*"])
     assert found.files == ()
-    assert found.notes == ("robots/legacy/*.urdf: the pattern matched no robot files",)
+    assert found.notes == ("robots/legacy/*.urdf: the pattern matched no URDF or xacro files",)
 
 
 def test_fixed_prefix_of_a_glob() -> None:

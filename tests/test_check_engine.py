@@ -105,7 +105,10 @@ def test_structural_errors_skip_the_model_stage() -> None:
     runs = {run.rule_id: run for run in result.runs}
     assert runs["J910"].status is RunStatus.RAN
     assert runs["J950"].status is RunStatus.SKIPPED
-    assert runs["J950"].reason == "the description has structural errors"
+    assert runs["J950"].reason.startswith("the description has structural errors: J106")
+    # no registered rule reports the cycle here, so the file gets J010 rules-not-run
+    (j010,) = [f for f in result.findings if f.rule_id == "J010"]
+    assert j010.severity is Severity.ERROR and j010.data["rules"] == ["J950"]
 
 
 def test_a_raising_rule_becomes_internal_error_and_the_others_run() -> None:
@@ -135,7 +138,9 @@ def test_selection_by_id_prefix_and_name(select, ignore, expected) -> None:
 
 def test_selector_validation() -> None:
     assert check_selector("j910", RULES) == "J910"
-    assert check_selector("J2", RULES) == "J2"
+    assert check_selector("J9", RULES) == "J9"
+    with pytest.raises(SelectorError, match="no rule id starts with 'J2'"):
+        check_selector("J2", RULES)  # a prefix that matches no rule is an error too, as in ruff
     assert check_selector("fake-axis", RULES) == "fake-axis"
     with pytest.raises(SelectorError, match="unknown rule id 'J999'"):
         check_selector("J999", RULES)

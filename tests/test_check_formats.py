@@ -97,14 +97,28 @@ def test_json_validates_against_the_schema(fake: None, capsys: pytest.CaptureFix
     jsonschema.validate(document, SCHEMA)
     result = document["result"]
     assert document["command"] == "check"
-    assert result["summary"]["errors"] == 2 and result["summary"]["exit_code"] == 1
+    assert result["summary"]["errors"] == 3 and result["summary"]["exit_code"] == 1
+    # zero_axis.urdf: no fake rule reports its J111, so its model rule J201 did not run: J010
+    assert result["not_run"] == [
+        {
+            "path": "sample_urdfs/broken/malformed.urdf",
+            "reason": "the file did not load",
+            "rules": ["J112", "J201"],
+        },
+        {
+            "path": "sample_urdfs/broken/zero_axis.urdf",
+            "reason": "the description has structural errors: J111 (first: line 32)",
+            "rules": ["J201"],
+        },
+    ]
+    assert result["summary"]["rules_not_run"] == 3 and not result["summary"]["complete"]
     planar = result["files"][0]
     assert planar["frames"] == ["link2", "tip"]
     fd = next(f for f in planar["findings"] if f["id"] == "J201")
     assert fd["data"]["seed"] == 7 and fd["data"]["error"] is None  # NaN written as null
     assert document["non_finite"]
     assert document["settings"]["seed"] == 7
-    assert "Found 2 errors" in err  # the summary goes to stderr, never into the document
+    assert "Found 3 errors" in err  # the summary goes to stderr, never into the document
     result["files"][0]["findings"][0]["severity"] = "fatal"
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate(document, SCHEMA)  # the check_result definition applies
@@ -119,10 +133,11 @@ def test_junit_parses_and_counts(fake: None, capsys: pytest.CaptureFixture[str])
     cases = root.findall(".//testcase")
     assert int(root.get("tests")) == len(cases)
     failed = [c for c in cases if c.find("failure") is not None]
-    assert int(root.get("failures")) == len(failed) == 2
+    assert int(root.get("failures")) == len(failed) == 3
     assert {c.get("name") for c in failed} == {
         "J201 fake-frame-check [link2]",
         "J001 fake-load-error",
+        "J010 rules-not-run",
     }
     passing = [c for c in cases if len(c) == 0]
     assert passing, "passing checks are test cases too"
@@ -175,12 +190,15 @@ def test_sarif_parses_with_rule_metadata(fake: None, capsys: pytest.CaptureFixtu
     assert log["version"] == "2.1.0"
     (sarif_run,) = log["runs"]
     rules = sarif_run["tool"]["driver"]["rules"]
-    assert [r["id"] for r in rules] == ["J001", "J009", "J112", "J201"]
+    assert [r["id"] for r in rules] == ["J001", "J009", "J010", "J112", "J201"]
     for result in sarif_run["results"]:
         assert rules[result["ruleIndex"]]["id"] == result["ruleId"]
         assert result["level"] in ("error", "warning", "note")
     levels = sorted(r["level"] for r in sarif_run["results"])
-    assert levels == ["error", "error", "warning", "warning"]
+    assert levels == ["error", "error", "error", "warning", "warning"]
+    (invocation,) = sarif_run["invocations"]
+    not_run = {n["properties"]["rules"][0] for n in invocation["toolExecutionNotifications"]}
+    assert not_run == {"J112", "J201"}
     uris = {
         r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
         for r in sarif_run["results"]
@@ -194,7 +212,7 @@ def test_output_file_keeps_a_summary_on_stderr(
     target = tmp_path / "report.xml"
     code, out, err = run(capsys, *ARGS, "--format", "junit", "-o", str(target))
     assert code == 1 and out == ""
-    assert "Found 2 errors" in err and str(target) in err
+    assert "Found 3 errors" in err and str(target) in err
     ET.parse(target)
 
 

@@ -114,8 +114,10 @@ def test_no_arguments_checks_the_configured_robots(
     lines = out.splitlines()
     assert lines[0] == "urdf/planar.urdf:52:1: J112 " + lines[0].split(" J112 ")[1]
     assert any(line.startswith("urdf/planar.urdf: J201 [error] frame link2") for line in lines)
-    assert not any(line.startswith("legacy/old.urdf") for line in lines)  # per-file ignore
-    assert "in 1 of 2 files" in lines[-1]
+    assert not any(line.startswith("legacy/old.urdf:") and " J112 " in line for line in lines)
+    # no fake rule reports old.urdf's zero axis: its model rule did not run, which is J010
+    assert any(line.startswith("legacy/old.urdf: J010 [error]") for line in lines)
+    assert "in 2 of 2 files" in lines[-1]
 
 
 def test_environment_and_command_line_override_the_file(

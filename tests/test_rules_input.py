@@ -58,10 +58,12 @@ def test_input_finding_data_names_limit_and_search_places() -> None:
     assert "looked in: /a, /b" in package[0].message
 
 
-def test_macro_only_xacro_is_information() -> None:
+def test_a_named_macro_library_is_an_error() -> None:
+    """Named on the command line and not a robot: nothing was checked, so it is not green."""
     context = make_context(RULE_SAMPLES / "J004_not-a-robot_fail.urdf.xacro")
     (finding,) = run_all(context)
-    assert (finding.rule_id, finding.severity) == ("J004", Severity.INFO)
+    assert (finding.rule_id, finding.severity) == ("J004", Severity.ERROR)
+    assert finding.data["kind"] == "macro-library"
 
 
 def test_untrusted_xacro_is_refused() -> None:

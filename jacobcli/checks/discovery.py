@@ -1,12 +1,16 @@
-"""From files, globs and directories on the command line to the list of robot files to check.
+"""From files, globs and directories on the command line to the list of files to check.
 
-Robot files are ``*.urdf`` and the ``*.xacro`` files that are robots: a ``<robot>`` root with a
-``<link>`` or a macro call outside macro definitions (a macro library meant for inclusion is
-skipped, also when named explicitly, as pre-commit does). Directories are walked recursively,
-skipping hidden directories and ``build``/``install``/``log``/``node_modules``/virtualenvs.
-The order is the input order (directory and glob contents sorted); duplicates are dropped.
+Candidates are ``*.urdf`` and ``*.xacro`` files. Whether one is a robot, a macro library, an
+include fragment or SRDF is decided later, on what it expands to
+(:mod:`jacobcli.checks.classify`): a file named on the command line is always checked (J004
+reports one that is not a robot), while one found by a directory walk or a glob is skipped and
+counted when it is not a robot. Directories are walked recursively, skipping hidden directories
+and ``build``/``install``/``log``/``node_modules``/virtualenvs. The order is the input order
+(directory and glob contents sorted); duplicates are dropped.
+
 ``exclude`` globs (``[tool.jacob] exclude``, ``--exclude``) prune directory walks and glob
-matches; a file named explicitly is always checked.
+matches; a file named explicitly is checked unless ``force_exclude`` (``--force-exclude``, for
+batches such as pre-commit that name every changed file) applies them to it too.
 """
 
 from __future__ import annotations
@@ -14,95 +18,81 @@ from __future__ import annotations
 import fnmatch
 import glob
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import NamedTuple
-
-from lxml import etree
+from typing import NamedTuple, Protocol
 
 from jacobcli.errors import UsageError
 
 SKIPPED_DIRECTORIES = frozenset({"build", "install", "log", "node_modules", "venv", "__pycache__"})
-_XACRO_DIRECTIVES = frozenset(
-    {"macro", "property", "arg", "include", "if", "unless", "element", "attribute"}
-)
-_MAX_SNIFF_BYTES = 32 * 1024 * 1024
+CANDIDATE_SUFFIXES = (".urdf", ".xacro")
 
 
 class Discovery(NamedTuple):
-    """The robot files found, and the notes about what was skipped or matched nothing."""
+    """The files found in input order, which of them a sweep found, and notes about inputs.
+
+    ``swept`` holds the files found only by a directory walk or a glob (not named): those that
+    are not robots are skipped rather than reported.
+    """
 
     files: tuple[str, ...]
     notes: tuple[str, ...] = ()
+    swept: frozenset[str] = frozenset()
 
 
-def is_robot_file(path: Path) -> bool:
-    """True for ``.urdf`` files and xacro files that describe a robot (not macro libraries).
+class Excluding(Protocol):
+    """What discovery asks of ``exclude`` patterns (:class:`Exclusions`, or one per directory)."""
 
-    A xacro file that does not parse counts as a robot, so its error gets reported.
-    """
-    name = path.name
-    if name.endswith(".urdf"):
-        return True
-    if not name.endswith(".xacro"):
-        return False
-    try:
-        if path.stat().st_size > _MAX_SNIFF_BYTES:
-            return True
-        parser = etree.XMLParser(
-            resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False
-        )
-        root = etree.parse(str(path), parser).getroot()
-    except (OSError, etree.XMLSyntaxError):
-        return True
-    return _declares_robot(root)
+    def matches(self, path: str) -> bool:
+        """True when this file or directory itself is excluded."""
+        ...
+
+    def below(self, root: str, path: str) -> bool:
+        """True when ``path`` or a directory between ``root`` (not included) and it is excluded."""
+        ...
 
 
-def _declares_robot(root: etree._Element) -> bool:
-    if not isinstance(root.tag, str) or etree.QName(root).localname != "robot":
-        return False
-    stack = list(root)
-    while stack:
-        element = stack.pop()
-        if not isinstance(element.tag, str):
-            continue
-        qname = etree.QName(element)
-        if "xacro" in (qname.namespace or ""):
-            if qname.localname == "macro":
-                continue  # definitions are not the robot
-            if qname.localname not in _XACRO_DIRECTIVES:
-                return True  # a macro call
-        elif qname.localname == "link":
-            return True
-        stack.extend(element)
-    return False
+def is_candidate(path: Path) -> bool:
+    """True for the files a sweep considers: ``*.urdf`` and ``*.xacro`` (any case)."""
+    return path.name.lower().endswith(CANDIDATE_SUFFIXES)
 
 
-def discover(inputs: Sequence[str], exclude: Sequence[str] = ()) -> Discovery:
-    """Expand ``inputs`` (files, globs, directories, ``-``) into robot files, in order.
+def discover(
+    inputs: Sequence[str],
+    exclude: Sequence[str] | Excluding = (),
+    *,
+    force_exclude: bool = False,
+) -> Discovery:
+    """Expand ``inputs`` (files, globs, directories, ``-``) into candidate files, in order.
 
-    ``exclude`` holds globs: one without a ``/`` matches a file or directory name below a
-    walked directory or a glob's fixed part (``legacy``, ``*_old.urdf``); one with a ``/``
-    matches a whole path, relative ones against the working directory (``robots/legacy/*``).
+    ``exclude`` holds globs (or an :class:`Excluding` that knows each directory's patterns): one
+    without a ``/`` matches a file or directory name below a walked directory or a glob's fixed
+    part (``legacy``, ``*_old.urdf``); one with a ``/`` matches a whole path, relative ones
+    against the working directory (``robots/legacy/*``). With ``force_exclude`` a named file is
+    dropped too when it or a directory above it (below the working directory) is excluded.
 
     A path that does not exist (and is no glob) is a :class:`UsageError`.
     """
-    excluded = Exclusions(exclude)
+    excluded = exclude if not isinstance(exclude, Sequence) else Exclusions(exclude)
+    named: dict[str, None] = {}
     found: dict[str, None] = {}
     notes: list[str] = []
     for item in inputs:
         if item == "-":
             found.setdefault("-", None)
+            named.setdefault("-", None)
             continue
         path = Path(item)
         if path.is_dir():
             matches = _walk(path, excluded)
             if not matches:
-                notes.append(f"{item}: no URDF or robot xacro files in this directory")
+                notes.append(f"{item}: no URDF or xacro files in this directory")
         elif path.exists():
-            matches = [item] if is_robot_file(path) or not _is_xacro(path) else []
-            if not matches:
-                notes.append(f"{item}: skipped (a xacro macro file, not a robot)")
+            if force_exclude and excluded_by_name(item, excluded):
+                continue
+            found.setdefault(item, None)
+            named.setdefault(item, None)
+            continue
         elif glob.has_magic(item):
             fixed = fixed_prefix(item)
             matches = [
@@ -111,16 +101,30 @@ def discover(inputs: Sequence[str], exclude: Sequence[str] = ()) -> Discovery:
                 if not excluded.below(fixed, match) and _candidate(Path(match))
             ]
             if not matches:
-                notes.append(f"{item}: the pattern matched no robot files")
+                notes.append(f"{item}: the pattern matched no URDF or xacro files")
         else:
             raise UsageError(f"no such file or directory: {item}")
         for match in matches:
             found.setdefault(match, None)
-    return Discovery(files=tuple(found), notes=tuple(notes))
+    swept = frozenset(path for path in found if path not in named)
+    return Discovery(files=tuple(found), notes=tuple(notes), swept=swept)
+
+
+def excluded_by_name(path: str, excluded: Excluding) -> bool:
+    """True when a named file, or a directory above it below the working directory, is excluded."""
+    absolute = Path(os.path.abspath(path))
+    try:
+        relative = absolute.relative_to(Path.cwd())
+    except ValueError:
+        return excluded.matches(path)
+    return excluded.below(str(Path.cwd()), str(Path.cwd() / relative))
 
 
 class Exclusions:
     """``exclude`` globs split into name patterns and (absolute) path patterns."""
+
+    names: tuple[str, ...]
+    paths: tuple[str, ...]
 
     def __init__(self, patterns: Sequence[str]) -> None:
         self.names = tuple(p for p in patterns if "/" not in p)
@@ -175,15 +179,11 @@ def fixed_prefix(pattern: str) -> str:
     return os.path.join(*fixed) if fixed else "."
 
 
-def _is_xacro(path: Path) -> bool:
-    return path.name.endswith(".xacro")
-
-
 def _candidate(path: Path) -> bool:
-    return path.is_file() and is_robot_file(path)
+    return path.is_file() and is_candidate(path)
 
 
-def _walk(directory: Path, excluded: Exclusions) -> list[str]:
+def _walk(directory: Path, excluded: Excluding) -> list[str]:
     matches = []
     for current, subdirectories, names in os.walk(directory):
         subdirectories[:] = sorted(
@@ -197,9 +197,39 @@ def _walk(directory: Path, excluded: Exclusions) -> list[str]:
         for name in sorted(names):
             candidate = Path(current) / name
             if (
-                name.endswith((".urdf", ".xacro"))
+                is_candidate(candidate)
                 and not excluded.matches(str(candidate))
-                and _candidate(candidate)
+                and candidate.is_file()
             ):
                 matches.append(str(candidate))
     return matches
+
+
+class NearestExclusions:
+    """The ``exclude`` patterns of the configuration nearest to each path (cached per directory).
+
+    ``patterns_for(directory)`` returns that directory's patterns (names, and paths already
+    made absolute against their configuration's directory).
+    """
+
+    def __init__(self, patterns_for: Callable[[Path], Sequence[str]]) -> None:
+        self._patterns_for = patterns_for
+        self._cache: dict[Path, Exclusions] = {}
+
+    def _for(self, path: str) -> Exclusions:
+        directory = Path(os.path.abspath(path)).parent
+        if directory not in self._cache:
+            self._cache[directory] = Exclusions(self._patterns_for(directory))
+        return self._cache[directory]
+
+    def matches(self, path: str) -> bool:
+        """True when ``path`` is excluded by the patterns of the configuration nearest to it."""
+        return self._for(path).matches(path)
+
+    def below(self, root: str, path: str) -> bool:
+        """True when ``path`` or a directory between ``root`` (not included) and it is excluded."""
+        relative = os.path.relpath(path, root)
+        parts = Path(relative).parts
+        return any(
+            self.matches(os.path.join(root, *parts[: depth + 1])) for depth in range(len(parts))
+        )

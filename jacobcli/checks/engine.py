@@ -1,12 +1,17 @@
 """Checking one file: load it stage by stage and run every applicable rule.
 
 Stages: INPUT (read, expand xacro, strict parse; a :class:`~jacobcli.errors.JacobError` becomes
-``context.load_error``, which the input rules report), DESCRIPTION (the structure rules; an
-error-severity structure problem stops here, so an invalid tree never reaches Pinocchio) and
-MODEL (build the Pinocchio model, resolve the frames, run the model rules). The model is built
-before the input rules run, so a :class:`~jacobcli.errors.ModelBuildError` or an unknown
-``--frame`` is reported by them too. A rule that raises is reported as ``internal-error``
-naming the rule; the other rules still run.
+``context.load_error``, which the input rules report), DESCRIPTION (the structure rules) and
+MODEL (build the Pinocchio model, resolve the frames, run the model rules). Loading, the file's
+classification (robot or not) and which structural errors stop the model are
+:mod:`jacobcli.checks.stages`. The model is built before the input rules run, so a
+:class:`~jacobcli.errors.ModelBuildError` or an unknown ``--frame`` is reported by them too. A
+rule that raises is reported as ``internal-error`` naming the rule; the other rules still run.
+
+Every selected rule is in the result's ``runs``, ran or skipped with the reason. A file that is
+not a robot is reported by J004 when it was named on the command line, and comes back unchecked
+(counted as skipped) when a sweep found it. When selected rules could not run and no error
+finding says why (it was ignored or downgraded), J010 ``rules-not-run`` says so.
 """
 
 from __future__ import annotations
@@ -18,24 +23,46 @@ from enum import Enum
 from types import MappingProxyType
 from typing import Any, NamedTuple
 
+from jacobcli.checks.classify import Classification, FileKind
 from jacobcli.checks.model import CheckContext, Finding, Location, Rule, Severity, Stage
-from jacobcli.checks.report import FileResult, RuleRun, RunStatus
-from jacobcli.checks.selection import RuleSelection
-from jacobcli.errors import JacobError
-from jacobcli.loading.description import Description, UrdfJoint
+from jacobcli.checks.report import FileResult, RuleRun, RunStatus, checks_each_frame
+from jacobcli.checks.selection import RuleSelection, matches
+from jacobcli.checks.stages import NOT_LOADED, prepare, standard_input, static_links
+from jacobcli.errors import NotARobotError
 from jacobcli.loading.loader import LoadOptions
 
+__all__ = [
+    "CheckPlan",
+    "FileRequest",
+    "check_file",
+    "internal_error_rule",
+    "internal_finding",
+    "rules_not_run_rule",
+    "static_links",
+]
+
 INTERNAL_ERROR_NAME = "internal-error"
+RULES_NOT_RUN_NAME = "rules-not-run"
 Progress = Callable[[str], None]
 """Told what is about to run (``"running rule J201 (jacobian-fd-mismatch)"``), to name a crash."""
 
 
 class FileRequest(NamedTuple):
-    """One file to check: how to load it, which frames, and the settings rules see."""
+    """One file to check: how to load it, which frames, and the settings rules see.
+
+    ``named`` is False for a file found by a directory sweep or a glob (a file that is not a
+    robot is then skipped, not reported); ``stdin`` holds standard input's bytes for ``-``;
+    ``selection`` and ``fail_on`` come from the file's nearest configuration (None: the plan's).
+    """
 
     load_options: LoadOptions
     frames: tuple[str, ...] = ()
     settings: Mapping[str, Any] = MappingProxyType({})
+    named: bool = True
+    stdin: bytes | None = None
+    selection: RuleSelection | None = None
+    fail_on: Severity | None = None
+    config: str | None = None
 
 
 class CheckPlan(NamedTuple):
@@ -49,20 +76,37 @@ class CheckPlan(NamedTuple):
         return internal_error_rule(self.rules)
 
 
-def internal_error_rule(rules: Sequence[Rule] = ()) -> Rule:
-    """``internal-error`` from ``rules`` or the registry (a stand-in if neither has it)."""
+def _registered(rules: Sequence[Rule], name: str) -> Rule | None:
     for candidate in rules:
-        if candidate.name == INTERNAL_ERROR_NAME:
+        if candidate.name == name:
             return candidate
     from jacobcli.checks.registry import get_rule
 
-    return get_rule(INTERNAL_ERROR_NAME) or Rule(
-        id="J009",
-        name=INTERNAL_ERROR_NAME,
+    return get_rule(name)
+
+
+def internal_error_rule(rules: Sequence[Rule] = ()) -> Rule:
+    """``internal-error`` from ``rules`` or the registry (a stand-in if neither has it)."""
+    summary = "jacob itself failed: a rule crashed, or a native library crashed."
+    found = _registered(rules, INTERNAL_ERROR_NAME)
+    return found or _stand_in("J009", INTERNAL_ERROR_NAME, summary)
+
+
+def rules_not_run_rule(rules: Sequence[Rule] = ()) -> Rule:
+    """``rules-not-run`` (J010) from ``rules`` or the registry (a stand-in if neither has it)."""
+    return _registered(rules, RULES_NOT_RUN_NAME) or _stand_in(
+        "J010", RULES_NOT_RUN_NAME, "Selected rules could not run on this file."
+    )
+
+
+def _stand_in(rule_id: str, name: str, summary: str) -> Rule:
+    return Rule(
+        id=rule_id,
+        name=name,
         severity=Severity.ERROR,
         stage=Stage.INPUT,
-        summary="jacob itself failed: a rule crashed, or a native library crashed.",
-        doc="jacob itself failed: a rule crashed, or a native library crashed.",
+        summary=summary,
+        doc=summary,
         options={},
         check=lambda context, options: (),
     )
@@ -80,7 +124,8 @@ def check_file(
     started = time.monotonic()
     tell = progress or (lambda what: None)
     location = request.load_options.location
-    rules = plan.selection.rules_for(plan.rules, location)
+    selection = request.selection or plan.selection
+    rules = selection.rules_for(plan.rules, location)
     internal = plan.internal_rule()
     context = CheckContext(
         file=location,
@@ -88,120 +133,139 @@ def check_file(
         settings=request.settings,
         rule_ids=frozenset(r.id for r in rules),
     )
-    findings: list[Finding] = []
-    skip_reason, frames_note = _load(context, request, internal, findings, tell)
-    display = context.description.display_name if context.description else location
-    runs: list[RuleRun] = []
-
-    input_rules = [r for r in rules if r.stage is Stage.INPUT]
-    before = len(findings)
-    _run_rules(input_rules, context, internal, display, findings, runs, tell)
-    if context.load_error is not None and len(findings) == before:
-        findings.append(
-            internal.finding(
-                " ".join(context.load_error.message.split()),
-                Location(file=context.load_error.file or display, line=context.load_error.line),
-                error_type=type(context.load_error).__name__,
-            )
+    with standard_input(request.stdin):
+        prepared = prepare(context, request.frames, rules, selection, tell)
+    display = context.description.display_name if context.description else _shown(location)
+    classification = prepared.classification
+    if classification is not None and not request.named:
+        return FileResult(
+            path=display,
+            findings=(),
+            kind=classification.kind,
+            checked=False,
+            skip_reason=classification.reason,
+            seconds=time.monotonic() - started,
+            config=request.config,
         )
-    later = {
-        Stage.DESCRIPTION: None if context.description else "the file did not load",
-        Stage.MODEL: None if context.robot else skip_reason,
-    }
+    findings: list[Finding] = []
+    if prepared.crashed is not None:
+        findings.append(_crash(internal, display, *prepared.crashed))
+    if classification is not None:
+        context.load_error = _not_a_robot(classification, display)
+    runs: list[RuleRun] = []
+    _run_input_stage(rules, context, internal, display, findings, runs, tell)
+    if classification is not None:
+        not_robot = f"not a robot ({classification.kind.label.removesuffix('s')})"
+        later = {Stage.DESCRIPTION: not_robot, Stage.MODEL: not_robot}
+    else:
+        later = {
+            Stage.DESCRIPTION: None if context.description else NOT_LOADED,
+            Stage.MODEL: prepared.model_skipped,
+        }
     for stage, reason in later.items():
         stage_rules = [r for r in rules if r.stage is stage]
-        if reason is None:
-            note = frames_note if stage is Stage.MODEL else None
-            _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
-        else:
+        if reason is not None:
             runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, reason) for r in stage_rules)
+            continue
+        if stage is Stage.MODEL and not context.frames:
+            idle = [r for r in stage_rules if checks_each_frame(r)]
+            why = _no_frames(prepared.frames_note)
+            runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, why) for r in idle)
+            stage_rules = [r for r in stage_rules if r not in idle]
+        note = prepared.frames_note if stage is Stage.MODEL else None
+        _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
+    reported = [selection.apply_severity(f) for f in findings]
+    if classification is None:
+        reported.extend(_rules_not_run(plan, selection, location, display, reported, runs))
     return FileResult(
         path=display,
-        findings=tuple(plan.selection.apply_severity(f) for f in findings),
+        findings=tuple(reported),
         runs=tuple(runs),
         frames=tuple(frame.name for frame in context.frames),
         sha256=context.description.sha256 if context.description else None,
         seconds=time.monotonic() - started,
+        kind=classification.kind if classification else FileKind.ROBOT,
+        notes=(prepared.frames_note,) if prepared.frames_note else (),
+        fail_on=request.fail_on,
+        config=request.config,
     )
 
 
-def _load(
+def _shown(location: str) -> str:
+    return "<stdin>" if location == "-" else location
+
+
+def _not_a_robot(classification: Classification, display: str) -> NotARobotError:
+    error = NotARobotError(classification.reason, file=display)
+    error.kind = classification.kind.value  # type: ignore[attr-defined]  # J004's data
+    return error
+
+
+def _run_input_stage(
+    rules: Sequence[Rule],
     context: CheckContext,
-    request: FileRequest,
     internal: Rule,
+    display: str,
     findings: list[Finding],
+    runs: list[RuleRun],
     tell: Progress,
-) -> tuple[str | None, str | None]:
-    """Load description, model and frames into ``context``.
-
-    Returns:
-        Why the MODEL stage is skipped (None: it runs), and a note on the frames: without
-        ``--frame`` the leaf links are checked, except those no joint moves (no moving joint
-        between them and the root, and a fixed root joint), whose Jacobian is zero whatever
-        the model: a 9000-link fixed star is checked in no time, and the note says so.
-    """
-    from jacobcli.loading.loader import load_description, robot_from_description
-
-    options = request.load_options
-    note = None
-    try:
-        tell("reading and parsing the file")
-        context.description = load_description(options, raise_on_error=False)
-    except JacobError as error:
-        context.load_error = error
-        return "the file did not load", None
-    except MemoryError:
-        raise  # the batch runner reports the memory budget by name
-    except Exception as error:  # a bug in the loader: report it, check the other files
-        findings.append(_crash(internal, context.file, "loading the file", error))
-        return "the file did not load", None
-    description = context.description
-    if any(getattr(p, "severity", None) == "error" for p in description.problems):
-        return "the description has structural errors", None
-    try:
-        tell("building the Pinocchio model")
-        context.robot = robot_from_description(description, options)
-    except JacobError as error:
-        context.load_error = error
-        return "the Pinocchio model did not build", None
-    except MemoryError:
-        raise
-    except Exception as error:
-        findings.append(_crash(internal, description.display_name, "building the model", error))
-        return "the Pinocchio model did not build", None
-    names = request.frames
-    if not names:
-        static = static_links(description, context.robot.root_joint)
-        names = tuple(n for n in context.robot.leaf_links() if n not in static)
-        skipped = len(context.robot.leaf_links()) - len(names)
-        if skipped:
-            note = f"{skipped} leaf link(s) moved by no joint not checked (zero Jacobian)"
-    frames = []
-    for name in names:
-        try:
-            frames.append(context.robot.frame(name))
-        except JacobError as error:
-            context.load_error = context.load_error or error
-    context.frames = tuple(frames)
-    return None, note
+) -> None:
+    """Run the input rules; a load error no input rule reported becomes an internal error."""
+    input_rules = [r for r in rules if r.stage is Stage.INPUT]
+    before = len(findings)
+    _run_rules(input_rules, context, internal, display, findings, runs, tell)
+    error = context.load_error
+    if error is not None and len(findings) == before:
+        findings.append(
+            internal.finding(
+                " ".join(error.message.split()),
+                Location(file=error.file or display, line=error.line),
+                error_type=type(error).__name__,
+            )
+        )
 
 
-def static_links(description: Description, root_joint: str) -> frozenset[str]:
-    """Links with only fixed joints between them and the root, under a fixed root joint.
+def _no_frames(note: str | None) -> str:
+    if note:
+        return f"no frame to check: every leaf link is fixed to the root ({note})"
+    return "no frame to check"
 
-    No joint moves such a link: its Jacobian is zero in every configuration.
-    """
-    if root_joint != "fixed":
-        return frozenset()
-    below: dict[str, list[UrdfJoint]] = {}
-    for joint in description.joints:
-        below.setdefault(joint.parent, []).append(joint)
-    static, todo = set(), [description.root_link]
-    while todo:  # iterative: a 1000-deep chain must not recurse
-        link = todo.pop()
-        static.add(link)
-        todo.extend(j.child for j in below.get(link, ()) if j.type == "fixed")
-    return frozenset(static)
+
+def _rules_not_run(
+    plan: CheckPlan,
+    selection: RuleSelection,
+    location: str,
+    display: str,
+    reported: Sequence[Finding],
+    runs: Sequence[RuleRun],
+) -> list[Finding]:
+    """J010 when selected rules could not run and no error finding says why."""
+    blocked = [
+        run
+        for run in runs
+        if run.status is RunStatus.SKIPPED and not (run.reason or "").startswith("no frame")
+    ]
+    if not blocked or any(f.severity is Severity.ERROR for f in reported):
+        return []
+    rule = rules_not_run_rule(plan.rules)
+    ignored = (*selection.ignore, *selection.ignored_for(location))
+    if any(matches(rule.id, rule.name, key) for key in ignored):
+        return []
+    reason = blocked[0].reason or "not run"
+    ids = [run.rule_id for run in blocked]
+    finding = rule.finding(
+        f"{len(ids)} selected rule{'' if len(ids) == 1 else 's'} did not run "
+        f"({_id_list(ids)}): {reason}",
+        Location(file=display),
+        rules=ids,
+        reason=reason,
+    )
+    return [selection.apply_severity(finding)]
+
+
+def _id_list(ids: Sequence[str], shown: int = 8) -> str:
+    head = ", ".join(ids[:shown])
+    return head + (f" and {len(ids) - shown} more" if len(ids) > shown else "")
 
 
 def _run_rules(

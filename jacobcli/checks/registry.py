@@ -15,6 +15,7 @@ from jacobcli.checks.model import CheckFunction, Rule, Severity, Stage
 
 RULE_MODULES: tuple[str, ...] = (
     "rules_input",
+    "rules_gate",
     "rules_structure",
     "rules_structure_values",
     "rules_assets",

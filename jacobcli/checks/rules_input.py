@@ -63,6 +63,8 @@ def _error_data(error: JacobError) -> dict[str, Any]:
         return {"package": error.package, "searched": list(error.searched)}
     if isinstance(error, ResourceLimitError):
         return {"limit": error.limit}
+    if isinstance(error, NotARobotError):
+        return {"kind": getattr(error, "kind", "macro-library")}
     rule_id = getattr(error, "rule_id", None)
     return {"structure_rule": rule_id} if rule_id else {}
 
@@ -135,17 +137,23 @@ def package_not_found(context: CheckContext, options: Mapping[str, Any]) -> Iter
     return _report("J003", context)
 
 
-@rule("J004", "not-a-robot", severity=Severity.INFO, stage=Stage.INPUT)
+@rule("J004", "not-a-robot", severity=Severity.ERROR, stage=Stage.INPUT)
 def not_a_robot(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
-    """The xacro file expands to no links: a macro library meant to be included.
+    """A file named on the command line is not a robot, so nothing in it was checked.
 
-    What: expansion succeeded but produced a ``<robot>`` without any ``<link>`` (only macro and
-    property definitions).
+    What: the file expands to no ``<link>`` (a xacro macro library), fails to expand only
+    because it uses macros or properties its includer defines (an include fragment), or is an
+    SRDF (``*.srdf``, ``*.srdf.xacro``, MoveIt's ``<group>``/``<disable_collisions>``
+    elements). The message says which and why; ``data.kind`` is ``macro-library``,
+    ``fragment`` or ``srdf``. Whether a file is a robot is decided by what it expands to, not by
+    its top-level elements: a top level that only includes the file building the robot is a
+    robot. Directory sweeps and globs skip these files and count them instead.
 
-    Why: this is normal for ``macros.xacro``-style files, so it is information, not a failure:
-    check the top-level xacro that includes it instead.
+    Why: an error by default, because the gate must never be green for a file it was asked to
+    check and did not: check the top-level file that includes it instead. Batches that name
+    every changed file (the pre-commit hook) report it as info with ``--severity J004=info``.
 
-    Failing (info)::
+    Failing::
 
         <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
           <xacro:macro name="segment" params="name"><link name="${name}"/></xacro:macro>

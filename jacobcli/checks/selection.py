@@ -30,17 +30,28 @@ class SelectorError(ValueError):
 def check_selector(key: str, rules: Sequence[Rule]) -> str:
     """Return ``key`` normalised (ids upper-case), or raise :class:`SelectorError`."""
     text = key.strip()
-    if text.upper() == "ALL" or _PREFIX.match(text.upper()):
-        return text.upper()
-    if _ID.match(text.upper()):
-        if any(rule.id == text.upper() for rule in rules):
-            return text.upper()
-        raise SelectorError(f"unknown rule id '{text}'")
+    upper = text.upper()
+    if upper in ("ALL", "J"):
+        return upper
+    if _PREFIX.match(upper):
+        if any(rule.id.startswith(upper) for rule in rules):
+            return upper
+        raise SelectorError(f"no rule id starts with '{text}' ({_id_range(rules)})")
+    if _ID.match(upper):
+        if any(rule.id == upper for rule in rules):
+            return upper
+        raise SelectorError(f"unknown rule id '{text}' ({_id_range(rules)})")
     if any(rule.name == text for rule in rules):
         return text
     raise SelectorError(
         f"unknown rule '{text}' (expected an id like J201, a prefix like J2, or a name)"
     )
+
+
+def _id_range(rules: Sequence[Rule]) -> str:
+    """``rules are J001-J401`` (or ``no rules``), for the message of an unknown selector."""
+    ids = sorted(rule.id for rule in rules)
+    return f"rules are {ids[0]}-{ids[-1]}; jacob rule --all lists them" if ids else "no rules"
 
 
 def matches(rule_id: str, rule_name: str, key: str) -> bool:

@@ -128,4 +128,8 @@ def _layer_error(layer: Settings, key: str, message: str, origin: str) -> Settin
     if layer.source is not None:
         prefix = "tool.jacob." if layer.source.endswith("pyproject.toml") else ""
         return SettingsError(f"{prefix}{key}: {message}", file=layer.source)
+    if origin == "the command line":
+        return SettingsError(f"--{key}: {message}")
+    if origin == "the environment" and key in ("select", "ignore"):
+        return SettingsError(f"JACOB_{key.upper()}: {message}")
     return SettingsError(f"{key} ({origin}): {message}")

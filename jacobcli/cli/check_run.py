@@ -1,4 +1,4 @@
-"""The body of ``jacob check``: settings layers, targets, the batch run and the report.
+"""The body of ``jacob check``: settings per file, targets, the batch run and the report.
 
 Imported by :mod:`jacobcli.cli.cmd_check` inside the command, never at ``jacob --help`` time.
 """
@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import NamedTuple, TextIO
 
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
-from jacobcli.checks.discovery import Exclusions, discover, fixed_prefix
-from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule
+from jacobcli.checks.discovery import NearestExclusions, discover, fixed_prefix
+from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule, rules_not_run_rule
 from jacobcli.checks.model import Rule
 from jacobcli.checks.registry import all_rules
 from jacobcli.checks.report import CheckReport
@@ -24,17 +24,15 @@ from jacobcli.checks.settings import (
     RobotEntry,
     Settings,
     environment_settings,
-    find_config,
-    load_config,
     parse_severity,
     parse_size,
-    resolve,
     split_list,
-    validate_rule_keys,
 )
+from jacobcli.checks.settings_lookup import ConfigLookup
 from jacobcli.cli import collector
 from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import InputError, UsageError
+from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
 from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
 from jacobcli.output.text import plain
@@ -70,6 +68,7 @@ class CheckArgs(NamedTuple):
     config_file: Path | None = None
     no_config: bool = False
     exclude: tuple[str, ...] = ()
+    force_exclude: bool = False
 
 
 def command_line_settings(args: CheckArgs) -> Settings:
@@ -112,57 +111,61 @@ def command_line_settings(args: CheckArgs) -> Settings:
     )
 
 
-def file_settings(args: CheckArgs) -> Settings:
-    """The configuration file's layer (empty with ``--no-config`` or when none is found)."""
-    if args.no_config:
-        return Settings()
-    if args.config_file is not None:
-        if not args.config_file.is_file():
-            raise UsageError(f"--config-file {args.config_file}: no such file")
-        return load_config(args.config_file)
-    first = next((i for i in args.inputs if i != "-" and not glob.has_magic(i)), None)
-    start = Path(first) if first and Path(first).exists() else Path.cwd()
-    found = find_config(start)
-    return load_config(found) if found else Settings()
-
-
-def resolved_settings(args: CheckArgs, rules: Sequence[Rule]) -> Settings:
-    """Command line > environment > file, every rule key checked against the registry."""
-    return resolve(
-        validate_rule_keys(command_line_settings(args), rules, "the command line"),
-        validate_rule_keys(environment_settings(os.environ), rules, "the environment"),
-        validate_rule_keys(file_settings(args), rules, "the configuration"),
+def config_lookup(args: CheckArgs, rules: Sequence[Rule]) -> ConfigLookup:
+    """The per-file settings of this run: command line > environment > nearest configuration."""
+    if args.config_file is not None and not args.config_file.is_file():
+        raise UsageError(f"--config-file {args.config_file}: no such file")
+    return ConfigLookup(
+        command_line_settings(args),
+        environment_settings(os.environ),
+        rules,
+        config_file=args.config_file,
+        no_config=args.no_config,
     )
 
 
-def targets(args: CheckArgs, settings: Settings) -> tuple[list[str], list[str]]:
-    """The files to check and notes about skipped inputs."""
-    exclude = settings.exclude or ()
+class Targets(NamedTuple):
+    """The files to check, those a sweep found (not named), and notes about the inputs."""
+
+    files: list[str]
+    swept: frozenset[str]
+    notes: list[str]
+
+
+def targets(args: CheckArgs, settings: Settings, configs: ConfigLookup) -> Targets:
+    """The files to check (from the command line, else the configured robots)."""
+    exclusions = NearestExclusions(configs.exclude_patterns)
     if args.inputs:
-        found = discover(args.inputs, exclude)
-        return list(found.files), list(found.notes)
+        found = discover(args.inputs, exclusions, force_exclude=args.force_exclude)
+        return Targets(list(found.files), found.swept, list(found.notes))
     if not settings.robots:
         raise UsageError(
             "nothing to check: pass URDF/xacro files or directories, or list robots in "
             "[tool.jacob] (pyproject.toml) or jacob.toml"
         )
-    excluded = Exclusions(exclude)
     files: list[str] = []
+    swept: set[str] = set()
     notes: list[str] = []
     for entry in settings.robots:
+        pattern = glob.has_magic(entry.path)
         matches = (
             [
                 match
                 for match in sorted(glob.glob(entry.path, recursive=True))
-                if not excluded.below(fixed_prefix(entry.path), match)
+                if not exclusions.below(fixed_prefix(entry.path), match)
             ]
-            if glob.has_magic(entry.path)
+            if pattern
             else [entry.path]
         )
         if not matches:
             notes.append(f"{_shown(entry.path)}: the configured pattern matched no files")
-        files.extend(_shown(m) for m in matches if _shown(m) not in files)
-    return files, notes
+        for match in matches:
+            shown = _shown(match)
+            if shown not in files:
+                files.append(shown)
+                if pattern:
+                    swept.add(shown)
+    return Targets(files, frozenset(swept), notes)
 
 
 def _shown(path: str) -> str:
@@ -173,9 +176,28 @@ def _shown(path: str) -> str:
         return path
 
 
-def file_request(args: CheckArgs, settings: Settings, location: str) -> FileRequest:
+def selection_of(settings: Settings) -> RuleSelection:
+    """The rule selection of one file's settings (per-file ignores relative to its config)."""
+    return RuleSelection(
+        select=settings.select or (),
+        ignore=settings.ignore or (),
+        severity=settings.severity or {},
+        per_file_ignores=settings.per_file_ignores or (),
+        root=str(Path(settings.source).parent) if settings.source else None,
+    )
+
+
+def file_request(
+    args: CheckArgs,
+    settings: Settings,
+    location: str,
+    *,
+    named: bool = True,
+    stdin: bytes | None = None,
+    run_robots: Sequence[RobotEntry] = (),
+) -> FileRequest:
     """How to load and check one file: command line over its configured robot entry."""
-    entry = _entry_for(settings.robots, location) or RobotEntry(path=location)
+    entry = _entry_for((*settings.robots, *run_robots), location) or RobotEntry(path=location)
     untrusted = args.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
     mimic = args.mimic if args.mimic is not None else entry.mimic
     options = LoadOptions(
@@ -188,13 +210,37 @@ def file_request(args: CheckArgs, settings: Settings, location: str) -> FileRequ
         mimic=True if mimic is None else mimic,
         untrusted=untrusted,
     )
-    return FileRequest(options, args.frames or entry.frames, settings.rule_settings())
+    return FileRequest(
+        options,
+        args.frames or entry.frames,
+        settings.rule_settings(),
+        named=named,
+        stdin=stdin,
+        selection=selection_of(settings),
+        fail_on=settings.fail_on,
+        config=settings.source,
+    )
 
 
 def _entry_for(robots: Sequence[RobotEntry], location: str) -> RobotEntry | None:
     if location == "-":
         return None
     return next((entry for entry in robots if entry.matches(Path(location))), None)
+
+
+def read_standard_input(max_bytes: int = DEFAULT_LIMITS.max_bytes) -> bytes:
+    """Standard input's bytes, read once before the files are checked in forked children.
+
+    At most ``max_bytes + 1`` are read, so the size limit is still reported by the loader.
+    """
+    if sys.stdin is None or sys.stdin.isatty():
+        raise UsageError(
+            "'-' reads the robot from standard input, which is a terminal: pipe or redirect "
+            "a file into jacob (jacob check - < robot.urdf), or give its path"
+        )
+    stream = getattr(sys.stdin, "buffer", None)
+    data = stream.read(max_bytes + 1) if stream is not None else sys.stdin.read().encode()
+    return bytes(data)
 
 
 def run(args: CheckArgs) -> int:
@@ -208,24 +254,30 @@ def run(args: CheckArgs) -> int:
     if args.output is not None and not args.output.parent.is_dir():
         raise UsageError(f"-o {args.output}: no directory {args.output.parent} to write it in")
     rules = all_rules()
-    settings = resolved_settings(args, rules)
+    configs = config_lookup(args, rules)
+    settings = configs.for_run()
     default_format = "table" if (args.output is None and sys.stdout.isatty()) else "concise"
     name = settings.output_format or default_format
     if name not in FORMATS:
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
-    files, notes = targets(args, settings)
+    found = targets(args, settings, configs)
     if not args.quiet:
-        for note in notes:
+        for note in found.notes:
             sys.stderr.write(f"jacob: warning: {note}\n")
-    selection = RuleSelection(
-        select=settings.select or (),
-        ignore=settings.ignore or (),
-        severity=settings.severity or {},
-        per_file_ignores=settings.per_file_ignores or (),
-        root=str(Path(settings.source).parent) if settings.source else None,
-    )
-    plan = CheckPlan(rules=tuple(rules), selection=selection)
-    requests = [file_request(args, settings, location) for location in files]
+    stdin = read_standard_input() if "-" in found.files else None
+    per_file = {location: configs.for_file(location) for location in found.files}
+    requests = [
+        file_request(
+            args,
+            per_file[location],
+            location,
+            named=location not in found.swept,
+            stdin=stdin if location == "-" else None,
+            run_robots=settings.robots,
+        )
+        for location in found.files
+    ]
+    plan = CheckPlan(rules=tuple(rules), selection=selection_of(settings))
     budget = Budget(
         seconds=settings.file_timeout or DEFAULT_FILE_TIMEOUT,
         memory=settings.file_memory or DEFAULT_FILE_MEMORY,
@@ -241,13 +293,9 @@ def run(args: CheckArgs) -> int:
     )
     if show_progress:
         sys.stderr.write("\r\x1b[K")
-    taking_part = selection.selected(rules)
-    internal = internal_error_rule(rules)
-    if internal not in taking_part:
-        taking_part.append(internal)
     report = CheckReport(
         files=tuple(results),
-        rules=tuple(sorted(taking_part, key=lambda r: r.id)),
+        rules=taking_part(rules, [r.selection or plan.selection for r in requests]),
         fail_on=settings.fail_on or parse_severity("error"),
         exit_zero=args.exit_zero,
         settings={**settings.used(), "file_timeout": budget.seconds, "file_memory": budget.memory},
@@ -255,6 +303,16 @@ def run(args: CheckArgs) -> int:
     style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
     _write(report, name, style, args.output)
     return int(report.exit_code())
+
+
+def taking_part(rules: Sequence[Rule], selections: Sequence[RuleSelection]) -> tuple[Rule, ...]:
+    """The rules selected for any file, plus internal-error and rules-not-run, by id."""
+    chosen: dict[str, Rule] = {}
+    for selection in selections or [RuleSelection()]:
+        chosen.update((rule.id, rule) for rule in selection.selected(rules))
+    for always in (internal_error_rule(rules), rules_not_run_rule(rules)):
+        chosen.setdefault(always.id, always)
+    return tuple(chosen[key] for key in sorted(chosen))
 
 
 def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | None) -> None:

@@ -23,7 +23,7 @@ def check_command(
         list[str] | None,
         typer.Argument(
             metavar="FILES",
-            help="URDF/xacro files, directories or globs (default: the robots in the config).",
+            help="URDF/xacro files, directories, globs or - (stdin); default: configured robots.",
             show_default=False,
         ),
     ] = None,
@@ -71,6 +71,12 @@ def check_command(
             help="Glob of paths skipped in directories and globs (repeatable).",
         ),
     ] = [],  # noqa: B006
+    force_exclude: Annotated[
+        bool,
+        input_option(
+            "--force-exclude", help="Apply exclude to files named explicitly too (pre-commit)."
+        ),
+    ] = False,
     untrusted: Annotated[
         bool,
         input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
@@ -173,6 +179,7 @@ def check_command(
             config_file=config_file,
             no_config=no_config,
             exclude=tuple(exclude),
+            force_exclude=force_exclude,
         )
     )
 

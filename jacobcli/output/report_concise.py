@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, TextIO
 
-from jacobcli.output.reporters import ReportStyle, summary_line
+from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line, summary_line
 from jacobcli.output.text import plain
 
 if TYPE_CHECKING:
@@ -29,8 +29,16 @@ def finding_line(finding: Finding) -> str:
 
 
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
-    """Write every finding, then (unless quiet) the summary line."""
+    """Write every finding, the rules that did not run, then (unless quiet) the summary line.
+
+    With ``--verbose`` each file a sweep skipped (not a robot) gets a line with the reason.
+    """
     for finding in report.findings():
         stream.write(finding_line(finding) + "\n")
+    for group in report.not_run():
+        stream.write(one_line(not_run_line(group)) + "\n")
+    if style.verbose:
+        for result in report.skipped():
+            stream.write(one_line(skipped_line(result)) + "\n")
     if not style.quiet:
         stream.write(summary_line(report) + "\n")

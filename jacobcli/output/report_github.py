@@ -1,7 +1,8 @@
 """``--format github``: GitHub Actions workflow commands, most severe first.
 
 GitHub shows at most 10 error and 10 warning annotations per step; the last line says how
-many more are only in the log. Values are escaped as the runner expects (``%``, CR and LF
+many more are only in the log. Selected rules that did not run are a ``notice`` per file and
+reason. Values are escaped as the runner expects (``%``, CR and LF
 everywhere; ``:`` and ``,`` too inside properties).
 """
 
@@ -10,12 +11,12 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, TextIO
 
 from jacobcli.checks.model import Severity
-from jacobcli.output.reporters import ReportStyle, summary_line
+from jacobcli.output.reporters import ReportStyle, not_run_line, summary_line
 from jacobcli.output.text import plain
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding
-    from jacobcli.checks.report import CheckReport
+    from jacobcli.checks.report import CheckReport, NotRun
 
 ANNOTATION_CAP = 10
 COMMANDS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "notice"}
@@ -41,11 +42,20 @@ def annotation(finding: Finding) -> str:
     return f"::{COMMANDS[finding.severity]} {','.join(properties)}::{escape_data(finding.message)}"
 
 
+def not_run_annotation(group: NotRun) -> str:
+    """``::notice file=...,title=jacob: rules not run::N rules not run (...): reason``."""
+    properties = f"file={escape_property(group.path)},title={escape_property('rules not run')}"
+    message = not_run_line(group).removeprefix(f"{group.path}: ")
+    return f"::notice {properties}::{escape_data(message)}"
+
+
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
-    """Write the annotations, the count of capped ones and the summary line."""
+    """Write the annotations, the rules that did not run, the capped count and the summary."""
     findings = sorted(report.findings(), key=lambda f: -f.severity.rank)
     for finding in findings:
         stream.write(annotation(finding) + "\n")
+    for group in report.not_run():
+        stream.write(not_run_annotation(group) + "\n")
     hidden = {
         severity: max(0, sum(1 for f in findings if f.severity is severity) - ANNOTATION_CAP)
         for severity in (Severity.ERROR, Severity.WARNING)

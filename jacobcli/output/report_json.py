@@ -45,8 +45,11 @@ def rule_json(rule: Rule) -> dict[str, Any]:
 def _file_json(result: FileResult) -> dict[str, Any]:
     return {
         "path": result.path,
+        "kind": result.kind.value,
         "sha256": result.sha256,
+        "config": result.config,
         "frames": list(result.frames),
+        "notes": list(result.notes),
         "findings": [finding_json(f) for f in result.findings],
         "rules": [
             {
@@ -61,7 +64,12 @@ def _file_json(result: FileResult) -> dict[str, Any]:
 
 
 def check_result(report: CheckReport) -> dict[str, Any]:
-    """The ``result`` of the check envelope: summary, files and the rules that took part."""
+    """The ``result`` of the check envelope.
+
+    ``summary``, the checked ``files`` (each rule's status and reason in ``rules``), the
+    selected rules that did not run (``not_run``, per file and reason), the files a sweep
+    skipped as not robots (``skipped``) and the rules that took part (``rules``).
+    """
     summary = report.summary()
     return {
         "summary": {
@@ -73,8 +81,21 @@ def check_result(report: CheckReport) -> dict[str, Any]:
             "by_rule": dict(summary.by_rule),
             "fail_on": report.fail_on.value,
             "exit_code": int(report.exit_code()),
+            "robots": summary.robots,
+            "skipped": dict(summary.skipped),
+            "rules_not_run": summary.rules_not_run,
+            "files_with_rules_not_run": summary.files_with_rules_not_run,
+            "complete": report.complete(),
         },
-        "files": [_file_json(result) for result in report.files],
+        "files": [_file_json(result) for result in report.checked()],
+        "not_run": [
+            {"path": group.path, "reason": group.reason, "rules": list(group.rule_ids)}
+            for group in report.not_run()
+        ],
+        "skipped": [
+            {"path": result.path, "kind": result.kind.value, "reason": result.skip_reason}
+            for result in report.skipped()
+        ],
         "rules": [rule_json(rule) for rule in report.rules],
     }
 

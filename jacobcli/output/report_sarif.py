@@ -1,4 +1,8 @@
-"""``--format sarif``: SARIF 2.1.0 for GitHub code scanning, rule metadata from the registry."""
+"""``--format sarif``: SARIF 2.1.0 for GitHub code scanning, rule metadata from the registry.
+
+Selected rules that did not run, and files a sweep skipped as not robots, are the invocation's
+``toolExecutionNotifications`` (warning and note).
+"""
 
 from __future__ import annotations
 
@@ -8,7 +12,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 from jacobcli import __version__
 from jacobcli.checks.model import Severity
 from jacobcli.output.jsonable import dumps_strict
-from jacobcli.output.reporters import ReportStyle
+from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding, Rule
@@ -59,6 +63,34 @@ def _result(finding: Finding, index: dict[str, int]) -> dict[str, Any]:
     return result
 
 
+def _notifications(report: CheckReport) -> list[dict[str, Any]]:
+    """Selected rules that did not run (warning) and files skipped as not robots (note)."""
+    notes: list[dict[str, Any]] = []
+    for group in report.not_run():
+        notes.append(
+            {
+                "level": "warning",
+                "message": {"text": not_run_line(group)},
+                "locations": [_file_location(group.path)],
+                "properties": {"rules": list(group.rule_ids), "reason": group.reason},
+            }
+        )
+    for result in report.skipped():
+        notes.append(
+            {
+                "level": "note",
+                "message": {"text": skipped_line(result)},
+                "locations": [_file_location(result.path)],
+                "properties": {"kind": result.kind.value},
+            }
+        )
+    return notes
+
+
+def _file_location(path: str) -> dict[str, Any]:
+    return {"physicalLocation": {"artifactLocation": {"uri": artifact_uri(path)}}}
+
+
 def sarif_document(report: CheckReport) -> dict[str, Any]:
     """The SARIF log of a report."""
     index = {rule.id: i for i, rule in enumerate(report.rules)}
@@ -76,7 +108,12 @@ def sarif_document(report: CheckReport) -> dict[str, Any]:
                     }
                 },
                 "results": [_result(f, index) for f in report.findings()],
-                "invocations": [{"executionSuccessful": True}],
+                "invocations": [
+                    {
+                        "executionSuccessful": True,
+                        "toolExecutionNotifications": _notifications(report),
+                    }
+                ],
             }
         ],
     }

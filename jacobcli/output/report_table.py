@@ -9,7 +9,7 @@ from rich.table import Table
 from jacobcli.checks.model import Severity
 from jacobcli.checks.report import RunStatus
 from jacobcli.output.console import make_console
-from jacobcli.output.reporters import ReportStyle, summary_line
+from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line, summary_line
 from jacobcli.output.text import safe
 
 if TYPE_CHECKING:
@@ -43,22 +43,40 @@ def _run_state(run: RuleRun) -> str:
 
 
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
-    """Write one block per file (files without findings as one line unless quiet)."""
+    """Write one block per checked file, the rules that did not run, skipped files, a summary.
+
+    A file without findings whose rules all ran is one ``ok`` line (none when quiet). Rules
+    that did not run are listed under their file with the reason whatever the verbosity;
+    ``--verbose`` adds every rule run and each file a sweep skipped.
+    """
     console = make_console(style.color, file=stream)
-    for result in report.files:
+    not_run = report.not_run()
+    for result in report.checked():
         frames = f" [dim](frames: {safe(', '.join(result.frames))})[/]" if result.frames else ""
-        if not result.findings:
-            if not style.quiet:
-                console.print(f"[green]ok[/] {safe(result.path)}{frames}")
-        else:
+        own = [group for group in not_run if group.path == result.path]
+        if result.findings:
             console.print(f"[bold]{safe(result.path)}[/]{frames}")
             console.print(_findings_table(result))
+        elif own:
+            console.print(f"[yellow]incomplete[/] {safe(result.path)}{frames}")
+        elif not style.quiet:
+            console.print(f"[green]ok[/] {safe(result.path)}{frames}")
+        for group in own:
+            console.print(
+                f"  [yellow]{safe(not_run_line(group).removeprefix(group.path + ': '))}[/]"
+            )
+        if not style.quiet:
+            for note in result.notes:
+                console.print(f"  [dim]{safe(note)}[/]")
         if style.verbose:
             for run in result.runs:
                 state = _run_state(run)
                 console.print(f"  [dim]{run.rule_id} {safe(run.rule_name)}: {safe(state)}[/]")
+    if style.verbose:
+        for result in report.skipped():
+            console.print(f"[dim]{safe(skipped_line(result))}[/]")
     summary = report.summary()
-    colour = "red" if report.exit_code() else "green"
+    colour = "red" if report.exit_code() else ("green" if report.complete() else "yellow")
     if summary.by_rule and not style.quiet:
         counts = ", ".join(f"{rule_id} x{count}" for rule_id, count in summary.by_rule.items())
         console.print(f"[dim]by rule: {counts}[/]")

@@ -1,7 +1,10 @@
 """The ``jacob check`` report formats by name, and what they share.
 
 Each ``report_<name>`` module has ``write(report, stream, style)``; it renders and computes
-nothing beyond ordering and escaping.
+nothing beyond ordering and escaping. What every format shows besides findings (the rules
+that did not run, the files skipped as not robots) comes from the report model
+(:meth:`~jacobcli.checks.report.CheckReport.not_run`, ``summary().skipped``) through the
+helpers here.
 """
 
 from __future__ import annotations
@@ -11,7 +14,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, NamedTuple, TextIO
 
 if TYPE_CHECKING:
-    from jacobcli.checks.report import CheckReport
+    from jacobcli.checks.report import CheckReport, FileResult, NotRun
 
 FORMATS = ("table", "concise", "json", "junit", "github", "sarif")
 MACHINE_FORMATS = frozenset({"json", "junit", "sarif"})
@@ -42,12 +45,50 @@ def _plural(count: int, word: str) -> str:
     return f"{count} {word}{'' if count == 1 else 's'}"
 
 
+def skipped_text(report: CheckReport) -> str:
+    """``12 skipped: 10 macro libraries, 2 SRDF`` (empty when no file was skipped)."""
+    from jacobcli.checks.classify import FileKind
+
+    skipped = report.summary().skipped
+    if not skipped:
+        return ""
+    parts = [f"{count} {FileKind(kind).label}" for kind, count in sorted(skipped.items())]
+    return f"{sum(skipped.values())} skipped: {', '.join(parts)}"
+
+
+def not_run_line(group: NotRun) -> str:
+    """``path: 11 rules not run (J132, J201, ...): reason`` for one file and reason."""
+    ids = group.rule_ids
+    shown = ", ".join(ids[:8]) + (f" and {len(ids) - 8} more" if len(ids) > 8 else "")
+    return f"{group.path}: {_plural(len(ids), 'rule')} not run ({shown}): {group.reason}"
+
+
 def summary_line(report: CheckReport) -> str:
-    """One line: what was found in how many files, and whether the run fails."""
+    """One line: what was found in how many files, what did not run, whether the run fails.
+
+    "All checks passed" only when every selected rule ran on every checked file, each of them
+    a robot, and at least one file was checked.
+    """
     summary = report.summary()
-    files = _plural(summary.files, "file")
+    counted = [_plural(summary.files, "file") + " checked"]
+    if summary.robots != summary.files:
+        others = summary.files - summary.robots
+        counted.append(f"{others} not {'a robot' if others == 1 else 'robots'}")
+    if summary.skipped:
+        counted.append(skipped_text(report))
+    files = "; ".join(counted)
+    not_run = ""
+    if summary.rules_not_run:
+        not_run = (
+            f" {_plural(summary.rules_not_run, 'selected rule')} did not run on "
+            f"{_plural(summary.files_with_rules_not_run, 'file')}: not a full check."
+        )
     if not summary.findings:
-        return f"All checks passed ({files} checked)."
+        if summary.files == 0:
+            return f"No file checked ({files})."
+        if report.complete():
+            return f"All checks passed ({files})."
+        return f"No findings ({files}).{not_run}"
     parts = [_plural(summary.errors, "error"), _plural(summary.warnings, "warning")]
     if summary.infos:
         parts.append(_plural(summary.infos, "info"))
@@ -55,5 +96,10 @@ def summary_line(report: CheckReport) -> str:
     zero = ", --exit-zero" if report.exit_zero else ""
     return (
         f"Found {', '.join(parts)} in {summary.files_with_findings} of {files} "
-        f"({verdict}: --fail-on {report.fail_on.value}{zero})."
+        f"({verdict}: --fail-on {report.fail_on.value}{zero}).{not_run}"
     )
+
+
+def skipped_line(result: FileResult) -> str:
+    """``path: skipped (macro-library): reason`` for a file a sweep found that is not a robot."""
+    return f"{result.path}: skipped ({result.kind.value}): {result.skip_reason or 'not a robot'}"

@@ -1,0 +1,222 @@
+"""What a file given to ``jacob check`` is: a robot, a macro library, an include fragment or SRDF.
+
+A file is a robot when it expands to a ``<robot>`` with links; the decision is made on the
+expansion, never on the file's top-level elements (a top level that only includes the file that
+builds the robot is a robot). The kinds that are not robots:
+
+- **SRDF** (``*.srdf``, ``*.srdf.xacro``, or a document of MoveIt's semantic elements such as
+  ``<group>`` and ``<disable_collisions>`` and no ``<link>``): it describes a URDF, it is not one.
+- **macro library**: xacro expands it to no ``<link>`` (only macro and property definitions).
+- **include fragment**: xacro fails only because the file uses a macro or a property that is
+  not defined in it (``unknown macro name``, ``name 'x' is not defined``), and the file is not a
+  robot on its own: its ``<robot>`` has no ``name`` (which URDF requires of a robot) or it
+  declares no ``<link>`` of its own. The file that includes it defines what it uses.
+
+In a directory sweep these files are skipped and counted; a file named on the command line
+that is not a robot is reported by J004 (``not-a-robot``).
+"""
+
+from __future__ import annotations
+
+import re
+from enum import Enum
+from pathlib import Path
+from typing import NamedTuple
+
+from lxml import etree
+
+from jacobcli.errors import JacobError, NotARobotError, XacroError
+
+SRDF_SUFFIXES = (".srdf", ".srdf.xacro")
+SRDF_ELEMENTS = frozenset(
+    {
+        "group",
+        "group_state",
+        "virtual_joint",
+        "end_effector",
+        "disable_collisions",
+        "passive_joint",
+        "link_sphere_approximation",
+        "disable_default_collisions",
+        "enable_collisions",
+    }
+)
+"""Elements of MoveIt's SRDF; a URDF has none of them."""
+_XACRO_DEFINITIONS = frozenset({"macro", "property", "arg"})
+"""xacro elements that only define things: a file of these alone cannot expand to a link."""
+_UNDEFINED_SYMBOL = (
+    re.compile(r"unknown macro name:?\s*(?:xacro:)?(?P<name>[\w.:-]+)"),
+    re.compile(r"name '(?P<name>[^']+)' is not defined"),
+)
+"""xacro's messages for a macro or property used but not defined (xacro 2.x wording)."""
+_MAX_SNIFF_BYTES = 32 * 1024 * 1024
+
+
+class FileKind(str, Enum):
+    """What a checked file turned out to be."""
+
+    ROBOT = "robot"
+    MACRO_LIBRARY = "macro-library"
+    FRAGMENT = "fragment"
+    SRDF = "srdf"
+
+    @property
+    def label(self) -> str:
+        """The kind as a plural noun phrase for counts (``3 macro libraries``)."""
+        return {
+            FileKind.ROBOT: "robots",
+            FileKind.MACRO_LIBRARY: "macro libraries",
+            FileKind.FRAGMENT: "include fragments",
+            FileKind.SRDF: "SRDF",
+        }[self]
+
+
+class Classification(NamedTuple):
+    """A file that is not a robot: its kind and the reason, in one line."""
+
+    kind: FileKind
+    reason: str
+
+
+class SourceSummary(NamedTuple):
+    """What a file's own XML declares, before any expansion."""
+
+    root: str
+    """Local name of the root element ('' when the file does not parse)."""
+    robot_name: str | None
+    macros: tuple[str, ...]
+    """Names of the macros defined in the file."""
+    own_links: bool
+    """A ``<link>`` outside macro definitions."""
+    may_expand: bool
+    """An include, a macro call or ``xacro:element``/``insert_block`` outside definitions: the
+    expansion can contain more than the file shows."""
+    srdf_elements: tuple[str, ...]
+
+
+def srdf_by_name(path: str) -> Classification | None:
+    """SRDF when the file name says so (``.srdf``, ``.srdf.xacro``, any case)."""
+    if path.lower().endswith(SRDF_SUFFIXES):
+        return Classification(FileKind.SRDF, _srdf_reason("its name"))
+    return None
+
+
+def _srdf_reason(evidence: str) -> str:
+    return (
+        f"an SRDF (MoveIt semantic robot description, by {evidence}), not a URDF: check the "
+        "URDF it describes"
+    )
+
+
+def summarize(path: Path) -> SourceSummary | None:
+    """Parse ``path`` (no entities, no network) and summarize it; None when it does not parse."""
+    try:
+        if path.stat().st_size > _MAX_SNIFF_BYTES:
+            return None
+        parser = etree.XMLParser(
+            resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False
+        )
+        root = etree.parse(str(path), parser).getroot()
+    except (OSError, etree.XMLSyntaxError, ValueError):
+        return None
+    if not isinstance(root.tag, str):
+        return None
+    macros: list[str] = []
+    srdf: set[str] = set()
+    own_links = may_expand = False
+    stack = list(root)
+    while stack:
+        element = stack.pop()
+        if not isinstance(element.tag, str):
+            continue
+        qname = etree.QName(element)
+        if "xacro" in (qname.namespace or ""):
+            if qname.localname == "macro":
+                macros.append(element.get("name", ""))
+                continue  # a definition: nothing in it is expanded unless called
+            if qname.localname == "property":
+                continue
+            if qname.localname not in _XACRO_DEFINITIONS | {"if", "unless"}:
+                may_expand = True  # include, element, attribute, insert_block or a macro call
+        elif qname.localname == "link":
+            own_links = True
+        elif qname.localname in SRDF_ELEMENTS:
+            srdf.add(qname.localname)
+        stack.extend(element)
+    return SourceSummary(
+        root=etree.QName(root).localname,
+        robot_name=root.get("name"),
+        macros=tuple(sorted(set(macros))),
+        own_links=own_links,
+        may_expand=may_expand,
+        srdf_elements=tuple(sorted(srdf)),
+    )
+
+
+def classify_source(path: Path) -> Classification | None:
+    """A non-robot kind proven from the file alone, without expanding it; None: expand to know.
+
+    SRDF by name or by its elements; a xacro macro library when the file has no link, include
+    or macro call outside definitions, so that no expansion of it can contain a link.
+    """
+    by_name = srdf_by_name(str(path))
+    if by_name is not None:
+        return by_name
+    summary = summarize(path)
+    if summary is None or summary.root != "robot" or summary.own_links:
+        return None
+    if summary.srdf_elements:
+        return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
+    if path.name.lower().endswith(".xacro") and not summary.may_expand:
+        return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
+    return None
+
+
+def classify_load_error(error: JacobError, path: Path | None) -> Classification | None:
+    """The non-robot kind a loading error reveals, or None when the error is a real one.
+
+    ``NotARobotError`` (the expansion has no link) is a macro library, or SRDF when the file
+    holds SRDF elements; an undefined macro or property in a file that is not a robot on its
+    own (see the module docstring) is an include fragment.
+    """
+    summary = summarize(path) if path is not None else None
+    if isinstance(error, NotARobotError):
+        if summary is not None and summary.srdf_elements:
+            return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
+        return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
+    if not isinstance(error, XacroError) or summary is None or summary.root != "robot":
+        return None
+    symbol = undefined_symbol(error.message)
+    if symbol is None:
+        return None
+    if summary.robot_name is not None and summary.own_links:
+        return None  # a robot of its own: the undefined name is its own mistake
+    why = "its <robot> has no name" if summary.robot_name is None else "it has no link of its own"
+    return Classification(
+        FileKind.FRAGMENT,
+        f"an include fragment, not a robot: it uses '{symbol}', which it does not define, and "
+        f"{why}; the file that includes it defines it ({' '.join(error.message.split())})",
+    )
+
+
+def undefined_symbol(message: str) -> str | None:
+    """The macro or property name in xacro's "not defined" message, or None."""
+    for pattern in _UNDEFINED_SYMBOL:
+        found = pattern.search(message)
+        if found:
+            return found.group("name")
+    return None
+
+
+def _library_reason(summary: SourceSummary | None) -> str:
+    defines = ""
+    if summary is not None and summary.macros:
+        shown = ", ".join(summary.macros[:5]) + (", ..." if len(summary.macros) > 5 else "")
+        defines = f" (it defines the macros {shown})"
+    return (
+        f"a xacro macro library: it expands to no <link>{defines}; check the file that includes it"
+    )
+
+
+def _elements(names: tuple[str, ...]) -> str:
+    return "its " + ", ".join(f"<{name}>" for name in names[:3]) + " elements"
