@@ -7,10 +7,12 @@ builds the robot is a robot). The kinds that are not robots:
 - **SRDF** (``*.srdf``, ``*.srdf.xacro``, or a document of MoveIt's semantic elements such as
   ``<group>`` and ``<disable_collisions>`` and no ``<link>``): it describes a URDF, it is not one.
 - **macro library**: xacro expands it to no ``<link>`` (only macro and property definitions).
-- **include fragment**: xacro fails only because the file uses a macro or a property that is
-  not defined in it (``unknown macro name``, ``name 'x' is not defined``), and the file is not a
-  robot on its own: its ``<robot>`` has no ``name`` (which URDF requires of a robot) or it
-  declares no ``<link>`` of its own. The file that includes it defines what it uses.
+- **include fragment**: a xacro file that is not a robot on its own. Either xacro fails only
+  because the file uses a macro or a property that is not defined in it (``unknown macro
+  name``, ``name 'x' is not defined``) and its ``<robot>`` has no ``name`` or it declares no
+  ``<link>`` of its own (the file that includes it defines what it uses); or it expands to
+  links but its ``<robot>`` has no ``name``, which URDF requires of a robot (the file that
+  includes it names the robot).
 
 In a directory sweep these files are skipped and counted; a file named on the command line
 that is not a robot is reported by J004 (``not-a-robot``).
@@ -25,7 +27,7 @@ from typing import NamedTuple
 
 from lxml import etree
 
-from jacobcli.errors import JacobError, NotARobotError, XacroError
+from jacobcli.errors import JacobError, NotARobotError, UrdfStructureError, XacroError
 
 SRDF_SUFFIXES = (".srdf", ".srdf.xacro")
 SRDF_ELEMENTS = frozenset(
@@ -167,7 +169,7 @@ def classify_source(path: Path) -> Classification | None:
         return None
     if summary.srdf_elements:
         return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
-    if path.name.lower().endswith(".xacro") and not summary.may_expand:
+    if is_xacro_name(path.name) and not summary.may_expand:
         return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
     return None
 
@@ -184,19 +186,33 @@ def classify_load_error(error: JacobError, path: Path | None) -> Classification 
         if summary is not None and summary.srdf_elements:
             return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
         return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
-    if not isinstance(error, XacroError) or summary is None or summary.root != "robot":
+    if summary is None or summary.root != "robot" or path is None:
+        return None
+    nameless = not (summary.robot_name or "").strip()
+    if isinstance(error, UrdfStructureError) and nameless and is_xacro_name(path.name):
+        return Classification(
+            FileKind.FRAGMENT,
+            "an include fragment, not a robot: it expands, but its <robot> has no name, which "
+            "a robot must have; the file that includes it names the robot",
+        )
+    if not isinstance(error, XacroError):
         return None
     symbol = undefined_symbol(error.message)
     if symbol is None:
         return None
-    if summary.robot_name is not None and summary.own_links:
+    if not nameless and summary.own_links:
         return None  # a robot of its own: the undefined name is its own mistake
-    why = "its <robot> has no name" if summary.robot_name is None else "it has no link of its own"
+    why = "its <robot> has no name" if nameless else "it has no link of its own"
     return Classification(
         FileKind.FRAGMENT,
         f"an include fragment, not a robot: it uses '{symbol}', which it does not define, and "
         f"{why}; the file that includes it defines it ({' '.join(error.message.split())})",
     )
+
+
+def is_xacro_name(name: str) -> bool:
+    """True for ``*.xacro`` (any case)."""
+    return name.lower().endswith(".xacro")
 
 
 def undefined_symbol(message: str) -> str | None:
@@ -212,7 +228,8 @@ def _library_reason(summary: SourceSummary | None) -> str:
     defines = ""
     if summary is not None and summary.macros:
         shown = ", ".join(summary.macros[:5]) + (", ..." if len(summary.macros) > 5 else "")
-        defines = f" (it defines the macros {shown})"
+        word = "macro" if len(summary.macros) == 1 else "macros"
+        defines = f" (it defines the {word} {shown})"
     return (
         f"a xacro macro library: it expands to no <link>{defines}; check the file that includes it"
     )

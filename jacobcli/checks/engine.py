@@ -153,7 +153,8 @@ def check_file(
     if classification is not None:
         context.load_error = _not_a_robot(classification, display)
     runs: list[RuleRun] = []
-    _run_input_stage(rules, context, internal, display, findings, runs, tell)
+    registered = frozenset(rule.id for rule in plan.rules) - {rule.id for rule in rules}
+    _run_input_stage(rules, registered, context, internal, display, findings, runs, tell)
     if classification is not None:
         not_robot = f"not a robot ({classification.kind.label.removesuffix('s')})"
         later = {Stage.DESCRIPTION: not_robot, Stage.MODEL: not_robot}
@@ -176,7 +177,8 @@ def check_file(
         _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
     reported = [selection.apply_severity(f) for f in findings]
     if classification is None:
-        reported.extend(_rules_not_run(plan, selection, location, display, reported, runs))
+        cause = context.load_error.one_line() if context.load_error else None
+        reported.extend(_rules_not_run(plan, selection, location, display, reported, runs, cause))
     return FileResult(
         path=display,
         findings=tuple(reported),
@@ -203,6 +205,7 @@ def _not_a_robot(classification: Classification, display: str) -> NotARobotError
 
 def _run_input_stage(
     rules: Sequence[Rule],
+    known: frozenset[str],
     context: CheckContext,
     internal: Rule,
     display: str,
@@ -210,11 +213,19 @@ def _run_input_stage(
     runs: list[RuleRun],
     tell: Progress,
 ) -> None:
-    """Run the input rules; a load error no input rule reported becomes an internal error."""
+    """Run the input rules; a load error no registered rule can report becomes internal-error.
+
+    A load error whose own rule is registered but does not run on this file (ignored) is left
+    to J010, which names it.
+    """
+    from jacobcli.checks.rules_input import input_rule_id
+
     input_rules = [r for r in rules if r.stage is Stage.INPUT]
     before = len(findings)
     _run_rules(input_rules, context, internal, display, findings, runs, tell)
     error = context.load_error
+    if error is not None and input_rule_id(error) in known:
+        return
     if error is not None and len(findings) == before:
         findings.append(
             internal.finding(
@@ -238,8 +249,10 @@ def _rules_not_run(
     display: str,
     reported: Sequence[Finding],
     runs: Sequence[RuleRun],
+    cause: str | None,
 ) -> list[Finding]:
-    """J010 when selected rules could not run and no error finding says why."""
+    """J010 when selected rules could not run and no error finding says why (``cause``: the
+    load error, ignored or downgraded)."""
     blocked = [
         run
         for run in runs
@@ -253,12 +266,14 @@ def _rules_not_run(
         return []
     reason = blocked[0].reason or "not run"
     ids = [run.rule_id for run in blocked]
+    because = f" ({cause})" if cause else ""
     finding = rule.finding(
         f"{len(ids)} selected rule{'' if len(ids) == 1 else 's'} did not run "
-        f"({_id_list(ids)}): {reason}",
+        f"({_id_list(ids)}): {reason}{because}",
         Location(file=display),
         rules=ids,
         reason=reason,
+        cause=cause,
     )
     return [selection.apply_severity(finding)]
 

@@ -1,0 +1,328 @@
+"""The gate never passes silently: file classification, rules not run, J010, selectors, stdin.
+
+Every test runs ``jacob check`` (in process, ``--format json`` unless the text is the point) on
+small files written here and asserts what ran, on which frames, and the exit code.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from jacobcli.checks.classify import (
+    FileKind,
+    classify_load_error,
+    classify_source,
+    undefined_symbol,
+)
+from jacobcli.errors import NotARobotError, XacroError
+
+XACRO_NS = 'xmlns:xacro="http://www.ros.org/wiki/xacro"'
+INERTIAL = (
+    '<inertial><mass value="{mass}"/>'
+    '<inertia ixx="{ixx}" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
+)
+LIMIT = '<limit lower="-2" upper="2" effort="100" velocity="1"/>'
+
+
+def arm(tool_ixx: str = "0.01", *, name: str = "arm", tool_limit: str = LIMIT) -> str:
+    """A planar 2R arm, base -> upper -> tool; ``tool_ixx`` < 0 makes J122 fire on ``tool``."""
+    return f"""<robot name="{name}">
+  <link name="base"/>
+  <link name="upper">{INERTIAL.format(mass=1, ixx=0.01)}</link>
+  <link name="tool">{INERTIAL.format(mass=0.001, ixx=tool_ixx)}</link>
+  <joint name="shoulder" type="revolute"><parent link="base"/><child link="upper"/>
+    <axis xyz="0 0 1"/>{LIMIT}</joint>
+  <joint name="elbow" type="revolute"><parent link="upper"/><child link="tool"/>
+    <origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>{tool_limit}</joint>
+</robot>
+"""
+
+
+MACRO_LIBRARY = f"""<robot {XACRO_NS}>
+  <xacro:macro name="segment" params="name parent">
+    <link name="${{name}}"/>
+    <joint name="${{name}}_joint" type="revolute"><parent link="${{parent}}"/>
+      <child link="${{name}}"/><axis xyz="0 0 1"/>{LIMIT}</joint>
+  </xacro:macro>
+</robot>
+"""
+INCLUDING_LIBRARY = f"""<robot {XACRO_NS}>
+  <xacro:include filename="segment.xacro"/>
+  <xacro:property name="length" value="0.5"/>
+</robot>
+"""
+TOP_LEVEL = f"""<robot name="arm" {XACRO_NS}>
+  <xacro:include filename="build.xacro"/>
+</robot>
+"""
+BUILDS_THE_ROBOT = f"""<robot {XACRO_NS}>
+  <xacro:include filename="segment.xacro"/>
+  <link name="base"/>
+  <xacro:segment name="upper" parent="base"/>
+  <xacro:segment name="tool" parent="upper"/>
+</robot>
+"""
+FRAGMENT = f"""<robot {XACRO_NS}>
+  <xacro:sensor name="camera" parent="base" roll="${{10 * deg_to_rad}}"/>
+</robot>
+"""
+TYPO_ROBOT = f"""<robot name="arm" {XACRO_NS}>
+  <link name="${{undefined_prefix}}base"/>
+</robot>
+"""
+SRDF = """<robot name="arm">
+  <group name="manipulator"><chain base_link="base" tip_link="tool"/></group>
+  <disable_collisions link1="base" link2="upper" reason="Adjacent"/>
+</robot>
+"""
+
+
+def write(directory: Path, name: str, text: str) -> Path:
+    path = directory / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def check_json(jacob, *args: object) -> tuple[int, dict]:
+    run = jacob(["check", *map(str, args), "--format", "json", "--no-config", "--samples", "2"])
+    assert run.stdout, run.stderr
+    return run.code, run.json()["result"]
+
+
+def ran(file: dict) -> set[str]:
+    return {rule["id"] for rule in file["rules"] if rule["status"] == "ran"}
+
+
+def test_undefined_symbol_is_read_from_xacros_messages() -> None:
+    assert undefined_symbol("xacro: unknown macro name: xacro:sensor") == "sensor"
+    assert undefined_symbol("name 'deg_to_rad' is not defined when evaluating") == "deg_to_rad"
+    assert undefined_symbol("Undefined substitution argument name") is None  # an arg to pass
+    assert undefined_symbol("Undefined parameters [parent] (in macro m)") is None  # a bad call
+
+
+def test_classification_from_the_source_and_from_the_error(tmp_path: Path) -> None:
+    library = write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    assert classify_source(library).kind is FileKind.MACRO_LIBRARY
+    # an include could bring links: only the expansion can tell
+    assert classify_source(write(tmp_path, "lib2.xacro", INCLUDING_LIBRARY)) is None
+    assert classify_source(write(tmp_path, "top.urdf.xacro", TOP_LEVEL)) is None
+    assert classify_source(write(tmp_path, "moveit.srdf", SRDF)).kind is FileKind.SRDF
+    assert classify_source(write(tmp_path, "moveit.xml.xacro", SRDF)).kind is FileKind.SRDF
+    assert classify_source(write(tmp_path, "a.SRDF.xacro", "<robot/>")).kind is FileKind.SRDF
+    fragment = write(tmp_path, "fragment.xacro", FRAGMENT)
+    found = classify_load_error(XacroError("xacro: unknown macro name: xacro:sensor"), fragment)
+    assert found is not None and found.kind is FileKind.FRAGMENT and "'sensor'" in found.reason
+    typo = write(tmp_path, "typo.urdf.xacro", TYPO_ROBOT)
+    message = "xacro: name 'undefined_prefix' is not defined when evaluating expression"
+    assert classify_load_error(XacroError(message), typo) is None  # a robot's own mistake
+    assert classify_load_error(NotARobotError("no link"), library).kind is FileKind.MACRO_LIBRARY
+
+
+def test_a_top_level_that_only_includes_is_a_robot(jacob, tmp_path: Path) -> None:
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    write(tmp_path, "build.xacro", BUILDS_THE_ROBOT)
+    top = write(tmp_path, "top.urdf.xacro", TOP_LEVEL)
+    code, result = check_json(jacob, top, "--select", "J2")
+    (file,) = result["files"]
+    assert code == 0 and file["kind"] == "robot" and file["frames"] == ["tool"]
+    assert {"J201", "J203", "J204"} <= ran(file)
+    assert result["summary"]["complete"] is True
+
+
+def test_a_sweep_checks_robots_and_counts_what_it_skips(jacob, tmp_path: Path) -> None:
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    write(tmp_path, "lib2.xacro", INCLUDING_LIBRARY)  # needs expanding to know
+    write(tmp_path, "build.xacro", BUILDS_THE_ROBOT)
+    write(tmp_path, "top.urdf.xacro", TOP_LEVEL)
+    write(tmp_path, "fragment.xacro", FRAGMENT)
+    write(tmp_path, "arm.srdf.xacro", SRDF)
+    code, result = check_json(jacob, tmp_path, "--select", "J1,J2", "--ignore", "J133")
+    checked = sorted(Path(f["path"]).name for f in result["files"])
+    assert checked == ["top.urdf.xacro"], result["files"]
+    assert code == 0 and result["summary"]["errors"] == 0
+    skipped = {Path(s["path"]).name: s["kind"] for s in result["skipped"]}
+    assert skipped == {
+        "segment.xacro": "macro-library",
+        "lib2.xacro": "macro-library",
+        "build.xacro": "fragment",  # it builds links, but its <robot> has no name
+        "fragment.xacro": "fragment",
+        "arm.srdf.xacro": "srdf",
+    }
+    assert result["summary"]["skipped"] == {"macro-library": 2, "fragment": 2, "srdf": 1}
+    concise = jacob(["check", str(tmp_path), "--no-config", "--select", "J1", "--ignore", "J133"])
+    assert "All checks passed (1 file checked; 5 skipped: 2 include fragments, 2 macro " in (
+        concise.stdout
+    )
+
+
+@pytest.mark.parametrize(
+    ("name", "text", "kind", "words"),
+    [
+        ("segment.xacro", MACRO_LIBRARY, "macro-library", "expands to no <link>"),
+        ("fragment.xacro", FRAGMENT, "fragment", "uses 'sensor'"),
+        ("build.xacro", BUILDS_THE_ROBOT, "fragment", "<robot> has no name"),
+        ("arm.srdf.xacro", SRDF, "srdf", "an SRDF"),
+    ],
+)
+def test_a_named_file_that_is_not_a_robot_is_j004_and_never_green(
+    jacob, tmp_path: Path, name: str, text: str, kind: str, words: str
+) -> None:
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    path = write(tmp_path, name, text)
+    code, result = check_json(jacob, path)
+    (file,) = result["files"]
+    (finding,) = file["findings"]
+    assert code == 1 and (finding["id"], finding["severity"]) == ("J004", "error")
+    assert finding["data"]["kind"] == kind == file["kind"] and words in finding["message"]
+    assert result["summary"]["robots"] == 0 and result["summary"]["complete"] is False
+    assert {group["reason"] for group in result["not_run"]} == {
+        f"not a robot ({FileKind(kind).label.removesuffix('s')})"
+    }
+    # downgraded (as the pre-commit hook does), it is visible and the run is not "passed"
+    info = jacob(["check", str(path), "--no-config", "--severity", "J004=info"])
+    assert info.code == 0 and "J004 [info]" in info.stdout
+    assert "All checks passed" not in info.stdout and "1 not a robot" in info.stdout
+
+
+def test_a_typo_in_a_robot_stays_a_xacro_error(jacob, tmp_path: Path) -> None:
+    code, result = check_json(jacob, write(tmp_path, "typo.urdf.xacro", TYPO_ROBOT))
+    assert code == 1 and [f["id"] for f in result["files"][0]["findings"]] == ["J002"]
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [(), ("--ignore", "J122"), ("--severity", "J122=warning"), ("--select", "J2,J3")],
+    ids=["default", "ignored", "downgraded", "selected"],
+)
+def test_inertia_errors_never_block_the_jacobian_rules(
+    jacob, tmp_path: Path, extra: tuple[str, ...]
+) -> None:
+    """TIAGo's 1 mg antenna with an indefinite inertia must not skip the Jacobian rules."""
+    path = write(tmp_path, "arm.urdf", arm(tool_ixx="-0.001"))
+    code, result = check_json(jacob, path, *extra)
+    (file,) = result["files"]
+    assert file["frames"] == ["tool"]
+    assert {"J201", "J203", "J204", "J205", "J301", "J302"} <= ran(file)
+    assert result["not_run"] == [] and result["summary"]["complete"] is True
+    j122 = [(f["severity"], f["location"]["name"]) for f in file["findings"] if f["id"] == "J122"]
+    expected = {
+        (): [("error", "tool")],
+        ("--ignore", "J122"): [],
+        ("--severity", "J122=warning"): [("warning", "tool")],
+        ("--select", "J2,J3"): [],
+    }[extra]
+    assert j122 == expected and code == (1 if not extra else 0)
+
+
+def test_an_ignored_structural_error_lets_the_model_build(jacob, tmp_path: Path) -> None:
+    """J114 inverted limits leave a buildable model: ignoring it runs the kinematic rules."""
+    inverted = '<limit lower="2" upper="-2" effort="100" velocity="1"/>'
+    path = write(tmp_path, "arm.urdf", arm(tool_limit=inverted))
+    code, result = check_json(jacob, path)
+    (file,) = result["files"]
+    assert code == 1 and "J114" in {f["id"] for f in file["findings"]}
+    assert {g["reason"] for g in result["not_run"]} == {
+        "the description has structural errors: J114 (first: line 8)"
+    }
+    code, result = check_json(jacob, path, "--ignore", "J114")
+    (file,) = result["files"]
+    assert file["frames"] == ["tool"] and "J201" in ran(file) and result["not_run"] == []
+
+
+@pytest.mark.parametrize(
+    ("extra", "cause"),
+    [
+        (("--ignore", "J104,J107"), "the description has structural errors: J104, J107"),
+        (("--severity", "J1=warning"), "the description has structural errors: J104, J107"),
+    ],
+)
+def test_a_model_that_cannot_be_built_is_j010_when_its_error_is_silenced(
+    jacob, tmp_path: Path, extra: tuple[str, ...], cause: str
+) -> None:
+    text = arm().replace('<child link="tool"/>', '<child link="hand"/>')
+    code, result = check_json(jacob, write(tmp_path, "arm.urdf", text), *extra)
+    (file,) = result["files"]
+    (j010,) = [f for f in file["findings"] if f["id"] == "J010"]
+    assert code == 1 and j010["severity"] == "error" and j010["data"]["reason"].startswith(cause)
+    assert "J201" in j010["data"]["rules"] and file["frames"] == []
+    assert (
+        jacob(["check", str(tmp_path / "arm.urdf"), "--no-config", *extra]).stdout.count(
+            "rules not run"
+        )
+        == 1
+    )
+
+
+def test_a_silenced_load_error_is_j010_naming_it(jacob, tmp_path: Path) -> None:
+    path = write(tmp_path, "typo.urdf.xacro", TYPO_ROBOT)
+    for extra in (("--ignore", "J002"), ("--severity", "J002=warning")):
+        code, result = check_json(jacob, path, *extra)
+        ids = [f["id"] for f in result["files"][0]["findings"]]
+        assert code == 1 and "J010" in ids and "J009" not in ids, ids
+        (j010,) = [f for f in result["files"][0]["findings"] if f["id"] == "J010"]
+        assert "undefined_prefix" in j010["message"]
+    code, result = check_json(jacob, path, "--ignore", "J002,J010")
+    assert code == 0 and result["summary"]["complete"] is False  # asked for, still not "passed"
+
+
+def test_a_robot_no_joint_moves_reports_why_its_frame_rules_did_not_run(
+    jacob, tmp_path: Path
+) -> None:
+    fixed = (
+        '<robot name="fixture"><link name="base"/><link name="plate"/><joint name="j" '
+        'type="fixed"><parent link="base"/><child link="plate"/></joint></robot>'
+    )
+    run = jacob(["check", str(write(tmp_path, "fixture.urdf", fixed)), "--no-config"])
+    assert run.code == 0 and "All checks passed" not in run.stdout
+    assert "no frame to check: every leaf link is fixed to the root" in run.stdout
+    _, result = check_json(jacob, tmp_path / "fixture.urdf")
+    (group,) = result["not_run"]
+    assert "J201" in group["rules"] and not [r for r in group["rules"] if r.startswith("J1")]
+    assert not any(f["id"] == "J010" for f in result["files"][0]["findings"])
+
+
+@pytest.mark.parametrize(
+    ("args", "entry"),
+    [
+        (["--select", "J9"], "--select: no rule id starts with 'J9'"),
+        (["--ignore", "J2,J77"], "--ignore: no rule id starts with 'J77'"),
+        (["--select", "J999"], "--select: unknown rule id 'J999'"),
+        (["--severity", "J55=warning"], "--severity: no rule id starts with 'J55'"),
+        (["--ignore", "jacobian-fd"], "--ignore: unknown rule 'jacobian-fd'"),
+    ],
+)
+def test_selectors_that_match_no_rule_are_usage_errors(jacob, args: list[str], entry: str) -> None:
+    run = jacob(["check", "sample_urdfs/planar_2r.urdf", "--no-config", *args])
+    assert run.code == 2 and run.stdout == "" and entry in run.stderr
+
+
+def test_configured_selectors_that_match_no_rule_name_the_file(jacob, tmp_path: Path) -> None:
+    shutil.copy(Path("sample_urdfs/planar_2r.urdf"), tmp_path / "arm.urdf")
+    (tmp_path / "jacob.toml").write_text('ignore = ["J2", "J88"]\n')
+    run = jacob(["check", str(tmp_path / "arm.urdf")])
+    assert run.code == 2 and "jacob.toml" in run.stderr and "'J88'" in run.stderr
+
+
+def test_standard_input_is_checked(jacob, tmp_path: Path) -> None:
+    text = arm(name="piped")
+    run = jacob(["check", "-", "--format", "json", "--no-config", "--select", "J2"], input=text)
+    (file,) = run.json()["result"]["files"]
+    assert run.code == 0 and file["path"] == "<stdin>" and file["frames"] == ["tool"]
+    assert "J201" in ran(file) and file["sha256"] is not None
+
+
+def test_json_of_the_gate_validates(jacob, tmp_path: Path, output_schema: dict) -> None:
+    from conftest import validate_output
+
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    write(tmp_path, "arm.urdf", arm().replace('<child link="tool"/>', '<child link="hand"/>'))
+    run = jacob(["check", str(tmp_path), "--format", "json", "--no-config", "--ignore", "J104"])
+    document = json.loads(run.stdout)
+    validate_output(document, output_schema)
+    assert document["result"]["skipped"][0]["kind"] == "macro-library"
+    assert document["result"]["not_run"][0]["rules"]
