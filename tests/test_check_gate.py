@@ -181,7 +181,7 @@ def test_a_named_file_that_is_not_a_robot_is_j004_and_never_green(
     assert finding["data"]["kind"] == kind == file["kind"] and words in finding["message"]
     assert result["summary"]["robots"] == 0 and result["summary"]["complete"] is False
     assert {group["reason"] for group in result["not_run"]} == {
-        f"not a robot ({FileKind(kind).label.removesuffix('s')})"
+        f"not a robot ({FileKind(kind).noun})"
     }
     # downgraded (as the pre-commit hook does), it is visible and the run is not "passed"
     info = jacob(["check", str(path), "--no-config", "--severity", "J004=info"])
@@ -326,3 +326,70 @@ def test_json_of_the_gate_validates(jacob, tmp_path: Path, output_schema: dict) 
     validate_output(document, output_schema)
     assert document["result"]["skipped"][0]["kind"] == "macro-library"
     assert document["result"]["not_run"][0]["rules"]
+
+
+ZERO_EFFORT = '<limit lower="-2" upper="2" effort="0" velocity="1"/>'
+
+
+@pytest.fixture
+def two_projects(tmp_path: Path) -> Path:
+    """``strict/`` raises J115 to error, ``lenient/`` ignores it; ``plain/`` has no config, and
+    ``picky/`` fails on warnings. Each holds the same arm with a zero effort limit (J115)."""
+    for name, config in (
+        ("strict", '[severity]\nJ115 = "error"\n'),
+        ("lenient", 'ignore = ["J115"]\n'),
+        ("plain", None),
+        ("picky", 'fail-on = "warning"\n'),
+    ):
+        write(tmp_path, f"{name}/arm.urdf", arm(tool_limit=ZERO_EFFORT))
+        if config is not None:
+            write(tmp_path, f"{name}/jacob.toml", config)
+    write(tmp_path, "jacob.toml", "")  # the root: nothing set, so nothing leaks upwards
+    return tmp_path
+
+
+@pytest.mark.parametrize("order", ["forward", "reversed"])
+def test_each_file_uses_its_nearest_configuration(jacob, two_projects: Path, order: str) -> None:
+    files = [two_projects / "strict/arm.urdf", two_projects / "lenient/arm.urdf"]
+    if order == "reversed":
+        files.reverse()
+    run = jacob(["check", *map(str, files), "--format", "json", "--select", "J1"])
+    by_dir = {Path(f["path"]).parent.name: f for f in run.json()["result"]["files"]}
+    assert [(f["id"], f["severity"]) for f in by_dir["strict"]["findings"]] == [("J115", "error")]
+    assert by_dir["lenient"]["findings"] == []
+    assert "J115" not in ran(by_dir["lenient"]) and "J115" in ran(by_dir["strict"])
+    assert by_dir["strict"]["config"] == str((two_projects / "strict/jacob.toml").resolve())
+    assert run.code == 1
+
+
+@pytest.mark.parametrize("order", ["forward", "reversed"])
+def test_fail_on_is_per_file_too(jacob, two_projects: Path, order: str) -> None:
+    files = [str(two_projects / "plain/arm.urdf"), str(two_projects / "picky/arm.urdf")]
+    if order == "reversed":
+        files.reverse()
+    assert jacob(["check", *files, "--select", "J1"]).code == 1  # picky's warning fails
+    assert (
+        jacob(["check", files[0] if "plain" in files[0] else files[1], "--select", "J1"]).code == 0
+    )
+    # --config-file makes one configuration apply to every file
+    config = two_projects / "lenient/jacob.toml"
+    assert jacob(["check", *files, "--select", "J1", "--config-file", str(config)]).code == 0
+
+
+def test_exclude_is_per_configuration_and_forced_for_named_files(
+    jacob, two_projects: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(two_projects)
+    write(two_projects, "strict/legacy/old.urdf", arm(tool_limit=ZERO_EFFORT))
+    (two_projects / "strict/jacob.toml").write_text('exclude = ["legacy"]\n')
+
+    def checked(*args: str) -> list[str]:
+        run = jacob(["check", "--format", "json", "--select", "J1", "--exit-zero", *args])
+        return sorted(f["path"] for f in run.json()["result"]["files"])
+
+    assert "strict/legacy/old.urdf" not in checked(".")  # strict's exclude prunes its walk
+    assert checked("strict/legacy/old.urdf") == ["strict/legacy/old.urdf"]  # named: checked
+    assert checked("--force-exclude", "strict/legacy/old.urdf", "plain/arm.urdf") == [
+        "plain/arm.urdf"
+    ]
+    assert checked("--force-exclude", "--exclude", "arm.urdf", "--", "plain/arm.urdf") == []

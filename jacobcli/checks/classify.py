@@ -63,14 +63,21 @@ class FileKind(str, Enum):
     SRDF = "srdf"
 
     @property
-    def label(self) -> str:
-        """The kind as a plural noun phrase for counts (``3 macro libraries``)."""
+    def noun(self) -> str:
+        """The kind as a noun: ``macro library``, ``include fragment``, ``SRDF``, ``robot``."""
         return {
-            FileKind.ROBOT: "robots",
-            FileKind.MACRO_LIBRARY: "macro libraries",
-            FileKind.FRAGMENT: "include fragments",
+            FileKind.ROBOT: "robot",
+            FileKind.MACRO_LIBRARY: "macro library",
+            FileKind.FRAGMENT: "include fragment",
             FileKind.SRDF: "SRDF",
         }[self]
+
+    def counted(self, count: int) -> str:
+        """``1 macro library``, ``3 macro libraries``, ``2 SRDF``."""
+        if count == 1 or self is FileKind.SRDF:
+            return f"{count} {self.noun}"
+        plural = self.noun[:-1] + "ies" if self.noun.endswith("y") else self.noun + "s"
+        return f"{count} {plural}"
 
 
 class Classification(NamedTuple):

@@ -156,7 +156,7 @@ def check_file(
     registered = frozenset(rule.id for rule in plan.rules) - {rule.id for rule in rules}
     _run_input_stage(rules, registered, context, internal, display, findings, runs, tell)
     if classification is not None:
-        not_robot = f"not a robot ({classification.kind.label.removesuffix('s')})"
+        not_robot = f"not a robot ({classification.kind.noun})"
         later = {Stage.DESCRIPTION: not_robot, Stage.MODEL: not_robot}
     else:
         later = {

@@ -151,7 +151,8 @@ def not_a_robot(context: CheckContext, options: Mapping[str, Any]) -> Iterator[F
 
     Why: an error by default, because the gate must never be green for a file it was asked to
     check and did not: check the top-level file that includes it instead. Batches that name
-    every changed file (the pre-commit hook) report it as info with ``--severity J004=info``.
+    every changed file (the pre-commit hook) pass ``--skip-non-robots``, which skips and
+    counts such files as a directory sweep does.
 
     Failing::
 

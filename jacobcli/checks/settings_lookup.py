@@ -38,9 +38,9 @@ class ConfigLookup:
         self.environment = validate_rule_keys(environment, rules, "the environment")
         self.rules = tuple(rules)
         self.no_config = no_config
-        self.fixed = self._load(config_file.resolve()) if config_file is not None else None
         self._found: dict[Path, Path | None] = {}
         self._loaded: dict[Path, Settings] = {}
+        self.fixed = self._load(config_file.resolve()) if config_file is not None else None
 
     def config_for(self, directory: Path) -> Settings:
         """The (validated) configuration layer that applies in ``directory`` (empty: none)."""

@@ -69,6 +69,7 @@ class CheckArgs(NamedTuple):
     no_config: bool = False
     exclude: tuple[str, ...] = ()
     force_exclude: bool = False
+    skip_non_robots: bool = False
 
 
 def command_line_settings(args: CheckArgs) -> Settings:
@@ -271,7 +272,7 @@ def run(args: CheckArgs) -> int:
             args,
             per_file[location],
             location,
-            named=location not in found.swept,
+            named=location not in found.swept and not args.skip_non_robots,
             stdin=stdin if location == "-" else None,
             run_robots=settings.robots,
         )

@@ -77,6 +77,13 @@ def check_command(
             "--force-exclude", help="Apply exclude to files named explicitly too (pre-commit)."
         ),
     ] = False,
+    skip_non_robots: Annotated[
+        bool,
+        input_option(
+            "--skip-non-robots",
+            help="Skip named files that are not robots, as sweeps do, instead of J004.",
+        ),
+    ] = False,
     untrusted: Annotated[
         bool,
         input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
@@ -180,6 +187,7 @@ def check_command(
             no_config=no_config,
             exclude=tuple(exclude),
             force_exclude=force_exclude,
+            skip_non_robots=skip_non_robots,
         )
     )
 

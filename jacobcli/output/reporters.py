@@ -52,7 +52,7 @@ def skipped_text(report: CheckReport) -> str:
     skipped = report.summary().skipped
     if not skipped:
         return ""
-    parts = [f"{count} {FileKind(kind).label}" for kind, count in sorted(skipped.items())]
+    parts = [FileKind(kind).counted(count) for kind, count in sorted(skipped.items())]
     return f"{sum(skipped.values())} skipped: {', '.join(parts)}"
 
 
