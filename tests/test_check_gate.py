@@ -393,3 +393,39 @@ def test_exclude_is_per_configuration_and_forced_for_named_files(
         "plain/arm.urdf"
     ]
     assert checked("--force-exclude", "--exclude", "arm.urdf", "--", "plain/arm.urdf") == []
+
+
+def test_xacro_piped_into_the_installed_jacob(tmp_path: Path) -> None:
+    """``xacro robot.xacro | jacob check -`` end to end: the installed scripts, a real pipe."""
+    import os
+    import subprocess
+    import sys
+
+    bin_dir = Path(sys.executable).parent
+    jacob_script, xacro_script = bin_dir / "jacob", bin_dir / "xacro"
+    assert jacob_script.exists() and xacro_script.exists(), bin_dir
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    write(tmp_path, "build.xacro", BUILDS_THE_ROBOT)
+    top = write(tmp_path, "top.urdf.xacro", TOP_LEVEL.replace('name="arm"', 'name="piped_arm"'))
+    env = {k: v for k, v in os.environ.items() if not k.startswith("JACOB_")}
+    timeout = 120 * float(os.environ.get("JACOB_TEST_TIME_FACTOR", "1"))
+    xacro = subprocess.Popen([str(xacro_script), str(top)], stdout=subprocess.PIPE, env=env)
+    assert xacro.stdout is not None
+    checked = subprocess.run(
+        [str(jacob_script), "check", "-", "--format", "json", "--no-config", "--samples", "2"],
+        stdin=xacro.stdout,
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=timeout,
+        check=False,
+    )
+    xacro.stdout.close()
+    assert xacro.wait(timeout=timeout) == 0
+    result = json.loads(checked.stdout)["result"]
+    (file,) = result["files"]
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    assert file["path"] == "<stdin>" and file["frames"] == ["tool"]
+    assert {"J201", "J203", "J204", "J301"} <= ran(file) and result["summary"]["complete"]
+    assert (result["summary"]["errors"], result["summary"]["warnings"]) == (0, 0)
+    assert "in 1 of 1 file checked (passing" in checked.stderr  # J133 info: no <inertial>
