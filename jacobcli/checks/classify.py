@@ -21,9 +21,10 @@ that is not a robot is reported by J004 (``not-a-robot``).
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from enum import Enum
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from lxml import etree
 
@@ -96,7 +97,7 @@ class SourceSummary(NamedTuple):
     macros: tuple[str, ...]
     """Names of the macros defined in the file."""
     own_links: bool
-    """A ``<link>`` outside macro definitions."""
+    """A ``<link>`` outside macro definitions (the summary stops reading at the first)."""
     may_expand: bool
     """An include, a macro call or ``xacro:element``/``insert_block`` outside definitions: the
     expansion can contain more than the file shows."""
@@ -118,43 +119,73 @@ def _srdf_reason(evidence: str) -> str:
 
 
 def summarize(path: Path) -> SourceSummary | None:
-    """Parse ``path`` (no entities, no network) and summarize it; None when it does not parse."""
+    """Read ``path`` (no entities, no network) and summarize it; None when it does not parse.
+
+    The read stops at the first ``<link>`` outside macro definitions (a URDF's first lines), so
+    a 50 000-link robot costs no more than a small one.
+    """
     try:
         if path.stat().st_size > _MAX_SNIFF_BYTES:
             return None
-        parser = etree.XMLParser(
-            resolve_entities=False, no_network=True, load_dtd=False, huge_tree=False
+        events = etree.iterparse(
+            str(path),
+            events=("start", "end"),
+            resolve_entities=False,
+            no_network=True,
+            load_dtd=False,
+            huge_tree=False,
         )
-        root = etree.parse(str(path), parser).getroot()
+        return _summarize_events(events)
     except (OSError, etree.XMLSyntaxError, ValueError):
         return None
-    if not isinstance(root.tag, str):
-        return None
+
+
+def _summarize_events(events: Iterator[tuple[str, Any]]) -> SourceSummary | None:
+    root = ""
+    robot_name: str | None = None
     macros: list[str] = []
     srdf: set[str] = set()
     own_links = may_expand = False
-    stack = list(root)
-    while stack:
-        element = stack.pop()
-        if not isinstance(element.tag, str):
+    definitions = 0  # depth inside <xacro:macro>/<xacro:property>
+    depth = 0
+    for event, element in events:
+        tag = element.tag
+        if not isinstance(tag, str):
             continue
-        qname = etree.QName(element)
-        if "xacro" in (qname.namespace or ""):
-            if qname.localname == "macro":
+        namespace, _, local = tag[1:].partition("}") if tag.startswith("{") else ("", "", tag)
+        in_xacro = "xacro" in namespace
+        defining = in_xacro and local in ("macro", "property")
+        if event == "end":
+            depth -= 1
+            if defining:
+                definitions -= 1
+            if depth > 0:
+                element.clear()
+            continue
+        depth += 1
+        if depth == 1:
+            root, robot_name = local, element.get("name")
+            continue
+        if defining:
+            if local == "macro":
                 macros.append(element.get("name", ""))
-                continue  # a definition: nothing in it is expanded unless called
-            if qname.localname == "property":
-                continue
-            if qname.localname not in _XACRO_DEFINITIONS | {"if", "unless"}:
+            definitions += 1
+            continue
+        if definitions:
+            continue  # nothing inside a definition is expanded unless it is called
+        if in_xacro:
+            if local not in _XACRO_DEFINITIONS | {"if", "unless"}:
                 may_expand = True  # include, element, attribute, insert_block or a macro call
-        elif qname.localname == "link":
+        elif local == "link":
             own_links = True
-        elif qname.localname in SRDF_ELEMENTS:
-            srdf.add(qname.localname)
-        stack.extend(element)
+            break
+        elif local in SRDF_ELEMENTS:
+            srdf.add(local)
+    if not root:
+        return None
     return SourceSummary(
-        root=etree.QName(root).localname,
-        robot_name=root.get("name"),
+        root=root,
+        robot_name=robot_name,
         macros=tuple(sorted(set(macros))),
         own_links=own_links,
         may_expand=may_expand,
