@@ -153,8 +153,9 @@ def check_file(
     if classification is not None:
         context.load_error = _not_a_robot(classification, display)
     runs: list[RuleRun] = []
-    registered = frozenset(rule.id for rule in plan.rules) - {rule.id for rule in rules}
-    _run_input_stage(rules, registered, context, internal, display, findings, runs, tell)
+    running = {rule.id for rule in rules}
+    deselected = any(r.stage is Stage.INPUT and r.id not in running for r in plan.rules)
+    _run_input_stage(rules, deselected, context, internal, display, findings, runs, tell)
     if classification is not None:
         not_robot = f"not a robot ({classification.kind.noun})"
         later = {Stage.DESCRIPTION: not_robot, Stage.MODEL: not_robot}
@@ -205,7 +206,7 @@ def _not_a_robot(classification: Classification, display: str) -> NotARobotError
 
 def _run_input_stage(
     rules: Sequence[Rule],
-    known: frozenset[str],
+    deselected: bool,
     context: CheckContext,
     internal: Rule,
     display: str,
@@ -213,20 +214,16 @@ def _run_input_stage(
     runs: list[RuleRun],
     tell: Progress,
 ) -> None:
-    """Run the input rules; a load error no registered rule can report becomes internal-error.
+    """Run the input rules; a load error none of them reported becomes internal-error.
 
-    A load error whose own rule is registered but does not run on this file (ignored) is left
-    to J010, which names it.
+    When some input rules do not run on this file (ignored), an unreported load error is
+    theirs: J010 names it instead.
     """
-    from jacobcli.checks.rules_input import input_rule_id
-
     input_rules = [r for r in rules if r.stage is Stage.INPUT]
     before = len(findings)
     _run_rules(input_rules, context, internal, display, findings, runs, tell)
     error = context.load_error
-    if error is not None and input_rule_id(error) in known:
-        return
-    if error is not None and len(findings) == before:
+    if error is not None and len(findings) == before and not deselected:
         findings.append(
             internal.finding(
                 " ".join(error.message.split()),
