@@ -121,6 +121,21 @@ def test_classification_from_the_source_and_from_the_error(tmp_path: Path) -> No
     message = "xacro: name 'undefined_prefix' is not defined when evaluating expression"
     assert classify_load_error(XacroError(message), typo) is None  # a robot's own mistake
     assert classify_load_error(NotARobotError("no link"), library).kind is FileKind.MACRO_LIBRARY
+    # an argument: a fragment when the file declares none, a top level's J002 when it does
+    undeclared = XacroError("xacro: Undefined substitution argument robot_name")
+    gripper = write(
+        tmp_path, "gripper.xacro", TYPO_ROBOT.replace("${undefined_prefix}", "$(arg robot_name)/")
+    )
+    assert classify_load_error(undeclared, gripper).kind is FileKind.FRAGMENT
+    top = write(
+        tmp_path,
+        "top_args.xacro",
+        TYPO_ROBOT.replace("<link", '<xacro:arg name="x" default="1"/><link'),
+    )
+    assert classify_load_error(undeclared, top) is None
+    placeholder = write(tmp_path, "empty.urdf", "<robot>\n  <!-- extras go here -->\n</robot>\n")
+    assert classify_source(placeholder).kind is FileKind.FRAGMENT
+    assert classify_source(write(tmp_path, "named.urdf", '<robot name="r"/>')) is None  # J108
 
 
 def test_a_top_level_that_only_includes_is_a_robot(jacob, tmp_path: Path) -> None:
@@ -279,7 +294,7 @@ def test_a_robot_no_joint_moves_reports_why_its_frame_rules_did_not_run(
     )
     run = jacob(["check", str(write(tmp_path, "fixture.urdf", fixed)), "--no-config"])
     assert run.code == 0 and "All checks passed" not in run.stdout
-    assert "no frame to check: every leaf link is fixed to the root" in run.stdout
+    assert "no frame to check: no joint moves any leaf link" in run.stdout
     _, result = check_json(jacob, tmp_path / "fixture.urdf")
     (group,) = result["not_run"]
     assert "J201" in group["rules"] and not [r for r in group["rules"] if r.startswith("J1")]

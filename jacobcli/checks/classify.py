@@ -7,12 +7,13 @@ builds the robot is a robot). The kinds that are not robots:
 - **SRDF** (``*.srdf``, ``*.srdf.xacro``, or a document of MoveIt's semantic elements such as
   ``<group>`` and ``<disable_collisions>`` and no ``<link>``): it describes a URDF, it is not one.
 - **macro library**: xacro expands it to no ``<link>`` (only macro and property definitions).
-- **include fragment**: a xacro file that is not a robot on its own. Either xacro fails only
-  because the file uses a macro or a property that is not defined in it (``unknown macro
-  name``, ``name 'x' is not defined``) and its ``<robot>`` has no ``name`` or it declares no
-  ``<link>`` of its own (the file that includes it defines what it uses); or it expands to
-  links but its ``<robot>`` has no ``name``, which URDF requires of a robot (the file that
-  includes it names the robot).
+- **include fragment**: a file that is not a robot on its own. xacro fails only because the
+  file uses a macro or a property it does not define (``unknown macro name``, ``name 'x' is
+  not defined``) while its ``<robot>`` has no ``name`` or it declares no ``<link>`` of its own,
+  or an argument while it declares no ``<xacro:arg>`` at all (a top level declares its
+  arguments): the file that includes it defines what it uses. Or it expands to links but its
+  ``<robot>`` has no ``name``, which URDF requires of a robot (the includer names the robot).
+  Or its ``<robot>`` has neither a name nor a link (a placeholder).
 
 In a directory sweep these files are skipped and counted; a file named on the command line
 that is not a robot is reported by J004 (``not-a-robot``).
@@ -52,6 +53,7 @@ _UNDEFINED_SYMBOL = (
     re.compile(r"name '(?P<name>[^']+)' is not defined"),
 )
 """xacro's messages for a macro or property used but not defined (xacro 2.x wording)."""
+_UNDEFINED_ARGUMENT = re.compile(r"Undefined substitution argument (?P<name>[\w.-]+)")
 _MAX_SNIFF_BYTES = 32 * 1024 * 1024
 
 
@@ -96,6 +98,8 @@ class SourceSummary(NamedTuple):
     robot_name: str | None
     macros: tuple[str, ...]
     """Names of the macros defined in the file."""
+    args: tuple[str, ...]
+    """Names of the ``<xacro:arg>`` the file declares (complete only when read to the end)."""
     own_links: bool
     """A ``<link>`` outside macro definitions (the summary stops reading at the first)."""
     may_expand: bool
@@ -118,11 +122,11 @@ def _srdf_reason(evidence: str) -> str:
     )
 
 
-def summarize(path: Path) -> SourceSummary | None:
+def summarize(path: Path, *, stop_at_link: bool = True) -> SourceSummary | None:
     """Read ``path`` (no entities, no network) and summarize it; None when it does not parse.
 
-    The read stops at the first ``<link>`` outside macro definitions (a URDF's first lines), so
-    a 50 000-link robot costs no more than a small one.
+    With ``stop_at_link`` the read stops at the first ``<link>`` outside macro definitions (a
+    URDF's first lines), so a 50 000-link robot costs no more than a small one.
     """
     try:
         if path.stat().st_size > _MAX_SNIFF_BYTES:
@@ -135,15 +139,18 @@ def summarize(path: Path) -> SourceSummary | None:
             load_dtd=False,
             huge_tree=False,
         )
-        return _summarize_events(events)
+        return _summarize_events(events, stop_at_link)
     except (OSError, etree.XMLSyntaxError, ValueError):
         return None
 
 
-def _summarize_events(events: Iterator[tuple[str, Any]]) -> SourceSummary | None:
+def _summarize_events(
+    events: Iterator[tuple[str, Any]], stop_at_link: bool
+) -> SourceSummary | None:
     root = ""
     robot_name: str | None = None
     macros: list[str] = []
+    args: list[str] = []
     srdf: set[str] = set()
     own_links = may_expand = False
     definitions = 0  # depth inside <xacro:macro>/<xacro:property>
@@ -174,11 +181,14 @@ def _summarize_events(events: Iterator[tuple[str, Any]]) -> SourceSummary | None
         if definitions:
             continue  # nothing inside a definition is expanded unless it is called
         if in_xacro:
-            if local not in _XACRO_DEFINITIONS | {"if", "unless"}:
+            if local == "arg":
+                args.append(element.get("name", ""))
+            elif local not in _XACRO_DEFINITIONS | {"if", "unless"}:
                 may_expand = True  # include, element, attribute, insert_block or a macro call
         elif local == "link":
             own_links = True
-            break
+            if stop_at_link:
+                break
         elif local in SRDF_ELEMENTS:
             srdf.add(local)
     if not root:
@@ -187,6 +197,7 @@ def _summarize_events(events: Iterator[tuple[str, Any]]) -> SourceSummary | None
         root=root,
         robot_name=robot_name,
         macros=tuple(sorted(set(macros))),
+        args=tuple(sorted(set(args))),
         own_links=own_links,
         may_expand=may_expand,
         srdf_elements=tuple(sorted(srdf)),
@@ -209,6 +220,12 @@ def classify_source(path: Path) -> Classification | None:
         return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
     if is_xacro_name(path.name) and not summary.may_expand:
         return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
+    if not summary.may_expand and not (summary.robot_name or "").strip():
+        return Classification(
+            FileKind.FRAGMENT,
+            "an include fragment, not a robot: its <robot> has neither a name nor a link "
+            "(a placeholder for a file that includes it)",
+        )
     return None
 
 
@@ -219,7 +236,7 @@ def classify_load_error(error: JacobError, path: Path | None) -> Classification 
     holds SRDF elements; an undefined macro or property in a file that is not a robot on its
     own (see the module docstring) is an include fragment.
     """
-    summary = summarize(path) if path is not None else None
+    summary = summarize(path, stop_at_link=False) if path is not None else None
     if isinstance(error, NotARobotError):
         if summary is not None and summary.srdf_elements:
             return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
@@ -235,6 +252,17 @@ def classify_load_error(error: JacobError, path: Path | None) -> Classification 
         )
     if not isinstance(error, XacroError):
         return None
+    argument = _UNDEFINED_ARGUMENT.search(error.message)
+    if argument is not None:
+        name = argument.group("name")
+        if summary.args:
+            return None  # a top level (it declares arguments): the user must pass it (J002)
+        return Classification(
+            FileKind.FRAGMENT,
+            f"an include fragment, not a robot: it uses the argument '{name}' and declares no "
+            f"<xacro:arg>, so the file that includes it does; if it is a robot of its own, "
+            f"pass --xacro-arg {name}:=VALUE ({' '.join(error.message.split())})",
+        )
     symbol = undefined_symbol(error.message)
     if symbol is None:
         return None

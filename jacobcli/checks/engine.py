@@ -235,7 +235,7 @@ def _run_input_stage(
 
 def _no_frames(note: str | None) -> str:
     if note:
-        return f"no frame to check: every leaf link is fixed to the root ({note})"
+        return "no frame to check: no joint moves any leaf link (their Jacobians are zero)"
     return "no frame to check"
 
 
