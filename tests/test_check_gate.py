@@ -444,3 +444,46 @@ def test_xacro_piped_into_the_installed_jacob(tmp_path: Path) -> None:
     assert {"J201", "J203", "J204", "J301"} <= ran(file) and result["summary"]["complete"]
     assert (result["summary"]["errors"], result["summary"]["warnings"]) == (0, 0)
     assert "in 1 of 1 file checked (passing" in checked.stderr  # J133 info: no <inertial>
+
+
+@pytest.mark.parametrize("name", ["table", "concise", "json", "junit", "github", "sarif"])
+def test_every_format_shows_the_rules_that_did_not_run(jacob, tmp_path: Path, name: str) -> None:
+    """A fixed fixture (no frame moves) next to an arm: its J2xx rules did not run, visibly."""
+    import xml.etree.ElementTree as ET
+
+    fixed = (
+        '<robot name="fixture"><link name="base"/><link name="plate"/><joint name="j" '
+        'type="fixed"><parent link="base"/><child link="plate"/></joint></robot>'
+    )
+    write(tmp_path, "fixture.urdf", fixed)
+    write(tmp_path, "arm.urdf", arm())
+    write(tmp_path, "segment.xacro", MACRO_LIBRARY)
+    args = ["check", str(tmp_path), "--no-config", "--select", "J2", "--format", name]
+    run = jacob([*args, "--color", "never"] if name == "table" else args)
+    assert run.code == 0, run.stdout + run.stderr
+    out = run.stdout
+    reason = "no frame to check: no joint moves any leaf link"
+    if name == "json":
+        result = json.loads(out)["result"]
+        (group,) = result["not_run"]
+        assert group["path"].endswith("fixture.urdf") and reason in group["reason"]
+        assert result["skipped"][0]["kind"] == "macro-library"
+    elif name == "junit":
+        root = ET.fromstring(out)
+        skipped = [c for c in root.iter("testcase") if c.find("skipped") is not None]
+        messages = {c.find("skipped").get("message") for c in skipped}
+        assert any(reason in m for m in messages) and any("macro library" in m for m in messages)
+        fixture = [c for c in skipped if c.get("classname").endswith("fixture.urdf")]
+        assert {c.get("name").split()[0] for c in fixture} >= {"J201", "J203", "J204"}
+    elif name == "sarif":
+        (invocation,) = json.loads(out)["runs"][0]["invocations"]
+        texts = [n["message"]["text"] for n in invocation["toolExecutionNotifications"]]
+        assert any(reason in t for t in texts) and any(
+            "skipped (macro-library)" in t for t in texts
+        )
+    else:
+        text = " ".join(out.split())
+        assert reason in text and "rules not run" in text
+        assert "All checks passed" not in text and "1 skipped: 1 macro library" in text
+        if name == "github":
+            assert "::notice file=" in out
