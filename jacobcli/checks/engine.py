@@ -156,6 +156,7 @@ def check_file(
     running = {rule.id for rule in rules}
     deselected = any(r.stage is Stage.INPUT and r.id not in running for r in plan.rules)
     _run_input_stage(rules, deselected, context, internal, display, findings, runs, tell)
+    later: dict[Stage, str | None]
     if classification is not None:
         not_robot = f"not a robot ({classification.kind.noun})"
         later = {Stage.DESCRIPTION: not_robot, Stage.MODEL: not_robot}
