@@ -236,15 +236,19 @@ def classify_load_error(error: JacobError, path: Path | None) -> Classification 
     holds SRDF elements; an undefined macro or property in a file that is not a robot on its
     own (see the module docstring) is an include fragment.
     """
-    summary = summarize(path, stop_at_link=False) if path is not None else None
+    if path is None or not isinstance(error, NotARobotError | UrdfStructureError | XacroError):
+        return None  # cheap first: a 50 000-link file refused by a limit is not read again
+    if isinstance(error, UrdfStructureError) and not is_xacro_name(path.name):
+        return None
+    summary = summarize(path, stop_at_link=isinstance(error, UrdfStructureError))
     if isinstance(error, NotARobotError):
         if summary is not None and summary.srdf_elements:
             return Classification(FileKind.SRDF, _srdf_reason(_elements(summary.srdf_elements)))
         return Classification(FileKind.MACRO_LIBRARY, _library_reason(summary))
-    if summary is None or summary.root != "robot" or path is None:
+    if summary is None or summary.root != "robot":
         return None
     nameless = not (summary.robot_name or "").strip()
-    if isinstance(error, UrdfStructureError) and nameless and is_xacro_name(path.name):
+    if isinstance(error, UrdfStructureError) and nameless:
         return Classification(
             FileKind.FRAGMENT,
             "an include fragment, not a robot: it expands, but its <robot> has no name, which "
