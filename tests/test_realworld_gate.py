@@ -8,6 +8,7 @@ on named frames, and the exit code. ``J130 mesh-not-found`` is ignored: the copi
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -35,6 +36,17 @@ TIAGO_PACKAGES = (
     "pal_robotiq_gripper",
 )
 FRAME_RULES = ("J201", "J203", "J204", "J205", "J301", "J302")
+TIME_FACTOR = float(os.environ.get("JACOB_TEST_TIME_FACTOR", "1"))  # read before clean_env
+
+
+@pytest.fixture(autouse=True)
+def _patient_xacro(clean_env: pytest.MonkeyPatch) -> None:
+    """TIAGo and TALOS expand in seconds; on a loaded machine xacro's 5 s default is too short.
+
+    A hang guard only (60 s, times ``JACOB_TEST_TIME_FACTOR``), so a J005 time-out never stands in
+    for the outcome under test.
+    """
+    clean_env.setenv("JACOB_XACRO_TIMEOUT", str(60 * TIME_FACTOR))
 
 
 def check(jacob, *args: object) -> tuple[int, dict]:
