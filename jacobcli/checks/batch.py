@@ -24,6 +24,7 @@ from multiprocessing.connection import Connection, wait
 from typing import Any, NamedTuple
 
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file, internal_finding
+from jacobcli.checks.model import Finding
 from jacobcli.checks.report import FileResult
 
 GIB = 1024**3
@@ -40,8 +41,9 @@ class Budget(NamedTuple):
     memory: int | None = DEFAULT_FILE_MEMORY
 
 
-def preload(plan: CheckPlan) -> None:
-    """Import what the checks of ``plan`` need once, in the parent, before forking."""
+def preload(plan: CheckPlan, requests: Sequence[FileRequest] = ()) -> None:
+    """Import what the checks of ``plan`` (and each request's own selection) need, once, in
+    the parent, before forking."""
     import numpy  # noqa: F401
     import pinocchio  # noqa: F401
 
@@ -51,7 +53,12 @@ def preload(plan: CheckPlan) -> None:
     from jacobcli.loading import pinocchio_build  # noqa: F401
 
     registry.all_rules()
-    if any(rule.id == SECOND_PARSER_RULE for rule in plan.selection.selected(plan.rules)):
+    selections = [plan.selection, *(r.selection for r in requests if r.selection is not None)]
+    if any(
+        rule.id == SECOND_PARSER_RULE
+        for selection in selections
+        for rule in selection.selected(plan.rules)
+    ):
         import yourdfpy  # noqa: F401  (it brings trimesh and scipy: ~0.5 s)
 
 
@@ -74,7 +81,9 @@ def check_files(
             notify(index + 1, len(requests), request.load_options.location)
         return results
     if len(requests) > 1:
-        preload(plan)  # once for every child; a single file's child imports only what it reaches
+        preload(
+            plan, requests
+        )  # once for every child; a single file's child imports only what it reaches
     return _Pool(plan, budget, max(1, jobs), notify).run(requests)
 
 
@@ -173,7 +182,18 @@ class _Pool:
             while_running=child.doing,
             exit_code=child.process.exitcode,
         )
-        return FileResult(path=location, findings=(finding,))
+        return _failed(child.request, finding)
+
+
+def _failed(request: FileRequest, finding: Finding) -> FileResult:
+    """The result of a file whose child died or ran out of a budget (its own fail-on kept)."""
+    location = request.load_options.location
+    return FileResult(
+        path="<stdin>" if location == "-" else location,
+        findings=(finding,),
+        fail_on=request.fail_on,
+        config=request.config,
+    )
 
 
 def _death_message(exitcode: int | None, doing: str) -> str:
@@ -238,4 +258,4 @@ def _budget_result(request: FileRequest, plan: CheckPlan, budget: Budget, doing:
         failure="memory",
         while_running=doing,
     )
-    return FileResult(path=location, findings=(finding,))
+    return _failed(request, finding)
