@@ -125,6 +125,12 @@ def config_lookup(args: CheckArgs, rules: Sequence[Rule]) -> ConfigLookup:
     )
 
 
+def resolved_settings(args: CheckArgs, rules: Sequence[Rule]) -> Settings:
+    """The settings ``jacob check`` uses for the first input (its nearest configuration)."""
+    first = args.inputs[0] if args.inputs else "-"
+    return config_lookup(args, rules).for_file(first)
+
+
 class Targets(NamedTuple):
     """The files to check, those a sweep found (not named), and notes about the inputs."""
 
