@@ -11,6 +11,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+from conftest import hang_guard
 
 from jacobcli.checks.classify import (
     FileKind,
@@ -423,7 +424,7 @@ def test_xacro_piped_into_the_installed_jacob(tmp_path: Path) -> None:
     write(tmp_path, "build.xacro", BUILDS_THE_ROBOT)
     top = write(tmp_path, "top.urdf.xacro", TOP_LEVEL.replace('name="arm"', 'name="piped_arm"'))
     env = {k: v for k, v in os.environ.items() if not k.startswith("JACOB_")}
-    timeout = 120 * float(os.environ.get("JACOB_TEST_TIME_FACTOR", "1"))
+    timeout = hang_guard(120)
     xacro = subprocess.Popen([str(xacro_script), str(top)], stdout=subprocess.PIPE, env=env)
     assert xacro.stdout is not None
     checked = subprocess.run(

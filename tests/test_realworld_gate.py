@@ -8,11 +8,10 @@ on named frames, and the exit code. ``J130 mesh-not-found`` is ignored: the copi
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
-from conftest import realworld
+from conftest import hang_guard, realworld
 
 SAMPLES = "2"  # the rules' random configurations: the outcomes here do not depend on them
 COMMON = ("--format", "json", "--no-config", "--samples", SAMPLES, "--ignore", "J130")
@@ -36,7 +35,6 @@ TIAGO_PACKAGES = (
     "pal_robotiq_gripper",
 )
 FRAME_RULES = ("J201", "J203", "J204", "J205", "J301", "J302")
-TIME_FACTOR = float(os.environ.get("JACOB_TEST_TIME_FACTOR", "1"))  # read before clean_env
 
 
 @pytest.fixture(autouse=True)
@@ -46,7 +44,7 @@ def _patient_xacro(clean_env: pytest.MonkeyPatch) -> None:
     A hang guard only (60 s, times ``JACOB_TEST_TIME_FACTOR``), so a J005 time-out never stands in
     for the outcome under test.
     """
-    clean_env.setenv("JACOB_XACRO_TIMEOUT", str(60 * TIME_FACTOR))
+    clean_env.setenv("JACOB_XACRO_TIMEOUT", str(hang_guard(60)))
 
 
 def check(jacob, *args: object) -> tuple[int, dict]:
