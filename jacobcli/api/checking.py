@@ -130,8 +130,9 @@ def check(
         exclude=_strings(exclude),
     )
     rules = all_rules()
-    settings = check_run.resolved_settings(args, rules)
-    files, notes = check_run.targets(args, settings)
-    for note in notes:
+    configs = check_run.config_lookup(args, rules)
+    settings = configs.for_run()
+    found = check_run.targets(args, settings, configs)
+    for note in found.notes:
         warnings.warn(f"jacob: {note}", stacklevel=2)
-    return check_run.check_report(args, rules, settings, files)
+    return check_run.check_report(args, rules, configs, settings, found)

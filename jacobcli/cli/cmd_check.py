@@ -23,7 +23,7 @@ def check_command(
         list[str] | None,
         typer.Argument(
             metavar="FILES",
-            help="URDF/xacro files, directories or globs (default: the robots in the config).",
+            help="URDF/xacro files, directories, globs or - (stdin); default: configured robots.",
             show_default=False,
         ),
     ] = None,
@@ -77,6 +77,19 @@ def check_command(
             help="Glob of paths skipped in directories and globs (repeatable).",
         ),
     ] = [],  # noqa: B006
+    force_exclude: Annotated[
+        bool,
+        input_option(
+            "--force-exclude", help="Apply exclude to files named explicitly too (pre-commit)."
+        ),
+    ] = False,
+    skip_non_robots: Annotated[
+        bool,
+        input_option(
+            "--skip-non-robots",
+            help="Skip named files that are not robots, as sweeps do, instead of J004.",
+        ),
+    ] = False,
     untrusted: Annotated[
         bool,
         input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
@@ -180,6 +193,8 @@ def check_command(
             config_file=config_file,
             no_config=no_config,
             exclude=tuple(exclude),
+            force_exclude=force_exclude,
+            skip_non_robots=skip_non_robots,
         )
     )
 

@@ -44,12 +44,8 @@ def _frames(robot: Robot, common: CommonArgs) -> list[FrameRef]:
 
 def check_section(common: CommonArgs, frames: list[FrameRef]) -> CheckSection:
     """``jacob check FILE --frame ...`` as the command runs it (its configuration file too)."""
-    from jacobcli.checks.engine import CheckPlan, check_file
     from jacobcli.checks.registry import all_rules
-    from jacobcli.checks.report import CheckReport
-    from jacobcli.checks.selection import RuleSelection
-    from jacobcli.checks.settings import parse_severity
-    from jacobcli.cli.check_run import CheckArgs, file_request, resolved_settings
+    from jacobcli.cli.check_run import CheckArgs, Targets, check_report, config_lookup
     from jacobcli.html_report.collect import CheckSection
     from jacobcli.output.reporters import summary_line
 
@@ -61,6 +57,7 @@ def check_section(common: CommonArgs, frames: list[FrameRef]) -> CheckSection:
         frames=tuple(f.name for f in frames),
         xacro=common.xacro,
         xacro_args=common.xacro_args,
+        xacro_env=common.xacro_env,
         packages=common.packages,
         package_paths=common.package_paths,
         root_joint=common.root_joint,
@@ -68,20 +65,11 @@ def check_section(common: CommonArgs, frames: list[FrameRef]) -> CheckSection:
         untrusted=common.untrusted,
     )
     rules = all_rules()
-    settings = resolved_settings(args, rules)
-    selection = RuleSelection(
-        select=settings.select or (),
-        ignore=settings.ignore or (),
-        severity=settings.severity or {},
-        per_file_ignores=settings.per_file_ignores or (),
-        root=str(Path(settings.source).parent) if settings.source else None,
+    configs = config_lookup(args, rules)
+    report = check_report(
+        args, rules, configs, configs.for_run(), Targets([location], frozenset(), [])
     )
-    result = check_file(file_request(args, settings, location), CheckPlan(tuple(rules), selection))
-    report = CheckReport(
-        files=(result,),
-        rules=tuple(selection.selected(rules)),
-        fail_on=settings.fail_on or parse_severity("error"),
-    )
+    (result,) = report.files
     return CheckSection(result.findings, summary_line(report), int(report.exit_code()))
 
 
