@@ -36,7 +36,7 @@ def test_jacob_check_passes_a_correct_robot_and_fails_a_broken_one(
             jacob_check({str(FAILING)!r})
 
         def test_broken_but_ignored(jacob_check):
-            jacob_check({str(FAILING)!r}, ignore=["J111", "J2", "J3"])
+            jacob_check({str(FAILING)!r}, ignore=["J111", "J010"])
         """
     )
     result = pytester.runpytest_subprocess("-p", "no:cacheprovider")
@@ -45,7 +45,7 @@ def test_jacob_check_passes_a_correct_robot_and_fails_a_broken_one(
         [
             "*test_broken*",
             f"*{FAILING.name}:*: J111 [[]error[]] *(zero-axis)",
-            "*Found * error* in 1 of 1 file (failing: --fail-on error)*",
+            "*Found * error* in 1 of 1 file checked (failing: --fail-on error)*",
         ]
     )
     assert "Traceback" not in result.stdout.str()  # the findings, not the plugin's insides
