@@ -9,6 +9,7 @@ import contextlib
 import io
 import json
 import os
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -45,7 +46,9 @@ def fake(monkeypatch: pytest.MonkeyPatch) -> None:
 def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
     code = main(["check", *args])
     captured = capsys.readouterr()
-    return code, captured.out.replace(__version__, "<version>"), captured.err
+    out = captured.out.replace(__version__, "<version>").replace(ROOT.as_uri(), "file://<root>")
+    out = re.sub(r' (time|timestamp)="[^"]*"', r' \1="masked"', out)  # JUnit clocks
+    return code, out, captured.err
 
 
 @pytest.mark.parametrize(

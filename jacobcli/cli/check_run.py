@@ -32,7 +32,7 @@ from jacobcli.checks.settings import (
     split_list,
     validate_rule_keys,
 )
-from jacobcli.cli import collector
+from jacobcli.cli import collector, extra_outputs
 from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import InputError, UsageError
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
@@ -62,6 +62,7 @@ class CheckArgs(NamedTuple):
     seed: int | None = None
     output_format: str | None = None
     output: Path | None = None
+    extra_outputs: tuple[str, ...] = ()
     color: str = "auto"
     verbose: bool = False
     quiet: bool = False
@@ -222,6 +223,7 @@ def run(args: CheckArgs) -> int:
     name = settings.output_format or default_format
     if name not in FORMATS:
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
+    extras = extra_outputs.parse(args.extra_outputs)
     files, notes = targets(args, settings)
     if not args.quiet:
         for note in notes:
@@ -232,6 +234,7 @@ def run(args: CheckArgs) -> int:
         sys.stderr.write("\r\x1b[K")
     style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
     _write(report, name, style, args.output)
+    extra_outputs.write_all(report, extras, style)
     return int(report.exit_code())
 
 

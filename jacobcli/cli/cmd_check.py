@@ -114,9 +114,18 @@ def check_command(
         output_option(
             "--format",
             "-F",
-            help="table, concise, json, junit, github or sarif (default: table on a terminal).",
+            help="table, concise, json, junit, github, sarif, markdown or gitlab "
+            "(default: table on a terminal).",
         ),
     ] = None,
+    output_formats: Annotated[
+        list[str],
+        output_option(
+            "--output-format",
+            metavar="FORMAT:PATH",
+            help="Also write a FORMAT report to PATH (repeatable): sarif:jacob.sarif.",
+        ),
+    ] = [],  # noqa: B006
     output: Annotated[
         Path | None,
         output_option("--output", "-o", help="Write the report to FILE."),
@@ -171,6 +180,7 @@ def check_command(
             seed=seed,
             output_format=output_format,
             output=output,
+            extra_outputs=tuple(output_formats),
             color=color,
             verbose=verbose,
             quiet=quiet,

@@ -6,12 +6,14 @@ something (see :func:`jacobcli.checks.report.junit_cases`). A case fails (``<fai
 a finding is at or above ``--fail-on``, so the failures are exactly what fails the run;
 findings below the threshold (warnings by default) are listed in the case's ``<system-out>``.
 ``internal-error`` findings are ``<error>``s; rules whose stage was not reached are
-``<skipped>``.
+``<skipped>``. Each suite has the file's checking ``time`` (seconds) and a ``timestamp`` (UTC,
+when the report was written; the run has no other clock), the root the total time.
 """
 
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from datetime import datetime, timezone
 from typing import TYPE_CHECKING, TextIO
 
 from jacobcli.checks.report import JUnitCase, junit_cases
@@ -72,13 +74,28 @@ def _counts(cases: list[JUnitCase]) -> dict[str, str]:
     }
 
 
-def junit_document(report: CheckReport) -> ET.Element:
-    """The ``<testsuites>`` element of a report."""
+def _seconds(value: float) -> str:
+    return f"{max(value, 0.0):.3f}"
+
+
+def junit_document(report: CheckReport, written: datetime | None = None) -> ET.Element:
+    """The ``<testsuites>`` element of a report (``written``: the suites' timestamp)."""
     cases = junit_cases(report)
-    root = ET.Element("testsuites", {"name": "jacob check", **_counts(cases)})
+    stamp = (written or datetime.now(timezone.utc)).astimezone(timezone.utc)
+    timestamp = stamp.replace(tzinfo=None, microsecond=0).isoformat()
+    total = sum(result.seconds for result in report.files)
+    root = ET.Element(
+        "testsuites", {"name": "jacob check", **_counts(cases), "time": _seconds(total)}
+    )
     for result in report.files:
         own = [c for c in cases if c.classname == result.path]
-        suite = ET.SubElement(root, "testsuite", {"name": _text(result.path), **_counts(own)})
+        attributes = {
+            "name": _text(result.path),
+            **_counts(own),
+            "time": _seconds(result.seconds),
+            "timestamp": timestamp,
+        }
+        suite = ET.SubElement(root, "testsuite", attributes)
         suite.extend(_case_element(case) for case in own)
     return root
 

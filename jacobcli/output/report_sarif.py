@@ -1,4 +1,10 @@
-"""``--format sarif``: SARIF 2.1.0 for GitHub code scanning, rule metadata from the registry."""
+"""``--format sarif``: SARIF 2.1.0 for GitHub code scanning, rule metadata from the registry.
+
+Files inside the repository root (see :mod:`jacobcli.output.repository`) are URIs relative to
+``%SRCROOT%``, whose absolute location is in ``originalUriBaseIds``; files outside it are
+absolute ``file://`` URIs. Each result carries ``partialFingerprints`` that survive reruns and
+line moves (:mod:`jacobcli.output.fingerprint`), and each rule its docstring as Markdown help.
+"""
 
 from __future__ import annotations
 
@@ -7,40 +13,68 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from jacobcli import __version__
 from jacobcli.checks.model import Severity
-from jacobcli.output.jsonable import dumps_strict
+from jacobcli.output.doc_markdown import doc_markdown
+from jacobcli.output.fingerprint import fingerprints
+from jacobcli.output.jsonable import dumps_strict, to_jsonable
 from jacobcli.output.reporters import ReportStyle
+from jacobcli.output.repository import Repository, current_repository, is_file_path, uri_path
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding, Rule
     from jacobcli.checks.report import CheckReport
 
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
+SRCROOT = "%SRCROOT%"
+FINGERPRINT_KEY = "jacobFindingHash/v1"
+INFORMATION_URI = "https://github.com/jacob-urdf/jacob"
+INTERNAL_ERROR = "internal-error"
 LEVELS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO: "note"}
 
 
-def artifact_uri(path: str) -> str:
-    """A file path as a SARIF artifact URI (relative posix, or ``file://`` when absolute)."""
+def artifact_location(path: str, repository: Repository) -> dict[str, str]:
+    """``{"uri", "uriBaseId"}`` relative to the root, or an absolute ``file://`` URI."""
+    relative = repository.relative(path)
+    if relative is not None:
+        return {"uri": uri_path(relative), "uriBaseId": SRCROOT}
+    if not is_file_path(path):
+        return {"uri": uri_path(path)}
     posix = path.replace("\\", "/") if PureWindowsPath(path).drive == "" else path
     pure = PurePosixPath(posix)
-    if pure.is_absolute():
-        return pure.as_uri()
-    return "".join(ch if ch.isalnum() or ch in "/._-~" else f"%{ord(ch):02X}" for ch in posix)
+    if not pure.is_absolute():
+        pure = PurePosixPath(repository.cwd.as_posix()) / pure
+    return {"uri": pure.as_uri()}
 
 
 def _descriptor(rule: Rule) -> dict[str, Any]:
+    header = f"**{rule.id} {rule.name}** ({rule.severity.value}, {rule.stage.value} stage)\n\n"
     return {
         "id": rule.id,
         "name": rule.name,
         "shortDescription": {"text": rule.summary},
         "fullDescription": {"text": rule.doc},
-        "help": {"text": rule.doc},
+        "help": {"text": rule.doc, "markdown": header + doc_markdown(rule.doc)},
         "defaultConfiguration": {"level": LEVELS[rule.severity]},
         "properties": {"stage": rule.stage.value},
     }
 
 
-def _result(finding: Finding, index: dict[str, int]) -> dict[str, Any]:
-    physical: dict[str, Any] = {"artifactLocation": {"uri": artifact_uri(finding.location.file)}}
+def _properties(finding: Finding) -> dict[str, Any]:
+    """The finding's name and data; NaN/inf become null, their keys listed in ``non_finite``
+    (SARIF allows no other top-level member)."""
+    non_finite: list[str] = []
+    data = to_jsonable(dict(finding.data), non_finite, "data")
+    properties = {"name": finding.rule_name, "data": data}
+    if non_finite:
+        properties["non_finite"] = non_finite
+    return properties
+
+
+def _result(
+    finding: Finding, index: dict[str, int], repository: Repository, fingerprint: str
+) -> dict[str, Any]:
+    physical: dict[str, Any] = {
+        "artifactLocation": artifact_location(finding.location.file, repository)
+    }
     if finding.location.line:
         physical["region"] = {"startLine": finding.location.line}
     result: dict[str, Any] = {
@@ -48,7 +82,8 @@ def _result(finding: Finding, index: dict[str, int]) -> dict[str, Any]:
         "level": LEVELS[finding.severity],
         "message": {"text": finding.message},
         "locations": [{"physicalLocation": physical}],
-        "properties": {"name": finding.rule_name, "data": dict(finding.data)},
+        "partialFingerprints": {FINGERPRINT_KEY: fingerprint},
+        "properties": _properties(finding),
     }
     if finding.rule_id in index:
         result["ruleIndex"] = index[finding.rule_id]
@@ -59,9 +94,17 @@ def _result(finding: Finding, index: dict[str, int]) -> dict[str, Any]:
     return result
 
 
-def sarif_document(report: CheckReport) -> dict[str, Any]:
-    """The SARIF log of a report."""
+def _directory_uri(repository: Repository) -> str:
+    uri = repository.root.as_uri()
+    return uri if uri.endswith("/") else uri + "/"
+
+
+def sarif_document(report: CheckReport, repository: Repository | None = None) -> dict[str, Any]:
+    """The SARIF log of a report (``repository`` defaults to this run's)."""
+    repository = repository or current_repository()
     index = {rule.id: i for i, rule in enumerate(report.rules)}
+    findings = report.findings()
+    hashes = fingerprints(findings, lambda f: repository.shown(f.location.file))
     return {
         "$schema": SARIF_SCHEMA,
         "version": "2.1.0",
@@ -71,12 +114,23 @@ def sarif_document(report: CheckReport) -> dict[str, Any]:
                     "driver": {
                         "name": "jacob",
                         "version": __version__,
-                        "informationUri": "https://github.com/jacob-urdf/jacob",
+                        "informationUri": INFORMATION_URI,
                         "rules": [_descriptor(rule) for rule in report.rules],
                     }
                 },
-                "results": [_result(f, index) for f in report.findings()],
-                "invocations": [{"executionSuccessful": True}],
+                "originalUriBaseIds": {SRCROOT: {"uri": _directory_uri(repository)}},
+                "results": [
+                    _result(finding, index, repository, fingerprint)
+                    for finding, fingerprint in zip(findings, hashes, strict=True)
+                ],
+                "invocations": [
+                    {
+                        "executionSuccessful": not any(
+                            f.rule_name == INTERNAL_ERROR for f in findings
+                        ),
+                        "exitCode": int(report.exit_code()),
+                    }
+                ],
             }
         ],
     }

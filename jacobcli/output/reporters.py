@@ -13,8 +13,8 @@ from typing import TYPE_CHECKING, NamedTuple, TextIO
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport
 
-FORMATS = ("table", "concise", "json", "junit", "github", "sarif")
-MACHINE_FORMATS = frozenset({"json", "junit", "sarif"})
+FORMATS = ("table", "concise", "json", "junit", "github", "sarif", "markdown", "gitlab")
+MACHINE_FORMATS = frozenset({"json", "junit", "sarif", "markdown", "gitlab"})
 """Formats whose output is one document (no summary line is appended to them)."""
 
 

@@ -1,0 +1,57 @@
+"""``jacob check --output-format FORMAT:PATH``: more reports from the same run.
+
+CI wants annotations on stdout and SARIF, JUnit or a Markdown summary in files without
+running the check twice: each ``FORMAT:PATH`` writes one more report to ``PATH``.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, NamedTuple
+
+from jacobcli.errors import InputError, UsageError
+from jacobcli.output.reporters import FORMATS, ReportStyle, reporter
+
+if TYPE_CHECKING:
+    from jacobcli.checks.report import CheckReport
+
+
+class ExtraOutput(NamedTuple):
+    """One more report: its format and the file it goes to."""
+
+    format: str
+    path: Path
+
+
+def parse(specs: Sequence[str]) -> list[ExtraOutput]:
+    """``FORMAT:PATH`` items, checked before any file is checked (usage errors exit 2)."""
+    outputs = []
+    for spec in specs:
+        name, found, path = spec.partition(":")
+        if not found or not path:
+            raise UsageError(f"--output-format expects FORMAT:PATH, got '{spec}'")
+        if name not in FORMATS:
+            raise UsageError(
+                f"--output-format {spec}: the format must be one of {', '.join(FORMATS)}"
+            )
+        target = Path(path)
+        if not target.parent.is_dir():
+            raise UsageError(f"--output-format {spec}: no directory {target.parent} to write it in")
+        outputs.append(ExtraOutput(name, target))
+    return outputs
+
+
+def write_all(report: CheckReport, outputs: Sequence[ExtraOutput], style: ReportStyle) -> None:
+    """Write each extra report; name each on stderr (unless quiet)."""
+    for output in outputs:
+        try:
+            with output.path.open("w", encoding="utf-8") as stream:
+                reporter(output.format)(report, stream, style)
+        except OSError as error:
+            raise InputError(
+                f"cannot write the report: {error.strerror or error}", file=str(output.path)
+            ) from error
+        if not style.quiet:
+            sys.stderr.write(f"jacob: report ({output.format}) written to {output.path}\n")
