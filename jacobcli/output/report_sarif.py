@@ -8,6 +8,7 @@ line moves (:mod:`jacobcli.output.fingerprint`), and each rule its docstring as 
 
 from __future__ import annotations
 
+import posixpath
 from pathlib import PurePosixPath, PureWindowsPath
 from typing import TYPE_CHECKING, Any, TextIO
 
@@ -39,9 +40,8 @@ def artifact_location(path: str, repository: Repository) -> dict[str, str]:
     if not is_file_path(path):
         return {"uri": uri_path(path)}
     posix = path.replace("\\", "/") if PureWindowsPath(path).drive == "" else path
-    pure = PurePosixPath(posix)
-    if not pure.is_absolute():
-        pure = PurePosixPath(repository.cwd.as_posix()) / pure
+    absolute = posixpath.normpath(posixpath.join(repository.cwd.as_posix(), posix))
+    pure = PurePosixPath(absolute)
     return {"uri": pure.as_uri()}
 
 
