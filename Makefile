@@ -4,7 +4,10 @@ VENV ?= .venv
 BIN := $(VENV)/bin
 SAMPLE ?= sample_urdfs/arm7.urdf
 
-.PHONY: install browser demo test test-fast lint format typecheck bench clean
+LOWEST_VENV ?= .venv-lowest
+LOWEST_BIN := $(LOWEST_VENV)/bin
+
+.PHONY: install browser demo test test-fast test-lowest lint format typecheck bench clean
 
 # An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
 # start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
@@ -35,6 +38,21 @@ test:
 test-fast:
 	$(BIN)/python -m pytest -q -m "not slow"
 
+# The declared dependency floors, tested: a second virtualenv with every runtime dependency at
+# exactly its floor (.ci/lowest_constraints.py; the lowest-direct resolution), jacob installed
+# from this checkout as a user (or the GitHub Action) installs it, not editable, then the whole
+# suite against that install (-P: the installed jacobcli, not the source tree). About 3-10 min
+# of installing and 5-10 min of tests on 2 cores.
+test-lowest:
+	rm -rf $(LOWEST_VENV)
+	$(PYTHON) -m venv $(LOWEST_VENV)
+	$(LOWEST_BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python .ci/lowest_constraints.py pyproject.toml > $(LOWEST_VENV)/constraints.txt
+	$(LOWEST_BIN)/python -m pip install --quiet -c $(LOWEST_VENV)/constraints.txt ".[test]"
+	$(LOWEST_BIN)/python -m pip check
+	$(LOWEST_BIN)/python -m pip list | grep -iE '^(pin|yourdfpy|xacro|numpy|typer|rich|lxml) '
+	$(LOWEST_BIN)/python -P -m pytest -q -p no:cacheprovider
+
 lint:
 	$(BIN)/ruff check jacobcli tests
 	$(BIN)/ruff format --check jacobcli tests
@@ -52,4 +70,4 @@ bench:
 	$(BIN)/python bench/run.py
 
 clean:
-	rm -rf $(VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) $(LOWEST_VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache

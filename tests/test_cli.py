@@ -97,7 +97,8 @@ def test_positional_and_urdf_option_are_the_same(jacob) -> None:
         (["inspect", PLANAR, "--format", "xml"], "--format must be table, json, dot or mermaid"),
         (["inspect", PLANAR, "--color", "rainbow"], "--color must be auto, always or never"),
         (["inspect", PLANAR, "-f", "tip", "--reference", "body"], "unknown reference frame"),
-        (["inspect", PLANAR, "--no-such-option"], "No such option: --no-such-option"),
+        # click words it "No such option: --x" (Typer >= 0.29) or "No such option '--x'."
+        (["inspect", PLANAR, "--no-such-option"], "No such option"),
         (["no-such-command"], "No such command"),
         (["inspect", PLANAR, "--seed", "x"], "Invalid value for '--seed'"),
         (

@@ -141,6 +141,14 @@ class JacobGroup(TyperGroup):
             return commands.summary(cmd_name)
         return super().get_command(ctx, cmd_name)
 
+    def get_params(self, ctx: Any) -> Any:
+        """The group's options with plain coercion, the completion options included (Typer
+        appends ``--install-completion`` and ``--show-completion`` after construction)."""
+        params = super().get_params(ctx)
+        for param in params:
+            plain_params.install_parameter(param)
+        return params
+
     def get_help_option(self, ctx: Any) -> Any:
         """The group's ``--help``, with plain coercion."""
         return plain_params.install_parameter(super().get_help_option(ctx))
@@ -167,7 +175,7 @@ def build_app() -> typer.Typer:
         help="URDF Jacobian inspector and checker: frame Jacobians you can trust, and a CI gate.",
         context_settings={"help_option_names": ["-h", "--help"]},
         no_args_is_help=True,
-        add_completion=False,
+        add_completion=True,
         pretty_exceptions_enable=False,
         rich_markup_mode=None,
     )
