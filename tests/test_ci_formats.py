@@ -89,6 +89,17 @@ def test_real_run_validates_against_the_oasis_schema(workspace: Path) -> None:
     assert locations["J001"] == {"uri": "urdf/malformed.urdf", "uriBaseId": "%SRCROOT%"}
     for rule in run["tool"]["driver"]["rules"]:
         assert rule["help"]["markdown"].startswith(f"**{rule['id']} {rule['name']}**")
+    (invocation,) = run["invocations"]
+    assert invocation["exitCode"] == 1 and invocation["executionSuccessful"] is True
+    notes = {  # what did not run is said, per file
+        n["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]: n["message"]["text"]
+        for n in invocation["toolExecutionNotifications"]
+    }
+    assert (
+        "J201" in notes["urdf/malformed.urdf"]
+        and "the file did not load" in notes["urdf/malformed.urdf"]
+    )
+    assert "J201" in notes["urdf/a%E2%82%ACb.urdf"]  # the model stage was not reached
 
 
 def test_non_finite_data_stays_inside_the_result_properties(

@@ -2,7 +2,8 @@
 
 Files inside the repository root (see :mod:`jacobcli.output.repository`) are URIs relative to
 ``%SRCROOT%``, whose absolute location is in ``originalUriBaseIds``; files outside it are
-absolute ``file://`` URIs. Each result carries ``partialFingerprints`` that survive reruns and
+absolute ``file://`` URIs. Rules that did not run on a file are tool execution notifications
+(warnings) of the invocation. Each result carries ``partialFingerprints`` that survive reruns and
 line moves (:mod:`jacobcli.output.fingerprint`), and each rule its docstring as Markdown help.
 """
 
@@ -14,6 +15,7 @@ from typing import TYPE_CHECKING, Any, TextIO
 
 from jacobcli import __version__
 from jacobcli.checks.model import Severity
+from jacobcli.checks.report import RunStatus
 from jacobcli.output.doc_markdown import doc_markdown
 from jacobcli.output.fingerprint import fingerprints
 from jacobcli.output.jsonable import dumps_strict, to_jsonable
@@ -94,6 +96,30 @@ def _result(
     return result
 
 
+def _not_run(report: CheckReport, repository: Repository) -> list[dict[str, Any]]:
+    """One note per file and reason for the rules that did not run on it (the log must not
+    read as clean where nothing was checked)."""
+    notes = []
+    for result in report.files:
+        by_reason: dict[str, list[str]] = {}
+        for run in result.runs:
+            if run.status is not RunStatus.RAN:
+                by_reason.setdefault(run.reason or run.status.value, []).append(run.rule_id)
+        for reason, rule_ids in by_reason.items():
+            where = {"artifactLocation": artifact_location(result.path, repository)}
+            notes.append(
+                {
+                    "level": "warning",
+                    "message": {
+                        "text": f"{len(rule_ids)} rule(s) did not run ({reason}): "
+                        + ", ".join(rule_ids)
+                    },
+                    "locations": [{"physicalLocation": where}],
+                }
+            )
+    return notes
+
+
 def _directory_uri(repository: Repository) -> str:
     uri = repository.root.as_uri()
     return uri if uri.endswith("/") else uri + "/"
@@ -129,6 +155,7 @@ def sarif_document(report: CheckReport, repository: Repository | None = None) ->
                             f.rule_name == INTERNAL_ERROR for f in findings
                         ),
                         "exitCode": int(report.exit_code()),
+                        "toolExecutionNotifications": _not_run(report, repository),
                     }
                 ],
             }
