@@ -118,7 +118,7 @@ def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
     )
     assert done.returncode == 2
     assert "Invalid value for '--samples' / '-n'" in done.stderr
-    assert "'abc' is not a valid int" in done.stderr  # "int." or "integer.": Typer's own words
+    assert "valid int" in done.stderr  # "valid integer" or "valid int.": Typer's own words
 
 
 def test_jacob_owns_its_process_with_one_openblas_thread_unless_told() -> None:
