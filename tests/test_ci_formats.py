@@ -197,7 +197,8 @@ def test_junit_has_times_timestamps_and_a_class_per_file(workspace: Path) -> Non
     root = ET.fromstring(out.encode())
     suites = root.findall("testsuite")
     assert [s.get("name") for s in suites] == ["urdf/a€b.urdf", "urdf/malformed.urdf"]
-    assert float(root.get("time")) == pytest.approx(sum(float(s.get("time")) for s in suites))
+    total = sum(float(s.get("time")) for s in suites)  # each rounded to a millisecond
+    assert float(root.get("time")) == pytest.approx(total, abs=0.0005 * (len(suites) + 1))
     for suite in suites:
         assert float(suite.get("time")) > 0
         stamp = datetime.fromisoformat(suite.get("timestamp"))
