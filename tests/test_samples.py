@@ -23,6 +23,7 @@ EXPANDED = XACRO_PKG / "urdf" / "arm_expanded.urdf"
 # file -> (nq, nv) as built by pin.buildModelFromUrdf (mimic=False)
 EXPECTED_DIMS = {
     "planar_2r.urdf": (2, 2),
+    "vertical_2r.urdf": (2, 2),
     "arm7.urdf": (7, 7),
     "gripper_mimic.urdf": (4, 4),
     "continuous_wheel.urdf": (7, 5),

@@ -351,6 +351,8 @@ def torque(
     samples: int = 0,
     seed: int = 0,
     reference: ReferenceLike = LWA,
+    payload: float | None = None,
+    payload_com: Sequence[float] = (0.0, 0.0, 0.0),
 ) -> TorqueReport:
     """Joint torques ``tau = J^T w`` (plus ``g(q)`` with ``gravity``) against the effort limits.
 
@@ -364,17 +366,25 @@ def torque(
         samples: random configurations added.
         seed: their seed.
         reference: expression frame of the wrench.
+        payload: a mass (kg) held at the frame; its weight is added as a wrench.
+        payload_com: the payload's centre of mass in the frame (m).
 
     Returns:
         The :class:`~jacobcli.commands.torque.TorqueReport`: per configuration the torques and
         effort ratios; ``report.any_over_limit``.
     """
-    from jacobcli.commands.torque import torque_report
+    from jacobcli.commands.torque import Payload, torque_report
 
     values = np.asarray(wrench, dtype=float).reshape(-1)
     if values.shape != (6,) or not np.all(np.isfinite(values)):
         raise UsageError("--wrench expects 6 finite numbers: fx,fy,fz,tx,ty,tz")
     resolved = _configurations_of(robot.kinematics, q, samples=samples, seed=seed)
+    held = None
+    if payload is not None:
+        com = np.asarray(payload_com, dtype=float).reshape(-1)
+        if not (payload >= 0 and np.isfinite(payload)) or com.shape != (3,):
+            raise UsageError("a payload is a finite mass >= 0 kg with a centre x,y,z")
+        held = Payload(float(payload), com)
     return torque_report(
         robot.kinematics,
         robot.frame(frame),
@@ -382,4 +392,5 @@ def torque(
         resolved.configurations,
         values,
         gravity=gravity,
+        payload=held,
     )

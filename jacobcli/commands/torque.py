@@ -4,6 +4,8 @@ Sign convention: ``--wrench`` is the wrench the robot *exerts on the environment
 frame, ``[fx, fy, fz, tx, ty, tz]`` in the chosen reference frame. The motors must supply
 ``tau = J^T w``, and with gravity ``tau = g(q) + J^T w`` (equivalently ``g(q) - J^T w_ext``
 for the wrench ``w_ext = -w`` the environment applies to the robot, as in Pinocchio's RNEA).
+A payload of mass ``m`` held at the frame adds the wrench that holds its weight up,
+``[-m g; c x (-m g)]`` at the frame origin for a centre of mass ``c`` away from it.
 """
 
 from __future__ import annotations
@@ -25,7 +27,9 @@ class TorqueEvaluation(NamedTuple):
     """Torques at one configuration, one entry per velocity coordinate (N m or N).
 
     ``from_wrench`` is ``J^T w``; ``gravity`` is ``g(q)`` (None without ``--gravity``);
-    ``total`` their sum; ``ratios`` are ``|total| / effort limit`` (NaN without a limit).
+    ``from_payload`` is ``J^T w_p`` for the wrench ``payload_wrench`` holding a payload (None
+    without one, both in the report's reference); ``total`` their sum; ``ratios`` are
+    ``|total| / effort limit`` (NaN without a limit).
     """
 
     label: str
@@ -35,6 +39,15 @@ class TorqueEvaluation(NamedTuple):
     total: np.ndarray
     ratios: np.ndarray
     over_limit: tuple[str, ...]
+    from_payload: np.ndarray | None = None
+    payload_wrench: np.ndarray | None = None
+
+
+class Payload(NamedTuple):
+    """A payload held at the frame: ``mass`` (kg) and its centre ``com`` in the frame (m)."""
+
+    mass: float
+    com: np.ndarray
 
 
 class JointWorstCase(NamedTuple):
@@ -55,6 +68,7 @@ class TorqueReport(NamedTuple):
     reference: Reference
     wrench: np.ndarray
     gravity: bool
+    payload: Payload | None
     columns: JointColumns
     missing_inertia: tuple[str, ...]
     evaluations: tuple[TorqueEvaluation, ...]
@@ -101,6 +115,21 @@ def wrench_torques(
     return statics.joint_torques(robot.frame_jacobian(q, frame, reference), wrench)
 
 
+def payload_wrench(
+    robot: Robot, frame: FrameRef, reference: Reference, q: np.ndarray, payload: Payload
+) -> np.ndarray:
+    """The wrench (in ``reference``) the robot exerts at ``frame`` to hold ``payload`` at ``q``."""
+    placement = robot.frame_placement(q, frame)
+    return statics.holding_wrench(
+        payload.mass,
+        np.asarray(robot.model.gravity.linear, dtype=float),
+        np.asarray(placement.rotation),
+        np.asarray(placement.translation),
+        payload.com,
+        reference.value,
+    )
+
+
 def torque_at(
     robot: Robot,
     frame: FrameRef,
@@ -109,14 +138,20 @@ def torque_at(
     wrench: np.ndarray,
     *,
     gravity: bool = False,
+    payload: Payload | None = None,
     label: str = "q",
     columns: JointColumns | None = None,
 ) -> TorqueEvaluation:
-    """Torques for ``wrench`` (plus ``g(q)`` if asked) and their effort-limit ratios at ``q``."""
+    """Torques for ``wrench`` (plus ``g(q)`` and a payload's weight if asked) at ``q``."""
     columns = columns or joint_columns(robot)
     from_wrench = wrench_torques(robot, frame, reference, q, wrench)
     g = gravity_torques(robot, q) if gravity else None
-    total = from_wrench + g if g is not None else from_wrench
+    held = payload_wrench(robot, frame, reference, q, payload) if payload else None
+    from_payload = wrench_torques(robot, frame, reference, q, held) if held is not None else None
+    total = from_wrench.copy()
+    for part in (g, from_payload):
+        if part is not None:
+            total = total + part
     ratios = statics.effort_ratios(total, columns.effort_limits)
     return TorqueEvaluation(
         label=label,
@@ -126,6 +161,8 @@ def torque_at(
         total=total,
         ratios=ratios,
         over_limit=tuple(columns.labels[i] for i in statics.over_limit(ratios)),
+        from_payload=from_payload,
+        payload_wrench=held,
     )
 
 
@@ -159,13 +196,22 @@ def torque_report(
     wrench: np.ndarray | Sequence[float],
     *,
     gravity: bool = False,
+    payload: Payload | None = None,
 ) -> TorqueReport:
     """Torques at every configuration, and the per-joint worst case when there are several."""
     columns = joint_columns(robot)
     wrench = np.asarray(wrench, dtype=float)
     evaluations = tuple(
         torque_at(
-            robot, frame, reference, c.q, wrench, gravity=gravity, label=c.label, columns=columns
+            robot,
+            frame,
+            reference,
+            c.q,
+            wrench,
+            gravity=gravity,
+            payload=payload,
+            label=c.label,
+            columns=columns,
         )
         for c in configurations
     )
@@ -174,6 +220,7 @@ def torque_report(
         reference=reference,
         wrench=wrench,
         gravity=gravity,
+        payload=payload,
         columns=columns,
         missing_inertia=missing_inertia_links(robot) if gravity else (),
         evaluations=evaluations,
