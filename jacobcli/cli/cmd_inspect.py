@@ -77,15 +77,33 @@ def inspect_command(
             "show the frame twist J q̇, dJ/dt and the bias acceleration dJ/dt q̇.",
         ),
     ] = None,
+    reach: Annotated[
+        bool,
+        typer.Option(
+            "--reach",
+            help="The frame's reach from the root link over seeded random samples (--seed): "
+            "max, percentiles of the distance, bounding box.",
+        ),
+    ] = False,
+    reach_samples: Annotated[
+        int,
+        typer.Option("--reach-samples", metavar="N", help="Random samples for --reach."),
+    ] = 2000,
 ) -> int:
     """Show the model, its joints, and a frame's placement and Jacobian at q."""
+    from jacobcli.cli.common_args import check_samples
+    from jacobcli.errors import UsageError
+
+    if reach and reach_samples < 1:
+        raise UsageError(f"--reach-samples must be at least 1, got {reach_samples}")
+    check_samples("--reach-samples", reach_samples)
     # Load first: a refused file is refused by lxml alone, before numpy and Pinocchio import.
     robot = runtime.load_robot(common)
     from jacobcli.commands.inspect import inspect_robot
     from jacobcli.output.envelope import make_envelope
     from jacobcli.output.render_inspect import inspect_json, render_inspect
 
-    frame = runtime.resolve_frame(robot, common, required=False)
+    frame = runtime.resolve_frame(robot, common, required=reach)
     reference = common.reference_frame()
     velocity = _joint_velocity(robot, qdot, frame is not None) if qdot is not None else None
     resolved = runtime.configurations(robot, common) if frame else None
@@ -93,6 +111,15 @@ def inspect_command(
     warnings = list(robot.warnings) + (list(resolved.warnings) if resolved else [])
     if frame is not None and frame.note:
         warnings.append(frame.note)
+    if reach:
+        from jacobcli.commands.reach import windowed_joints
+
+        windowed = windowed_joints(robot)
+        if windowed:
+            warnings.append(
+                "--reach: joints without finite translation limits are sampled in a window, "
+                f"so the reach along them is the window's: {', '.join(windowed)}"
+            )
     runtime.warn(common, warnings, file=robot.description.display_name)
     result = inspect_robot(
         robot,
@@ -103,27 +130,39 @@ def inspect_command(
         with_frames=frames,
         qdot=velocity,
     )
+    reach_result = None
+    if reach:
+        from jacobcli.commands.reach import reach_report
+
+        assert frame is not None  # required=True resolves or raises
+        reach_result = reach_report(robot, frame, reach_samples, common.seed)
     if common.format in GRAPH_FORMATS:
         _write_graph(robot, result, common.format)
     elif common.json:
+        from jacobcli.output.render_reach import reach_json
+
+        document = inspect_json(result)
+        if reach_result is not None:
+            document["reach"] = reach_json(reach_result)
         runtime.emit_json(
             make_envelope(
                 "inspect",
-                result=inspect_json(result),
+                result=document,
                 robot=robot,
                 frame=frame,
                 reference=reference if frame else None,
                 configurations=configs,
                 warnings=warnings,
+                settings={"reach_samples": reach_samples, "seed": common.seed} if reach else None,
             )
         )
     else:
-        render_inspect(
-            runtime.stdout_console(common),
-            result,
-            robot.description.display_name,
-            robot.description.sha256,
-        )
+        console = runtime.stdout_console(common)
+        render_inspect(console, result, robot.description.display_name, robot.description.sha256)
+        if reach_result is not None:
+            from jacobcli.output.render_reach import render_reach
+
+            render_reach(console, reach_result)
     return 0
 
 
