@@ -19,6 +19,7 @@ RULE_MODULES: tuple[str, ...] = (
     "rules_structure_values",
     "rules_structure_loading",
     "rules_assets",
+    "rules_geometry",
     "rules_limits",
     "rules_dynamics",
     "rules_kinematics",
