@@ -20,6 +20,7 @@ RULE_MODULES: tuple[str, ...] = (
     "rules_structure_loading",
     "rules_assets",
     "rules_geometry",
+    "rules_transmissions",
     "rules_limits",
     "rules_dynamics",
     "rules_kinematics",
