@@ -36,6 +36,7 @@ from jacobcli.cli import collector
 from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import InputError, UsageError
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
+from jacobcli.loading.overrides import parse_overrides
 from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
 from jacobcli.output.text import plain
 
@@ -53,6 +54,7 @@ class CheckArgs(NamedTuple):
     root_joint: str | None = None
     mimic: bool | None = None
     untrusted: bool = False
+    overrides: tuple[str, ...] = ()
     select: tuple[str, ...] = ()
     ignore: tuple[str, ...] = ()
     severity: tuple[str, ...] = ()
@@ -190,6 +192,7 @@ def file_request(args: CheckArgs, settings: Settings, location: str) -> FileRequ
         untrusted=untrusted,
         xacro_env=args.xacro_env,
         workspace=swept_directories(args.inputs, location),
+        overrides=parse_overrides(args.overrides),
     )
     return FileRequest(options, args.frames or entry.frames, settings.rule_settings())
 

@@ -81,6 +81,14 @@ def check_command(
         bool,
         input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
     ] = False,
+    override: Annotated[
+        list[str],
+        input_option(
+            "--override",
+            metavar="NAME.FIELD=VALUE",
+            help="What-if edit, the file unchanged (repeatable; see jacob inspect --help).",
+        ),
+    ] = [],  # noqa: B006
     select: Annotated[
         list[str],
         rules_option(
@@ -162,6 +170,7 @@ def check_command(
             root_joint=root_joint,
             mimic=mimic,
             untrusted=untrusted,
+            overrides=tuple(override),
             select=tuple(select),
             ignore=tuple(ignore),
             severity=tuple(severity),

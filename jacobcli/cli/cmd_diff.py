@@ -77,6 +77,15 @@ def diff_command(
     untrusted: Annotated[
         bool, typer.Option("--untrusted", help="Refuse xacro.", rich_help_panel=INPUT)
     ] = False,
+    override: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--override",
+            metavar="NAME.FIELD=VALUE",
+            help="What-if edit of NEW only (repeatable): diff a file with its edited self.",
+            rich_help_panel=INPUT,
+        ),
+    ] = None,
     frame: Annotated[
         list[str] | None,
         typer.Option(
@@ -163,7 +172,12 @@ def diff_command(
         color=color,
     )
     ref = common.reference_frame()
-    old_robot, new_robot = load_revision(old, common), load_revision(new, common)
+    if override:
+        from jacobcli.loading.overrides import parse_overrides
+
+        parse_overrides(override)  # refused before any loading (exit 2)
+    old_robot = load_revision(old, common)
+    new_robot = load_revision(new, common._replace(overrides=tuple(override or ())))
     from jacobcli.api.comparing import diff, diff_violations  # after loading: numpy
     from jacobcli.api.robot import Robot
 
@@ -206,7 +220,8 @@ def diff_command(
     elif fmt in ("concise", "github"):
         write_findings(sys.stdout, fmt, result, violations)
     else:
-        render_diff(runtime.stdout_console(common), result, violations)
+        console = runtime.stdout_console(common._replace(overrides=tuple(override or ())))
+        render_diff(console, result, violations)
     return 1 if violations else 0
 
 

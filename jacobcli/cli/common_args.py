@@ -36,6 +36,7 @@ class CommonArgs(NamedTuple):
     root_joint: str = "fixed"
     mimic: bool = True
     untrusted: bool = False
+    overrides: tuple[str, ...] = ()
     frames: tuple[str, ...] = ()
     reference: str = "local-world-aligned"
     q: str | None = None
@@ -62,6 +63,7 @@ class CommonArgs(NamedTuple):
     def load_options(self) -> Any:
         """A :class:`jacobcli.loading.loader.LoadOptions` for the input."""
         from jacobcli.loading.loader import LoadOptions, parse_xacro_args
+        from jacobcli.loading.overrides import parse_overrides
 
         if not self.location:
             raise UsageError("no input: pass a URDF/xacro path, --urdf PATH, or - for stdin")
@@ -77,6 +79,7 @@ class CommonArgs(NamedTuple):
             root_joint=self.root_joint,
             mimic=self.mimic,
             untrusted=untrusted,
+            overrides=parse_overrides(self.overrides),
         )
 
     def _sample_count(self, default_samples: int) -> int:
@@ -145,6 +148,11 @@ def common_from(
     color = values.get("color", "auto")
     if color not in ("auto", "always", "never"):
         raise UsageError(f"--color must be auto, always or never, got '{color}'")
+    overrides = tuple(values.get("override", ()))
+    if overrides:  # refused before any loading (exit 2)
+        from jacobcli.loading.overrides import parse_overrides
+
+        parse_overrides(overrides)
     return CommonArgs(
         location=urdf or path,
         xacro=values.get("xacro"),
@@ -155,6 +163,7 @@ def common_from(
         root_joint=values.get("root_joint", "fixed"),
         mimic=values.get("mimic", True),
         untrusted=values.get("untrusted", False),
+        overrides=overrides,
         frames=tuple(values.get("frame", ())),
         reference=values.get("reference", "local-world-aligned"),
         q=values.get("q"),

@@ -138,6 +138,21 @@ def _input_parameters() -> list[inspect.Parameter]:
             True,
         ),
         _p(
+            "override",
+            Annotated[
+                list[str],
+                typer.Option(
+                    "--override",
+                    metavar="NAME.FIELD=VALUE",
+                    help="What-if edit, the file unchanged (repeatable): JOINT.effort, "
+                    "JOINT.velocity, JOINT.lower, JOINT.upper, JOINT.axis=X,Y,Z, LINK.mass, "
+                    "LINK.com=X,Y,Z.",
+                    rich_help_panel=INPUT,
+                ),
+            ],
+            [],
+        ),
+        _p(
             "untrusted",
             Annotated[
                 bool,
@@ -331,6 +346,7 @@ _SHARED_NAMES = {
     "root_joint",
     "mimic",
     "untrusted",
+    "override",
     "frame",
     "reference",
     "q",

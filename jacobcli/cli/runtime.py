@@ -104,10 +104,18 @@ def frame_inputs(common: CommonArgs, *, default_samples: int = 0) -> FrameInputs
 
 
 def stdout_console(common: CommonArgs) -> Console:
-    """Console for the human report on stdout."""
+    """Console for the human report on stdout; its first line names the ``--override`` edits."""
     from jacobcli.output.console import make_console
 
-    return make_console(common.color)
+    console = make_console(common.color)
+    if common.overrides:
+        from jacobcli.output.text import safe
+
+        console.print(
+            "[bold]What-if[/bold] (the file is unchanged): "
+            + ", ".join(safe(o) for o in common.overrides)
+        )
+    return console
 
 
 def warn(common: CommonArgs, messages: Iterable[str], *, file: str | None = None) -> None:

@@ -68,6 +68,11 @@ def _header(data: ReportData) -> str:
             [
                 ("file", escape(description.display_name)),
                 ("sha256", f"<code>{description.sha256}</code>"),
+                *(
+                    [("what-if (file unchanged)", escape(", ".join(description.overrides)))]
+                    if description.overrides
+                    else []
+                ),
                 ("frames", escape(", ".join(s.frame.name for s in data.frames))),
                 ("reference frame", escape(data.reference.value)),
                 (

@@ -70,6 +70,8 @@ class Description(NamedTuple):
     source_map: Any = None
     """For xacro, a :class:`~jacobcli.loading.source_map.SourceMap` from lines of
     ``urdf_text`` to source files and lines; None for a plain URDF (its lines are its own)."""
+    overrides: tuple[str, ...] = ()
+    """The ``--override`` edits applied to ``urdf_text`` (the file itself is unchanged)."""
 
     def locate(self, line: int | None) -> tuple[str, int | None]:
         """The file and line where line ``line`` of ``urdf_text`` was written."""

@@ -57,6 +57,8 @@ class LoadOptions(NamedTuple):
     """Environment variables passed through to xacro (``--xacro-env NAME``)."""
     workspace: Sequence[str] = ()
     """Directories being swept that hold the input, crawled for sibling packages."""
+    overrides: tuple[Any, ...] = ()
+    """What-if edits (:class:`jacobcli.loading.overrides.Override`), applied before validation."""
 
 
 def parse_xacro_args(items: Sequence[str]) -> dict[str, str]:
@@ -155,6 +157,11 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     source_map = None if expansion is None else SourceMap(name)
     try:
         root = parse_strict(data, name, options.limits)
+        if options.overrides:
+            from jacobcli.loading.overrides import apply_overrides
+
+            data = apply_overrides(data, root, options.overrides, name)
+            root = parse_strict(data, name, options.limits)
     except JacobError as error:
         raise _located(error, source_map) from None
     if expansion is not None:
@@ -190,6 +197,7 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
         xacro_args=dict(options.xacro_args),
         problems=problems,
         source_map=source_map,
+        overrides=tuple(o.spec for o in options.overrides),
     )
 
 

@@ -25,13 +25,17 @@ SCHEMA_VERSION = 1
 
 
 def input_block(description: Description) -> dict[str, Any]:
-    """Where the model came from: path, sha256 of the raw input, xacro arguments."""
-    return {
+    """Where the model came from: path, sha256 of the raw input, xacro arguments, and the
+    ``--override`` edits applied to it (only when there are any)."""
+    block: dict[str, Any] = {
         "path": description.display_name,
         "sha256": description.sha256,
         "xacro": description.from_xacro,
         "xacro_args": dict(description.xacro_args),
     }
+    if description.overrides:
+        block["overrides"] = list(description.overrides)
+    return block
 
 
 def frame_block(frame: FrameRef | None) -> dict[str, Any] | None:
@@ -84,6 +88,16 @@ def make_envelope(
         "row_order": list(ROW_LABELS),
         "q": configurations[0].q if configurations else None,
         "warnings": list(warnings),
-        "settings": dict(settings or {}),
+        "settings": _with_overrides(settings, description),
         "result": result,
     }
+
+
+def _with_overrides(
+    settings: Mapping[str, Any] | None, description: Description | None
+) -> dict[str, Any]:
+    """The command's settings, plus ``overrides`` when the model was edited by ``--override``."""
+    merged = dict(settings or {})
+    if description is not None and description.overrides:
+        merged["overrides"] = list(description.overrides)
+    return merged
