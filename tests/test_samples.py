@@ -25,6 +25,7 @@ EXPECTED_DIMS = {
     "planar_2r.urdf": (2, 2),
     "vertical_2r.urdf": (2, 2),
     "cartesian_gantry.urdf": (3, 3),
+    "mjcf_arm_twin.urdf": (4, 4),
     "arm7.urdf": (7, 7),
     "gripper_mimic.urdf": (4, 4),
     "continuous_wheel.urdf": (7, 5),

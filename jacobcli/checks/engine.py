@@ -111,6 +111,8 @@ def check_file(
     for stage, reason in later.items():
         stage_rules = [r for r in rules if r.stage is stage]
         if reason is None:
+            stage_rules = _applicable(stage_rules, context, runs)
+        if reason is None:
             note = frames_note if stage is Stage.MODEL else None
             _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
         else:
@@ -195,6 +197,31 @@ def _load(
             context.load_error = context.load_error or error
     context.frames = tuple(frames)
     return None, note
+
+
+URDF_ONLY_MODEL_RULES = frozenset({"J202"})
+"""Model-stage rules that read the URDF text itself (J202 parses it a second time)."""
+
+
+def _applicable(rules: Sequence[Rule], context: CheckContext, runs: list[RuleRun]) -> list[Rule]:
+    """The rules that apply to the description's format; the others are recorded as not run
+    (and leave ``context.rule_ids``, so no shared work is done for them).
+
+    The URDF structure rules (the description stage) and J202 do not apply to MJCF input.
+    """
+    description = context.description
+    if description is None or description.source_format == "urdf":
+        return list(rules)
+    reason = f"a URDF rule: it does not apply to {description.source_format.upper()} input"
+    keep = []
+    for rule in rules:
+        if rule.stage is Stage.DESCRIPTION or rule.id in URDF_ONLY_MODEL_RULES:
+            runs.append(RuleRun(rule.id, rule.name, RunStatus.SKIPPED, reason))
+        else:
+            keep.append(rule)
+    if context.rule_ids is not None:
+        context.rule_ids = frozenset(context.rule_ids - {r.id for r in rules if r not in keep})
+    return keep
 
 
 def static_links(description: Description, root_joint: str) -> frozenset[str]:

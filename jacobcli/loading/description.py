@@ -72,6 +72,8 @@ class Description(NamedTuple):
     ``urdf_text`` to source files and lines; None for a plain URDF (its lines are its own)."""
     overrides: tuple[str, ...] = ()
     """The ``--override`` edits applied to ``urdf_text`` (the file itself is unchanged)."""
+    source_format: str = "urdf"
+    """``urdf`` (URDF or xacro), or ``mjcf``: ``urdf_text`` is then the MJCF document."""
 
     def locate(self, line: int | None) -> tuple[str, int | None]:
         """The file and line where line ``line`` of ``urdf_text`` was written."""

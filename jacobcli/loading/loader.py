@@ -13,6 +13,7 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.errors import JacobError, ResourceLimitError, UrdfStructureError, UsageError
+from jacobcli.loading import mjcf
 from jacobcli.loading.description import Description, read_joints, read_links, tree_roots_and_leaves
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.source import SourceBytes, read_source
@@ -150,6 +151,8 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     from jacobcli.loading.xml_strict import parse_strict
 
     source = read_source(options.location, options.limits.max_bytes)
+    if not options.xacro and mjcf.is_mjcf(source.data):
+        return mjcf.load_mjcf_description(options, source)
     name = source.display_name  # as the user spelt it; included files: relative to the cwd
     resolver = make_resolver(options, source.path)
     expansion = _expand(options, source, resolver)
@@ -217,6 +220,8 @@ def _located(error: JacobError, source_map: SourceMap | None) -> JacobError:
 
 def robot_from_description(description: Description, options: LoadOptions) -> Robot:
     """Build the Pinocchio-backed :class:`Robot` for a validated description."""
+    if description.source_format == mjcf.MJCF:
+        return mjcf.robot_from_mjcf(description, options)
     from jacobcli.kinematics.robot import Robot
     from jacobcli.loading.pinocchio_build import build_model
 

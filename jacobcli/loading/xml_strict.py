@@ -28,8 +28,13 @@ _UTF8_NAMES = frozenset({"utf-8", "utf8"})
 _UTF16_32_BOMS = (b"\xff\xfe", b"\xfe\xff", b"\x00\x00\xfe\xff")
 
 
-def parse_strict(data: bytes, file: str, limits: InputLimits = DEFAULT_LIMITS) -> etree._Element:
+def parse_strict(
+    data: bytes, file: str, limits: InputLimits = DEFAULT_LIMITS, *, root_tag: str = "robot"
+) -> etree._Element:
     """Parse URDF bytes strictly and return the ``<robot>`` root element.
+
+    ``root_tag="mujoco"`` parses an MJCF document under the same rules (its root need not
+    have a name).
 
     Elements keep their ``.sourceline``. Comments and processing instructions are dropped.
 
@@ -54,7 +59,7 @@ def parse_strict(data: bytes, file: str, limits: InputLimits = DEFAULT_LIMITS) -
     doctype_line = _prolog_doctype_line(text)
     if doctype_line is not None:
         raise XmlSyntaxError(_DOCTYPE_MESSAGE, file=file, line=doctype_line)
-    root = _stream_parse(data, file, limits)
+    root = _stream_parse(data, file, limits, root_tag)
     docinfo = root.getroottree().docinfo
     if docinfo.internalDTD is not None or docinfo.doctype:
         raise XmlSyntaxError(_DOCTYPE_MESSAGE, file=file, line=1)
@@ -161,9 +166,10 @@ def _new_parser() -> etree.XMLPullParser:
 class _Budget:
     """Running counts checked against the caps while the document streams in."""
 
-    def __init__(self, file: str, limits: InputLimits) -> None:
+    def __init__(self, file: str, limits: InputLimits, root_tag: str = "robot") -> None:
         self.file = file
         self.limits = limits
+        self.root_tag = root_tag
         self.depth = 0
         self.elements = 0
         self.links = 0
@@ -200,7 +206,7 @@ class _Budget:
                 )
         _check_namespace(element, self.file)
         if self.depth == 1:
-            _check_root(element, self.file)
+            _check_root(element, self.file, self.root_tag)
         elif self.depth == 2:
             self._count_link_or_joint(element.tag, line)
 
@@ -222,10 +228,12 @@ class _Budget:
         raise ResourceLimitError(limit, message, file=self.file, line=line)
 
 
-def _stream_parse(data: bytes, file: str, limits: InputLimits) -> etree._Element:
+def _stream_parse(
+    data: bytes, file: str, limits: InputLimits, root_tag: str = "robot"
+) -> etree._Element:
     """Feed ``data`` in chunks, checking every element as soon as it opens."""
     parser = _new_parser()
-    budget = _Budget(file, limits)
+    budget = _Budget(file, limits, root_tag)
     try:
         for offset in range(0, len(data), _FEED_CHUNK):
             parser.feed(data[offset : offset + _FEED_CHUNK])
@@ -275,14 +283,14 @@ def _translate_syntax_error(
     return XmlSyntaxError(f"malformed XML: {message}", file=file, line=line)
 
 
-def _check_root(element: etree._Element, file: str) -> None:
-    if element.tag != "robot":
+def _check_root(element: etree._Element, file: str, root_tag: str = "robot") -> None:
+    if element.tag != root_tag:
         raise UrdfStructureError(
-            f"root element is <{_display_tag(element)}>, expected <robot> (without namespace)",
+            f"root element is <{_display_tag(element)}>, expected <{root_tag}> (without namespace)",
             file=file,
             line=element.sourceline,
         )
-    if not (element.get("name") or "").strip():
+    if root_tag == "robot" and not (element.get("name") or "").strip():
         raise UrdfStructureError(
             "<robot> has no name attribute (or it is empty)", file=file, line=element.sourceline
         )
