@@ -4,10 +4,12 @@ refusals."""
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pinocchio as pin
 import pytest
-from conftest import SAMPLES, validate_output
+from conftest import SAMPLES, erd, hang_guard, validate_output
 
 from jacobcli.commands.torque import gravity_torques
 from jacobcli.errors import JacobError, UsageError
@@ -94,9 +96,16 @@ def test_geometry_inferred_masses_and_unlimited_hinges(tmp_path) -> None:
 
 
 def test_detection() -> None:
-    assert is_mjcf(b'<?xml version="1.0"?>\n<!-- arm -->\n<mujoco model="x"/>')
+    assert is_mjcf(b'<?xml version="1.0"?>\n<!-- arm -->\n<?pi x?>\n<mujoco model="x"/>')
     assert is_mjcf(b"<mujoco>")
     assert not is_mjcf(b'<robot name="mujoco"/>') and not is_mjcf(b"<mujocox/>")
+    assert not is_mjcf(b"<!-- <mujoco> -->\n<robot/>") and not is_mjcf(b"<!-- unterminated")
+    # a URDF opening with many comments is told apart in one pass (a backtracking pattern
+    # once took minutes on PR2's header)
+    started = time.monotonic()
+    assert not is_mjcf(b"<!-- a -- b -->\n" * 20000 + b"<robot/>")
+    assert not is_mjcf(erd("pr2_description/urdf/pr2.urdf").read_bytes())
+    assert time.monotonic() - started < hang_guard()
 
 
 @pytest.mark.parametrize(

@@ -37,18 +37,15 @@ class Actuation(NamedTuple):
 
 def read_actuation(description: Description) -> Actuation:
     """Read :class:`Actuation` from the description's (expanded) URDF text."""
+    from jacobcli.loading.transmissions import driven_joints, read_joint_references
     from jacobcli.loading.xml_strict import parse_strict
 
+    if description.source_format == "mjcf":
+        from jacobcli.loading.mjcf import actuated_joints
+
+        return Actuation(actuated_joints(description), {}, frozenset())
     root = parse_strict(description.urdf_text.encode(), description.display_name)
-    actuated = {
-        str(joint.get("name", ""))
-        for transmission in root.iter("transmission")
-        for joint in transmission.iter("joint")
-    }
-    for block in root.iter("ros2_control"):
-        for joint in block.iter("joint"):
-            if joint.find("command_interface") is not None:
-                actuated.add(str(joint.get("name", "")))
+    actuated = set(driven_joints(read_joint_references(root)))
     springs: dict[str, float] = {}
     for joint in root.iterfind("joint"):
         dynamics = joint.find("dynamics")

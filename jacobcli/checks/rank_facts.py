@@ -174,12 +174,17 @@ def _links_without_geometry(description: Description) -> frozenset[str]:
     """
     from jacobcli.loading.xml_strict import parse_strict
 
-    root = parse_strict(description.urdf_text.encode(), description.display_name)
-    shaped = {
-        str(link.get("name", "")): link.find("visual") is not None
-        or link.find("collision") is not None
-        for link in root.iterfind("link")
-    }
+    if description.source_format == "mjcf":
+        from jacobcli.loading.mjcf import bodies_with_geometry
+
+        shaped = bodies_with_geometry(description)
+    else:
+        root = parse_strict(description.urdf_text.encode(), description.display_name)
+        shaped = {
+            str(link.get("name", "")): link.find("visual") is not None
+            or link.find("collision") is not None
+            for link in root.iterfind("link")
+        }
     if not any(shaped.values()):
         return frozenset()
     return frozenset(name for name, has_shape in shaped.items() if not has_shape)

@@ -26,13 +26,27 @@ if TYPE_CHECKING:
     from jacobcli.loading.source import SourceBytes
 
 MJCF = "mjcf"
-_ROOT = re.compile(rb"^\s*(?:<\?xml[^>]*\?>\s*)?(?:<!--.*?-->\s*)*<mujoco[\s>/]", re.DOTALL)
+_ROOT_TAG = re.compile(rb"<mujoco[\s>/]")
 _NOT_MJCF_OPTIONS = "--override and xacro apply to URDF input only"
 
 
 def is_mjcf(data: bytes) -> bool:
-    """True when the document's root element is ``<mujoco>``."""
-    return _ROOT.match(data[:65536]) is not None
+    """True when the document's root element is ``<mujoco>`` (linear: skips the prolog's
+    declaration, comments and processing instructions with ``find``, never a backtracking
+    pattern)."""
+    position = 0
+    while True:
+        while position < len(data) and data[position : position + 1].isspace():
+            position += 1
+        for opening, closing in ((b"<!--", b"-->"), (b"<?", b"?>")):
+            if data.startswith(opening, position):
+                end = data.find(closing, position + len(opening))
+                if end < 0:
+                    return False
+                position = end + len(closing)
+                break
+        else:
+            return _ROOT_TAG.match(data, position) is not None
 
 
 def _kind(shortname: str, lower: float, upper: float) -> str:
@@ -253,6 +267,36 @@ def load_mjcf_description(options: LoadOptions, source: SourceBytes) -> Descript
         )
     model = build_mjcf_model(source.path, options.root_joint, name, root)
     return description_from_model(model, root, source, source.data.decode("utf-8"))
+
+
+ACTUATOR_TAGS = frozenset(
+    {"motor", "position", "velocity", "intvelocity", "damper", "general", "cylinder", "muscle"}
+)
+
+
+def actuated_joints(description: Description) -> frozenset[str]:
+    """Joints an ``<actuator>`` element drives (``joint=...``) in an MJCF description."""
+    from jacobcli.loading.xml_strict import parse_strict
+
+    root = parse_strict(
+        description.urdf_text.encode("utf-8"), description.display_name, root_tag="mujoco"
+    )
+    return frozenset(
+        str(element.get("joint"))
+        for block in root.iter("actuator")
+        for element in block
+        if element.tag in ACTUATOR_TAGS and element.get("joint")
+    )
+
+
+def bodies_with_geometry(description: Description) -> dict[str, bool]:
+    """For each ``<body>`` of an MJCF description, whether it has a ``<geom>``."""
+    from jacobcli.loading.xml_strict import parse_strict
+
+    root = parse_strict(
+        description.urdf_text.encode("utf-8"), description.display_name, root_tag="mujoco"
+    )
+    return {str(body.get("name", "")): body.find("geom") is not None for body in root.iter("body")}
 
 
 def robot_from_mjcf(description: Description, options: LoadOptions) -> Robot:
