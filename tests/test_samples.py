@@ -23,6 +23,9 @@ EXPANDED = XACRO_PKG / "urdf" / "arm_expanded.urdf"
 # file -> (nq, nv) as built by pin.buildModelFromUrdf (mimic=False)
 EXPECTED_DIMS = {
     "planar_2r.urdf": (2, 2),
+    "vertical_2r.urdf": (2, 2),
+    "cartesian_gantry.urdf": (3, 3),
+    "mjcf_arm_twin.urdf": (4, 4),
     "arm7.urdf": (7, 7),
     "gripper_mimic.urdf": (4, 4),
     "continuous_wheel.urdf": (7, 5),

@@ -168,7 +168,9 @@ def check_file(
         }
     for stage, reason in later.items():
         stage_rules = [r for r in rules if r.stage is stage]
-        if reason is not None:
+        if reason is None:
+            stage_rules = _applicable(stage_rules, context, runs)
+        else:
             runs.extend(RuleRun(r.id, r.name, RunStatus.SKIPPED, reason) for r in stage_rules)
             continue
         if stage is Stage.MODEL and not context.frames:
@@ -250,6 +252,34 @@ def _no_frames(note: str | None) -> str:
     return "no frame to check"
 
 
+NOT_BLOCKING = ("no frame", "a URDF rule")
+"""Reasons a rule did not run that are no gap in the check (nothing to check, not applicable)."""
+
+URDF_ONLY_MODEL_RULES = frozenset({"J202"})
+"""Model-stage rules that read the URDF text itself (J202 parses it a second time)."""
+
+
+def _applicable(rules: Sequence[Rule], context: CheckContext, runs: list[RuleRun]) -> list[Rule]:
+    """The rules that apply to the description's format; the others are recorded as not run
+    (and leave ``context.rule_ids``, so no shared work is done for them).
+
+    The URDF structure rules (the description stage) and J202 do not apply to MJCF input.
+    """
+    description = context.description
+    if description is None or description.source_format == "urdf":
+        return list(rules)
+    reason = f"a URDF rule: it does not apply to {description.source_format.upper()} input"
+    keep = []
+    for rule in rules:
+        if rule.stage is Stage.DESCRIPTION or rule.id in URDF_ONLY_MODEL_RULES:
+            runs.append(RuleRun(rule.id, rule.name, RunStatus.SKIPPED, reason))
+        else:
+            keep.append(rule)
+    if context.rule_ids is not None:
+        context.rule_ids = frozenset(context.rule_ids - {r.id for r in rules if r not in keep})
+    return keep
+
+
 def _rules_not_run(
     plan: CheckPlan,
     selection: RuleSelection,
@@ -260,11 +290,12 @@ def _rules_not_run(
     cause: str | None,
 ) -> list[Finding]:
     """J010 when selected rules could not run and no error finding says why (``cause``: the
-    load error, ignored or downgraded)."""
+    load error, ignored or downgraded). Rules with nothing to check or that do not apply to the
+    file's format (:data:`NOT_BLOCKING`) are shown as not run but are no gap."""
     blocked = [
         run
         for run in runs
-        if run.status is RunStatus.SKIPPED and not (run.reason or "").startswith("no frame")
+        if run.status is RunStatus.SKIPPED and not (run.reason or "").startswith(NOT_BLOCKING)
     ]
     if not blocked or any(f.severity is Severity.ERROR for f in reported):
         return []
