@@ -57,6 +57,8 @@ class _TaggingBuilder(xml.dom.expatbuilder.ExpatBuilderNS):
     def start_element_handler(self, name: Any, attributes: Any) -> None:
         super().start_element_handler(name, attributes)
         node = self.curNode
+        if not isinstance(node, xml.dom.minidom.Element):
+            return
         tag = node.tagName
         if self._file_index is not None and (
             not tag.startswith("xacro:") or tag == "xacro:element"
