@@ -160,10 +160,12 @@ def test_this_environment_satisfies_the_declared_ranges() -> None:
 
 
 def test_shell_completion_installs_and_completes(tmp_path: Path) -> None:
+    # Typer finds the shell from the parent process: "; exit $?" keeps bash from exec'ing jacob, so
+    # bash is jacob's parent as in a terminal, whatever process runs the tests.
     env = {"PATH": f"{JACOB.parent}{os.pathsep}/usr/bin:/bin", "HOME": str(tmp_path)}
     env["SHELL"] = "/bin/bash"
     installed = subprocess.run(
-        ["bash", "--norc", "-c", "jacob --install-completion"],
+        ["bash", "--norc", "-c", "jacob --install-completion; exit $?"],
         env=env,
         capture_output=True,
         text=True,
@@ -191,7 +193,7 @@ def test_shell_completion_installs_and_completes(tmp_path: Path) -> None:
     assert complete("jacob", "fd-") == ["fd-check"]
     assert set(complete("jacob", "check", "--out")) == {"--output", "--output-format"}
     shown = subprocess.run(
-        ["bash", "--norc", "-c", "jacob --show-completion"],
+        ["bash", "--norc", "-c", "jacob --show-completion; exit $?"],
         env=env,
         capture_output=True,
         text=True,
