@@ -488,3 +488,19 @@ def test_every_format_shows_the_rules_that_did_not_run(jacob, tmp_path: Path, na
         assert "All checks passed" not in text and "1 skipped: 1 macro library" in text
         if name == "github":
             assert "::notice file=" in out
+
+
+def test_inputs_that_hold_no_description_are_a_usage_error_not_green(
+    jacob, tmp_path: Path
+) -> None:
+    empty = tmp_path / "robots"
+    empty.mkdir()
+    (empty / "notes.txt").write_text("not a robot\n", encoding="utf-8")
+    for inputs in ([str(empty)], [str(tmp_path / "robots" / "*.urdf")]):
+        run = jacob(["check", *inputs, "--no-config"])
+        assert run.code == 2 and "nothing to check" in run.stderr, run
+        assert "no URDF or xacro files" in run.stderr and "All checks passed" not in run.stdout
+    # beside a file that is checked, an empty directory is only a warning
+    write(tmp_path, "arm.urdf", arm())
+    mixed = jacob(["check", str(empty), str(tmp_path / "arm.urdf"), "--no-config"])
+    assert mixed.code == 0 and "no URDF or xacro files" in mixed.stderr

@@ -276,6 +276,8 @@ def run(args: CheckArgs) -> int:
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
     extras = extra_outputs.parse(args.extra_outputs)
     found = targets(args, settings, configs)
+    if not found.files and found.notes:
+        raise UsageError("nothing to check: " + "; ".join(found.notes))
     if not args.quiet:
         for note in found.notes:
             sys.stderr.write(f"jacob: warning: {note}\n")
