@@ -7,7 +7,7 @@ SAMPLE ?= sample_urdfs/arm7.urdf
 LOWEST_VENV ?= .venv-lowest
 LOWEST_BIN := $(LOWEST_VENV)/bin
 
-.PHONY: install browser demo test test-fast test-lowest lint format typecheck bench clean
+.PHONY: install browser demo test test-fast test-lowest lint format typecheck bench docs clean
 
 # An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
 # start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
@@ -52,6 +52,9 @@ test-lowest:
 	$(LOWEST_BIN)/python -m pip check
 	$(LOWEST_BIN)/python -m pip list | grep -iE '^(pin|yourdfpy|xacro|numpy|typer|rich|lxml) '
 	$(LOWEST_BIN)/python -P -m pytest -q -p no:cacheprovider
+# The documentation site into site/ (offline; tests/test_docs.py builds it with --strict).
+docs:
+	$(BIN)/python -m mkdocs build --strict --site-dir site
 
 lint:
 	$(BIN)/ruff check jacobcli tests
@@ -70,4 +73,5 @@ bench:
 	$(BIN)/python bench/run.py
 
 clean:
-	rm -rf $(VENV) $(LOWEST_VENV) build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) $(LOWEST_VENV) site build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache
+	rm -rf $(VENV) site build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache
