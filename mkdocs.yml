@@ -4,6 +4,11 @@ site_name: jacob
 site_description: URDF Jacobian inspector and CI checker built on Pinocchio
 docs_dir: docs
 strict: true
+validation:            # under --strict each of these fails the build
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
 exclude_docs: |
   /hooks/
   /make_screenshots.py

@@ -7,6 +7,7 @@ names, value kinds, choices, defaults and help, grouped by help panel.
 
 from __future__ import annotations
 
+import functools
 import html
 import re
 from collections.abc import Iterator
@@ -36,13 +37,14 @@ class Parameter(NamedTuple):
     repeatable: bool
 
 
+@functools.cache
 def command_tree() -> CommandTree:
     """Build ``jacob``'s root group and each subcommand the way the CLI resolves them."""
     import typer
 
     from jacobcli.cli.app import build_app
 
-    group = typer.main.get_command(build_app())
+    group: Any = typer.main.get_command(build_app())
     context = group.context_class(group, info_name="jacob", **group.context_settings)
     names = group.list_commands(context)
     return CommandTree(group, context, {name: group.get_command(context, name) for name in names})

@@ -21,11 +21,11 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import cli_reference  # noqa: E402
-import examples  # noqa: E402
-import rule_pages  # noqa: E402
-from mkdocs.exceptions import PluginError  # noqa: E402
-from mkdocs.structure.files import File, Files  # noqa: E402
+import cli_reference
+import examples
+import rule_pages
+from mkdocs.exceptions import PluginError
+from mkdocs.structure.files import File, Files
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMAS = ROOT / "jacobcli" / "schema"

@@ -68,7 +68,7 @@ def docstring_markdown(doc: str) -> str:
         index += 1
         if literal:
             block, index = _indented_block(lines, index)
-            out += ["", f"```{_language(block)}", *block, "```"]
+            out += ["", f"```{_language(block)}", *block, "```", ""]
     return "\n".join(out).strip() + "\n"
 
 
