@@ -11,6 +11,7 @@ validation:            # under --strict each of these fails the build
   anchors: warn
 exclude_docs: |
   /hooks/
+  /pending/
   /make_screenshots.py
   /README-landing.md
 

@@ -219,7 +219,10 @@ def test_landing_page_proposal(site: Path) -> None:
     outputs = re.findall(r"```console\n(\$ jacob .*?)\n```", text, re.S)
     assert len(outputs) >= 3
     for output in outputs:
-        assert output in home, f"not the output the site's home page shows:\n{output}"
+        assert output in home, (
+            f"README-landing.md shows an output the site's home page does not:\n{output}\n"
+            "(refresh it: python docs/hooks/examples.py --write docs/README-landing.md)"
+        )
     readme = (REPO / "README.md").read_text(encoding="utf-8")
     commands = _readme_setup_commands(readme)
     assert commands == ["make install && .venv/bin/jacob check sample_urdfs/arm7.urdf", "make test"]

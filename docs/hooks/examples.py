@@ -5,6 +5,10 @@ The command runs from the repository root with ``python -m jacobcli``, no colour
 terminal width; an exit code other than the one written stops the build, so an example whose
 output changed shape or meaning cannot stay on the site unnoticed. Every example on the site
 is started once, two at a time, before the pages are rendered.
+
+``python docs/hooks/examples.py --write docs/README-landing.md`` refreshes the outputs of a
+Markdown file that is not on the site (the proposed README): each ```` ```console ```` block
+whose first line is ``$ jacob ...`` gets that command's current output.
 """
 
 from __future__ import annotations
@@ -81,6 +85,20 @@ def run(example: Example, root: Path) -> Outcome:
     return Outcome(text, done.returncode)
 
 
+_CONSOLE = re.compile(r"^```console\n\$ (?P<command>jacob [^\n]*)\n.*?^```$", re.M | re.S)
+
+
+def refresh(markdown: str, root: Path) -> str:
+    """``markdown`` with every ``$ jacob ...`` console block holding the command's output now."""
+
+    def replace(match: re.Match[str]) -> str:
+        outcome = run(Example(match["command"], 0), root)
+        status = "" if outcome.exit_code == 0 else f"\n(exit status {outcome.exit_code})"
+        return f"```console\n$ {match['command']}\n{outcome.text}{status}\n```"
+
+    return _CONSOLE.sub(replace, markdown)
+
+
 class Runner:
     """Starts every example of the site at once (two processes at a time), hands out results."""
 
@@ -118,3 +136,18 @@ class Runner:
     def close(self) -> None:
         """Stop the worker threads (running commands finish first)."""
         self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+def main(argv: list[str]) -> int:
+    """``--write FILE``: refresh the console blocks of FILE in place (see the module doc)."""
+    if len(argv) != 2 or argv[0] != "--write":
+        sys.stderr.write("usage: python docs/hooks/examples.py --write FILE.md\n")
+        return 2
+    path = Path(argv[1])
+    root = Path(__file__).resolve().parents[2]
+    path.write_text(refresh(path.read_text(encoding="utf-8"), root), encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
