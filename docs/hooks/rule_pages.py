@@ -94,7 +94,7 @@ def _language(block: list[str]) -> str:
     if first.startswith("<"):
         return "xml"
     if first.split(" ", 1)[0] in ("jacob", "xacro"):
-        return "console"
+        return "sh"
     if first.startswith("["):
         return "toml"
     return "text"
