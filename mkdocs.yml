@@ -11,7 +11,6 @@ validation:            # under --strict each of these fails the build
   anchors: warn
 exclude_docs: |
   /hooks/
-  /pending/
   /make_screenshots.py
   /README-landing.md
 
@@ -81,6 +80,7 @@ nav:
       - jacob report: commands/report.md
       - jacob check: commands/check.md
       - jacob rule: commands/rule.md
+      - jacob expand: commands/expand.md
   - Rules:
       - rules/index.md
   - Guides:

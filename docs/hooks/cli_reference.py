@@ -163,7 +163,8 @@ def command_reference(name: str) -> str:
     ]
     context = command_context(command, name, tree.context)
     for panel, params in panels(parameters(command, context)):
-        shared = " (shared: see [common options](index.md#common-options))" if panel in SHARED_PANELS else ""
+        shared = " (shared: see [common options](index.md#common-options))"
+        shared = shared if panel in SHARED_PANELS else ""
         parts += [f"**{panel}**{shared}", "", table(name, params), ""]
     return "\n".join(parts)
 
