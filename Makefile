@@ -52,6 +52,7 @@ test-lowest:
 	$(LOWEST_BIN)/python -m pip check
 	$(LOWEST_BIN)/python -m pip list | grep -iE '^(pin|yourdfpy|xacro|numpy|typer|rich|lxml) '
 	$(LOWEST_BIN)/python -P -m pytest -q -p no:cacheprovider
+
 # The documentation site into site/ (offline; tests/test_docs.py builds it with --strict).
 docs:
 	$(BIN)/python -m mkdocs build --strict --site-dir site
