@@ -54,8 +54,8 @@ def _command_tree() -> tuple[Any, Any, dict[str, Any]]:
 
 def _spellings(param: Any, context: Any) -> list[str]:
     """What ``--help`` calls the parameter: every ``--long`` spelling, or the argument's name."""
-    if param.param_type_name == "argument":
-        return [param.get_help_record(context)[0].split()[0]]
+    if param.param_type_name == "argument":  # "FILE <str>", or "[FILE]" with older Typer
+        return [param.get_help_record(context)[0].split()[0].strip("[].")]
     return [name for name in [*param.opts, *param.secondary_opts] if name.startswith("--")]
 
 
@@ -112,14 +112,16 @@ def test_every_command_and_option_is_documented(site: Path) -> None:
         built = _page(site, f"commands/{name}")
         assert f"jacob {name}" in built
         context = command.context_class(command, info_name=name, parent=root)
-        for param in [*command.params, command.get_help_option(context)]:
-            shared = param.param_type_name == "argument" or (
-                getattr(param, "rich_help_panel", None) in SHARED_PANELS
-            )
-            shared = shared or param.name == "help"
+        help_option = command.get_help_option(context)
+        for param in [*command.params, help_option]:
+            shared = param is help_option or param.param_type_name == "argument"
+            shared = shared or getattr(param, "rich_help_panel", None) in SHARED_PANELS
             for spelling in _spellings(param, context):
                 assert spelling in built, f"jacob {name} {spelling}: not in the built page"
-                if not (_named(text, spelling) or (shared and _named(common, spelling))):
+                page_text, common_text, word = text, common, spelling
+                if param.param_type_name == "argument":  # FILE or file: Typer's choice
+                    page_text, common_text, word = text.lower(), common.lower(), word.lower()
+                if not (_named(page_text, word) or (shared and _named(common_text, word))):
                     missing.append(f"jacob {name} {spelling}")
     assert not missing, f"options no hand-written text explains: {missing}"
 

@@ -75,7 +75,7 @@ def _parameter(param: Any, context: Any) -> Parameter:
     if default:
         help_text = help_text[: default.start()]
     if is_argument:
-        names: tuple[str, ...] = (spelled.split()[0],)
+        names: tuple[str, ...] = (spelled.split()[0].strip("[]."),)
         value = " ".join(spelled.split()[1:])
     else:
         names = (*_long_first(param.opts), *param.secondary_opts)
