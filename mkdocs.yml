@@ -12,7 +12,6 @@ validation:            # under --strict each of these fails the build
 exclude_docs: |
   /hooks/
   /make_screenshots.py
-  /README-landing.md
 
 theme:
   name: material

@@ -21,7 +21,6 @@ from jacobcli import __version__
 from jacobcli.checks.model import Finding, Location, Severity
 from jacobcli.checks.registry import all_rules
 from jacobcli.checks.report import CheckReport, FileResult, RuleRun, RunStatus, junit_cases
-from jacobcli.checks.rules_table import END, START, markdown_table
 from jacobcli.cli.main import main
 from jacobcli.output.report_github import annotation, escape_data, escape_property
 
@@ -238,16 +237,6 @@ def test_github_counts_what_the_annotation_cap_hides(
     assert "more errors" not in out  # under the cap
     lines = out.splitlines()
     assert lines[0].startswith("::error ") and lines[1].startswith("::warning ")
-
-
-def test_readme_rules_table_matches_the_registry() -> None:
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    assert START in readme and END in readme
-    table = readme.split(START, 1)[1].split(END, 1)[0].strip()
-    assert table == markdown_table(all_rules()), (
-        "README rules table is stale: run .venv/bin/python -m jacobcli.checks.rules_table "
-        "--write README.md"
-    )
 
 
 def test_verbose_table_says_why_frames_were_left_out(tmp_path: Path, clean_env: object) -> None:

@@ -184,9 +184,9 @@ def test_nothing_to_check_is_a_usage_error(repo: Path, capsys: pytest.CaptureFix
     assert code == 2 and "no such file or directory: no/such.urdf" in err
 
 
-def test_the_readme_configuration_example_is_valid(tmp_path: Path) -> None:
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    example = re.search(r"```toml\n(\[tool\.jacob\].*?)```", readme, re.S)
+def test_the_documented_configuration_example_is_valid(tmp_path: Path) -> None:
+    page = (ROOT / "docs" / "configuration.md").read_text(encoding="utf-8")
+    example = re.search(r"```toml\n(\[tool\.jacob\].*?)```", page, re.S)
     assert example is not None
     (tmp_path / "pyproject.toml").write_text(example.group(1))
     settings = load_config(tmp_path / "pyproject.toml")

@@ -43,7 +43,7 @@ def test_npy_takes_configurations_from_the_command_line(jacob, tmp_path):
 
 
 def test_documented_json_form_and_failure_diagnosis(jacob, tmp_path, output_schema):
-    """The README's JSON form, with the flange's Jacobian handed in as the TCP's."""
+    """docs/commands/compare.md's JSON form, the flange's Jacobian handed in as the TCP's."""
     from jacobcli.kinematics.reference import Reference
     from jacobcli.loading.loader import LoadOptions, load_robot
 

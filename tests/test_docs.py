@@ -22,7 +22,6 @@ from typing import Any
 import pytest
 from conftest import hang_guard
 
-import jacobcli
 from jacobcli.checks import settings_toml
 from jacobcli.checks.registry import all_rules
 from jacobcli.cli import budget
@@ -122,8 +121,19 @@ def test_every_command_and_option_is_documented(site: Path) -> None:
                 if param.param_type_name == "argument":  # FILE or file: Typer's choice
                     page_text, common_text, word = text.lower(), common.lower(), word.lower()
                 if not (_named(page_text, word) or (shared and _named(common_text, word))):
-                    missing.append(f"jacob {name} {spelling}")
-    assert not missing, f"options no hand-written text explains: {missing}"
+                    missing.append(_where_to_document(name, spelling, shared))
+    assert not missing, "options no hand-written text explains:\n" + "\n".join(missing)
+
+
+def _where_to_document(command: str, spelling: str, shared: bool) -> str:
+    """The line of the failure message for one undocumented option: what, and where to add it."""
+    where = f"docs/commands/{command}.md"
+    if shared:
+        where += " (or, as it is shared, the 'Common options' tables of docs/commands/index.md)"
+    return (
+        f"  jacob {command} {spelling}: explain it in the text of {where}, naming it as "
+        f"`{spelling}` (the generated Reference table alone does not count)"
+    )
 
 
 def test_global_options_are_documented(site: Path) -> None:
@@ -133,7 +143,10 @@ def test_global_options_are_documented(site: Path) -> None:
     spellings = [name for param in group.params for name in param.opts if name.startswith("--")]
     spellings += [budget.TIME_OPTION, budget.MEMORY_OPTION, "--debug", "--help"]
     for spelling in spellings:
-        assert _named(common, spelling), f"jacob {spelling} is not explained"
+        assert _named(common, spelling), (
+            f"jacob {spelling} is not explained: add it to 'Global options' in "
+            "docs/commands/index.md"
+        )
         assert spelling in built, spelling
 
 
@@ -148,6 +161,21 @@ def test_every_rule_has_a_page_with_its_samples(site: Path) -> None:
             assert sample.name in page, f"{rule.id}: sample {sample.name} not embedded"
         for name in rule.options:
             assert f"<code>{name}</code>" in page, f"{rule.id}: option {name} not listed"
+
+
+def test_rules_index_lists_the_registry(site: Path) -> None:
+    """The rules index has one row per rule: id, name, severity, stage and summary, in order."""
+    index = _page(site, "rules")
+    rows = []
+    for row in re.findall(r"<tr>(.*?)</tr>", index, re.S):
+        cells = [_text(cell).strip() for cell in re.findall(r"<td>(.*?)</td>", row, re.S)]
+        if cells:
+            rows.append(cells)
+    expected = [
+        [r.id, r.name, r.severity.value, r.stage.value, r.summary.replace("``", "")]
+        for r in all_rules()
+    ]
+    assert rows == expected
 
 
 def test_rule_docstrings_become_markdown() -> None:
@@ -213,23 +241,44 @@ def _text(page_html: str) -> str:
     return html.unescape(re.sub(r"<[^>]+>", "", page_html))
 
 
-def test_landing_page_proposal(site: Path) -> None:
-    landing = DOCS / "README-landing.md"
-    assert landing.stat().st_size <= 10 * 1024
-    text = landing.read_text(encoding="utf-8")
+def test_readme_is_the_landing_page(site: Path) -> None:
+    """README.md: at most 10 KB, its outputs the site's, its set-up what CI runs, its links live."""
+    readme_path = REPO / "README.md"
+    assert readme_path.stat().st_size <= 10 * 1024, "README.md is a landing page: at most 10 KB"
+    readme = readme_path.read_text(encoding="utf-8")
     home = _text((site / "index.html").read_text(encoding="utf-8"))
-    outputs = re.findall(r"```console\n(\$ jacob .*?)\n```", text, re.S)
+    outputs = re.findall(r"```console\n(\$ jacob .*?)\n```", readme, re.S)
     assert len(outputs) >= 3
     for output in outputs:
         assert output in home, (
-            f"README-landing.md shows an output the site's home page does not:\n{output}\n"
-            "(refresh it: python docs/hooks/examples.py --write docs/README-landing.md)"
+            f"README.md shows an output the site's home page does not:\n{output}\n"
+            "(refresh it: .venv/bin/python docs/hooks/examples.py --write README.md)"
         )
-    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    for target in re.findall(r"\]\((docs/[^)#]+)(?:#[^)]*)?\)", readme):
+        assert (REPO / target).is_file(), f"README.md links {target}, which does not exist"
     commands = _readme_setup_commands(readme)
     assert commands == ["make install && .venv/bin/jacob check sample_urdfs/arm7.urdf", "make test"]
-    assert _readme_setup_commands(text) == commands
     assert _readme_setup_commands((DOCS / "index.md").read_text(encoding="utf-8")) == commands
+
+
+def test_ci_runs_the_readme_set_up() -> None:
+    """``.ci/run`` runs the README's make targets; its jacob command runs (exit 0) on the site."""
+    commands = _readme_setup_commands((REPO / "README.md").read_text(encoding="utf-8"))
+    ci_lines = {
+        line.split("#", 1)[0].strip() for line in (REPO / ".ci" / "run").read_text().splitlines()
+    }
+    steps = [step.strip() for command in commands for step in command.split("&&")]
+    for step in steps:
+        if step.startswith("make "):
+            assert step in ci_lines, f".ci/run does not run the README's set-up step {step!r}"
+        else:
+            jacob = step.removeprefix(".venv/bin/")
+            assert jacob.startswith("jacob "), step
+            home = (DOCS / "index.md").read_text(encoding="utf-8")
+            assert f"```jacob-run\n{jacob}\n```" in home, (
+                f"the README's set-up command {jacob!r} must be a jacob-run example (exit 0) "
+                "on docs/index.md, so the site build proves it passes"
+            )
 
 
 def _one_liner(page: Path) -> str:
@@ -240,14 +289,9 @@ def _one_liner(page: Path) -> str:
     return match.group(1)
 
 
-@pytest.mark.xfail(
-    not hasattr(jacobcli, "load"),
-    reason="jacobcli.load is the Python API of issue 12 (not merged yet)",
-    strict=True,
-)
 def test_landing_one_liner() -> None:
     code = _one_liner(DOCS / "index.md")
-    assert code == _one_liner(DOCS / "README-landing.md")
+    assert code == _one_liner(REPO / "README.md")
     done = subprocess.run(
         [sys.executable, "-c", code],
         cwd=REPO,

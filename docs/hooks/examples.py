@@ -6,9 +6,10 @@ terminal width; an exit code other than the one written stops the build, so an e
 output changed shape or meaning cannot stay on the site unnoticed. Every example on the site
 is started once, two at a time, before the pages are rendered.
 
-``python docs/hooks/examples.py --write docs/README-landing.md`` refreshes the outputs of a
-Markdown file that is not on the site (the proposed README): each ```` ```console ```` block
-whose first line is ``$ jacob ...`` gets that command's current output.
+``python docs/hooks/examples.py --write README.md`` refreshes the outputs of a Markdown file
+that is not on the site (the README, the repository's landing page): each
+```` ```console ```` block whose first line is ``$ jacob ...`` gets that command's current
+output.
 """
 
 from __future__ import annotations

@@ -37,18 +37,9 @@ def nav_entries() -> list[dict[str, str]]:
 
 def index_table() -> str:
     """The table of every rule, linked to its page (used on ``rules/index.md``)."""
-    lines = ["| id | name | severity | stage | what it finds |", "|---|---|---|---|---|"]
-    for rule in rules():
-        lines.append(
-            f"| [{rule.id}]({rule.id}.md) | [`{rule.name}`]({rule.id}.md) "
-            f"| {rule.severity.value} | {rule.stage.value} | {markdown_inline(rule.summary)} |"
-        )
-    return "\n".join(lines)
+    from jacobcli.checks.rules_table import markdown_table
 
-
-def markdown_inline(text: str) -> str:
-    """A summary line for a table cell: ``code`` spans kept, column breaks escaped."""
-    return text.replace("|", "\\|")
+    return markdown_table(rules(), link=lambda rule: f"{rule.id}.md")
 
 
 def docstring_markdown(doc: str) -> str:
