@@ -68,11 +68,10 @@ format:
 typecheck:
 	$(BIN)/mypy jacobcli
 
-# Timings against their anchors, measured side by side (see README, Performance); never fails.
+# Timings against their anchors, measured side by side (docs/performance.md); never fails.
 bench:
 	$(BIN)/python -m compileall -q jacobcli
 	$(BIN)/python bench/run.py
 
 clean:
 	rm -rf $(VENV) $(LOWEST_VENV) site build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache
-	rm -rf $(VENV) site build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache

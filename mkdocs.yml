@@ -94,3 +94,4 @@ nav:
       - JSON schemas: json-schemas.md
       - Security model: security.md
       - Performance: performance.md
+      - Development: development.md
