@@ -106,7 +106,11 @@ def test_every_command_and_option_is_documented(site: Path) -> None:
     missing = []
     for name, command in commands.items():
         source = DOCS / "commands" / f"{name}.md"
-        assert source.is_file(), f"jacob {name} has no page docs/commands/{name}.md"
+        assert source.is_file(), (
+            f"jacob {name} has no page: add docs/commands/{name}.md (explanations, then "
+            f"'## Reference' with <!-- jacob:options {name} -->) and list it under Commands in "
+            "mkdocs.yml's nav"
+        )
         text = source.read_text(encoding="utf-8")
         built = _page(site, f"commands/{name}")
         assert f"jacob {name}" in built
@@ -207,19 +211,28 @@ def test_rule_docstrings_become_markdown() -> None:
 def test_configuration_keys_formats_exit_codes_and_environment_are_documented() -> None:
     configuration = (DOCS / "configuration.md").read_text(encoding="utf-8")
     for key in sorted(settings_toml._TOP_KEYS | settings_toml._ROBOT_KEYS):
-        assert f"`{key}`" in configuration, f"configuration key {key} is not documented"
+        assert f"`{key}`" in configuration, (
+            f"configuration key {key} is not documented: add `{key}` to docs/configuration.md"
+        )
     formats = (DOCS / "formats.md").read_text(encoding="utf-8")
     for name in FORMATS:
-        assert f"\n### {name}\n" in formats, f"check format {name} has no section"
+        assert f"\n### {name}\n" in formats, (
+            f"check format {name} has no section: add '### {name}' to docs/formats.md"
+        )
     exit_codes = (DOCS / "exit-codes.md").read_text(encoding="utf-8")
     for code in ExitCode:
-        assert f"\n| {int(code)} |" in exit_codes, f"exit code {int(code)} is not documented"
+        assert f"\n| {int(code)} |" in exit_codes, (
+            f"exit code {int(code)} is not documented: add a row to docs/exit-codes.md"
+        )
     every_page = "\n".join(path.read_text(encoding="utf-8") for path in DOCS.rglob("*.md"))
     source = "\n".join(path.read_text(encoding="utf-8") for path in REPO.glob("jacobcli/**/*.py"))
     variables = set(re.findall(r"\bJACOB_[A-Z][A-Z_]*[A-Z]\b", source))
     assert {"JACOB_UNTRUSTED", "JACOB_DEBUG", budget.TIME_ENV} <= variables
     for variable in sorted(variables):
-        assert _named(every_page, variable), f"{variable} is not documented"
+        assert _named(every_page, variable), (
+            f"{variable} is not documented: name it where its option is explained in docs/ "
+            "(docs/commands/index.md for a global one)"
+        )
 
 
 def test_pre_commit_hooks_are_documented() -> None:
@@ -228,7 +241,7 @@ def test_pre_commit_hooks_are_documented() -> None:
     ids = re.findall(r"^- id: (\S+)", hooks, re.M)
     assert ids
     for hook in ids:
-        assert f"id: {hook}" in ci, f"pre-commit hook {hook} is not documented"
+        assert f"id: {hook}" in ci, f"pre-commit hook {hook} is not documented in docs/ci.md"
 
 
 def _readme_setup_commands(text: str) -> list[str]:
