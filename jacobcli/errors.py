@@ -160,6 +160,39 @@ class NonFiniteResultError(JacobError):
     exit_code = ExitCode.INTERNAL_ERROR
 
 
+class NonFiniteKinematicsError(InputError):
+    """The model's kinematics (a placement, Jacobian or gravity torque) is NaN or infinite.
+
+    Finite URDF numbers can still overflow double precision once composed (two origins of
+    ``1e308``): the model cannot be evaluated, so it is an input error (exit 2), never a
+    number handed to LAPACK or a verdict. ``quantity`` names what was computed, ``frame`` the
+    frame it was about (None for the whole model), ``joint`` the first joint whose placement
+    overflows (None when none does), ``configuration`` where it was evaluated.
+    """
+
+    def __init__(
+        self,
+        quantity: str,
+        *,
+        frame: str | None = None,
+        joint: str | None = None,
+        configuration: Sequence[float] = (),
+        detail: str = "",
+        file: str | None = None,
+    ) -> None:
+        subject = f"{quantity} of frame '{frame}'" if frame else quantity
+        shown = [f"{v:.6g}" for v in list(configuration)[:12]] + (
+            ["..."] if len(configuration) > 12 else []
+        )
+        where = f" at q = [{', '.join(shown)}]" if configuration else ""
+        cause = f": {detail}" if detail else ""
+        super().__init__(f"the {subject}{where} is not finite{cause}", file=file)
+        self.quantity = quantity
+        self.frame = frame
+        self.joint = joint
+        self.configuration = [float(v) for v in configuration]
+
+
 class InternalError(JacobError):
     """A bug in jacob or a caught native crash."""
 

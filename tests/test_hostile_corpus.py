@@ -131,6 +131,7 @@ def run_jacob(sandbox: Sandbox, case: Case, command: list[str], entry: Path) -> 
         "OPENBLAS_NUM_THREADS": "1",
         **case.env,
     }
+    command = [part.replace("@CASE@", str(entry.parent)) for part in command]
     args = [
         "prlimit",
         f"--as={ADDRESS_SPACE_BYTES}",
@@ -266,8 +267,9 @@ def _run_all(
 ) -> dict[str, CaseRuns]:
     def run_case(case: Case) -> tuple[str, CaseRuns]:
         entry = write_case(case, sandbox)
-        table = run_jacob(sandbox, case, ["inspect"], entry) if inspect else None
-        as_json = run_jacob(sandbox, case, ["inspect", "--json"], entry) if case.valid else None
+        command = list(case.command)
+        table = run_jacob(sandbox, case, command, entry) if inspect else None
+        as_json = run_jacob(sandbox, case, [*command, "--json"], entry) if case.valid else None
         checked = run_jacob(sandbox, case, ["check"], entry) if check else None
         return case.name, CaseRuns(entry, table, as_json, checked)  # type: ignore[arg-type]
 
@@ -341,7 +343,8 @@ def _strings(value: object) -> Iterator[str]:
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_inspect(case: Case, corpus_runs: dict[str, CaseRuns], sandbox: Sandbox) -> None:
-    """``jacob inspect`` on the case: contained, and the documented exit code and message."""
+    """``jacob inspect`` (or the case's command): contained, the documented exit code and
+    message."""
     runs = corpus_runs[case.name]
     outcome = runs.table
     _assert_contained(outcome, sandbox)

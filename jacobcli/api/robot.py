@@ -219,6 +219,7 @@ class Robot:
             ConfigurationError: not (n, nq), or a non-finite value.
         """
         from jacobcli.kinematics.batched import BatchedFrameJacobian
+        from jacobcli.kinematics.finite import is_finite, non_finite_error
 
         found, ref = self.frame(frame), reference_of(reference)
         qs = self._stack(configurations)
@@ -228,7 +229,11 @@ class Robot:
                 self.model, found.frame_id
             )
         if batched.supported:
-            return batched(qs, ref)
+            out = batched(qs, ref)
+            if not is_finite(out):  # the first bad row, named by the facade's seam
+                bad = int(np.flatnonzero(~np.isfinite(out).reshape(len(qs), -1).all(axis=1))[0])
+                raise non_finite_error(self.kinematics, "Jacobian", frame=found.name, q=qs[bad])
+            return out
         out = np.empty((qs.shape[0], 6, self.nv))
         for row, q in zip(out, qs, strict=True):
             row[...] = self.kinematics.frame_jacobian(q, found, ref)

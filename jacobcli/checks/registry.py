@@ -6,12 +6,14 @@ module listed in ``RULE_MODULES`` once. Ids are never reused, even for removed r
 
 from __future__ import annotations
 
+import functools
 import importlib
 import inspect
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
-from jacobcli.checks.model import CheckFunction, Rule, Severity, Stage
+from jacobcli.checks.model import CheckContext, CheckFunction, Finding, Rule, Severity, Stage
+from jacobcli.errors import NonFiniteKinematicsError
 
 RULE_MODULES: tuple[str, ...] = (
     "rules_input",
@@ -27,6 +29,7 @@ RULE_MODULES: tuple[str, ...] = (
     "rules_kinematics",
     "rules_identities",
     "rules_rank",
+    "rules_finite",
 )
 """Modules under ``jacobcli.checks`` that define rules (imported by :func:`all_rules`)."""
 
@@ -62,11 +65,30 @@ def rule(
             summary=doc.splitlines()[0],
             doc=doc,
             options=dict(options or {}),
-            check=check,
+            check=_non_finite_guarded(rule_id, check) if stage is Stage.MODEL else check,
         )
         return check
 
     return register
+
+
+def _non_finite_guarded(rule_id: str, check: CheckFunction) -> CheckFunction:
+    """``check``, reporting a non-finite result as a finding (J143) instead of raising.
+
+    Every model rule computes on the robot; a model whose numbers overflow makes them raise
+    :class:`~jacobcli.errors.NonFiniteKinematicsError`, which is the file's fault, not jacob's.
+    """
+
+    @functools.wraps(check)
+    def guarded(context: CheckContext, options: Mapping[str, Any]) -> Iterator[Finding]:
+        try:
+            yield from check(context, options)
+        except NonFiniteKinematicsError as error:
+            from jacobcli.checks.rules_finite import non_finite_findings
+
+            yield from non_finite_findings(context, error, rule_id)
+
+    return guarded
 
 
 def all_rules() -> list[Rule]:

@@ -17,6 +17,7 @@ from typing import Annotated, Any
 import typer
 
 from jacobcli.cli.common_args import CommonArgs, common_from, or_list
+from jacobcli.errors import NonFiniteKinematicsError
 
 __all__ = ["CommonArgs", "shared_options"]
 
@@ -409,7 +410,13 @@ def shared_options(
         def wrapper(**kwargs: Any) -> Any:
             shared_values = {k: kwargs.pop(k) for k in list(kwargs) if k in _SHARED_NAMES}
             path = kwargs.pop("path", None)
-            return func(common=common_from(shared_values, path, formats), **kwargs)
+            common = common_from(shared_values, path, formats)
+            try:
+                return func(common=common, **kwargs)
+            except NonFiniteKinematicsError as error:  # from numerics, which know no file
+                if error.file is None and common.location:
+                    error.file = "<stdin>" if common.location == "-" else common.location
+                raise
 
         wrapper.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
         wrapper.__annotations__ = {p.name: p.annotation for p in parameters}

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pinocchio as pin
 
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import Robot
 
@@ -71,7 +72,9 @@ class ReferenceBank:
             blocks = []
             for q in self.configurations:
                 pin.computeJointJacobians(model, data, q)
-                blocks.append(np.array(data.J, dtype=float).reshape(6, -1))
+                block = np.array(data.J, dtype=float).reshape(6, -1)
+                require_finite(self.robot, block, "joint Jacobians", q=q)
+                blocks.append(block)
             self._extended = np.stack(blocks)
         return self._extended
 

@@ -19,6 +19,7 @@ from jacobcli.kinematics.cross_parser import (
     SecondParserKinematics,
 )
 from jacobcli.kinematics.fd_kernel import fd_block_from_placements
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.finite_difference import (
@@ -88,6 +89,7 @@ class CrossParserTracker:
     def _pin_placement(self, q: np.ndarray, frame_id: int) -> tuple[np.ndarray, np.ndarray]:
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         placement = pin.updateFramePlacement(self.robot.model, self.robot.data, frame_id)
+        require_finite(self.robot, placement, "placement", frame=self.frame.name, q=q)
         return placement.translation.copy(), placement.rotation.copy()
 
     def add(self, label: str, q: np.ndarray, jacobian: np.ndarray) -> None:

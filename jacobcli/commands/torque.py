@@ -18,6 +18,7 @@ import pinocchio as pin
 
 from jacobcli.commands.joint_columns import JointColumns, joint_columns
 from jacobcli.kinematics.configuration import Configuration
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics import statics
@@ -82,7 +83,9 @@ class TorqueReport(NamedTuple):
 
 def gravity_torques(robot: Robot, q: np.ndarray) -> np.ndarray:
     """``g(q)``: the generalized forces holding ``q`` against gravity (RNEA at rest)."""
-    return np.asarray(pin.computeGeneralizedGravity(robot.model, robot.data, q), dtype=float)
+    torques = np.asarray(pin.computeGeneralizedGravity(robot.model, robot.data, q), dtype=float)
+    require_finite(robot, torques, "gravity torque", q=q)
+    return torques
 
 
 def missing_inertia_links(robot: Robot) -> tuple[str, ...]:

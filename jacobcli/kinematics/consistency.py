@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 import pinocchio as pin
 
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 
 if TYPE_CHECKING:
@@ -149,7 +150,9 @@ class IdentityEvaluator:
         jac = pin.computeFrameJacobian(
             self.model, self.data, q, self.frame_id, self._pin_references[self.reference]
         )
-        return np.asarray(jac).reshape(6, self.nv)
+        jacobian = np.asarray(jac).reshape(6, self.nv)
+        require_finite(self.robot, jacobian, "Jacobian", frame=self.frame.name, q=q)
+        return jacobian
 
     def evaluate(self, q: np.ndarray, velocity: np.ndarray, eps: float) -> IdentityErrors:
         """All four identities at ``q`` with joint velocity ``velocity`` (length nv).
@@ -166,6 +169,8 @@ class IdentityEvaluator:
         placement = pin.updateFramePlacement(model, data, fid)
         rotation, translation = placement.rotation.copy(), placement.translation.copy()
         jacobians = {ref: self._frame_jacobian(ref) for ref in Reference}
+        require_finite(self.robot, list(jacobians.values()), "Jacobian", frame=self.frame.name, q=q)
+        require_finite(self.robot, placement, "placement", frame=self.frame.name, q=q)
         frames_error = reference_frame_error(
             jacobians[Reference.LOCAL],
             jacobians[Reference.WORLD],
@@ -176,6 +181,7 @@ class IdentityEvaluator:
         jacobian = jacobians[self.reference]
         pin.forwardKinematics(model, data, q, velocity)
         twist = pin.getFrameVelocity(model, data, fid, pin_reference).vector
+        require_finite(self.robot, twist, "velocity", frame=self.frame.name, q=q)
         dj = self.robot.frame_jacobian_time_variation(q, velocity, self.frame, self.reference)
         dj_fd = (
             self.jacobian_at(pin.integrate(model, q, eps * velocity))

@@ -28,6 +28,7 @@ import numpy as np
 import pinocchio as pin
 
 from jacobcli.kinematics.fd_kernel import FrameFiniteDifference, express_twists
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.numerics.finite_difference import DEFAULT_EPS
 
@@ -75,6 +76,7 @@ class FramesFiniteDifference:
 
     def __init__(self, robot: Robot, frames: Sequence[FrameRef]) -> None:
         self.frames = tuple(frames)
+        self.robot = robot
         self._columns = [robot.supporting_velocity_indices(frame) for frame in self.frames]
         mimic = any("Mimic" in joint.shortname() for joint in robot.model.joints)
         self._cache: dict[tuple[bytes, Reference, float], list[np.ndarray]] = {}
@@ -92,7 +94,10 @@ class FramesFiniteDifference:
         self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS
     ) -> list[np.ndarray]:
         """One 6 x k block per frame, in ``frames`` order."""
-        return self._blocks.blocks(q, reference, eps)
+        blocks = self._blocks.blocks(q, reference, eps)
+        for frame, block in zip(self.frames, blocks, strict=True):
+            require_finite(self.robot, block, "finite-difference Jacobian", frame=frame.name, q=q)
+        return blocks
 
     def kernel(self, index: int) -> FrameKernelView:
         """A one-frame kernel (``columns``, ``block(q, reference, eps)``) for ``frames[index]``.

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 import pinocchio as pin
 
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.numerics.finite_difference import DEFAULT_EPS
 
@@ -153,6 +154,7 @@ class FrameFiniteDifference:
         chosen = robot.supporting_velocity_indices(frame) if columns is None else columns
         self.columns = np.asarray(chosen, dtype=int).reshape(-1)
         self.nv = robot.nv
+        self.robot, self.frame_name = robot, frame.name
         chain = supporting_chain(robot.model, frame.frame_id, self.columns, robot.data)
         if chain is None:
             self.model, self.data, self.frame_id = robot.model, robot.data, frame.frame_id
@@ -168,16 +170,17 @@ class FrameFiniteDifference:
 
     def placement(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The frame's world position (m) and rotation at ``q`` (copies)."""
-        q = q if self._q_index is None else q[self._q_index]
-        pin.forwardKinematics(self.model, self.data, q)
+        reduced = q if self._q_index is None else q[self._q_index]
+        pin.forwardKinematics(self.model, self.data, reduced)
         placement = pin.updateFramePlacement(self.model, self.data, self.frame_id)
+        require_finite(self.robot, placement, "placement", frame=self.frame_name, q=q)
         return placement.translation.copy(), placement.rotation.copy()
 
     def block(self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS) -> np.ndarray:
         """6 x k finite-difference Jacobian of the perturbed columns only, in ``reference``."""
         model, data, fid, step = self.model, self.data, self.frame_id, self._step
         dv, dw = self._dv, self._dw
-        q = q if self._q_index is None else q[self._q_index]
+        full_q, q = q, q if self._q_index is None else q[self._q_index]
         pin.forwardKinematics(model, data, q)
         base = pin.updateFramePlacement(model, data, fid).copy()
         for i, column in enumerate(self._steps):
@@ -194,9 +197,13 @@ class FrameFiniteDifference:
             dw[i] -= pin.log3(relative.rotation)
             step[column] = 0.0
         scale = 0.5 / eps
-        return express_twists(
+        block = express_twists(
             dv.T * scale, dw.T * scale, base.translation, base.rotation, reference
         )
+        require_finite(
+            self.robot, block, "finite-difference Jacobian", frame=self.frame_name, q=full_q
+        )
+        return block
 
     def jacobian(self, q: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS) -> np.ndarray:
         """Full 6 x nv finite-difference Jacobian (zero outside the perturbed columns)."""

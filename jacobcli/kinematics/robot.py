@@ -14,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 
 from jacobcli.errors import ConfigurationError, FrameNotFoundError, UsageError
+from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.joints import JointInfo, describe_joints
 from jacobcli.kinematics.mimic_fold import MimicFold
 from jacobcli.kinematics.reference import Reference
@@ -205,7 +206,9 @@ class Robot:
         if self.nv == 0:
             return np.zeros((6, 0))
         jac = pin.computeFrameJacobian(self.model, self.data, q, frame.frame_id, reference.to_pin())
-        return np.array(jac, dtype=float).reshape(6, self.nv)
+        jacobian = np.array(jac, dtype=float).reshape(6, self.nv)
+        require_finite(self, jacobian, "Jacobian", frame=frame.name, q=q)
+        return jacobian
 
     def frame_jacobian_time_variation(
         self, q: np.ndarray, v: np.ndarray, frame: FrameRef, reference: Reference
@@ -219,19 +222,24 @@ class Robot:
         if self.nv == 0:
             return np.zeros((6, 0))
         if self.mimic_fold is not None:
-            return self.mimic_fold.frame_jacobian_time_variation(
+            djac = self.mimic_fold.frame_jacobian_time_variation(
                 q, v, frame.frame_id, reference.to_pin()
             )
-        pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
-        djac = pin.getFrameJacobianTimeVariation(
-            self.model, self.data, frame.frame_id, reference.to_pin()
-        )
-        return np.array(djac, dtype=float).reshape(6, self.nv)
+        else:
+            pin.computeJointJacobiansTimeVariation(self.model, self.data, q, v)
+            djac = pin.getFrameJacobianTimeVariation(
+                self.model, self.data, frame.frame_id, reference.to_pin()
+            )
+        rate = np.array(djac, dtype=float).reshape(6, self.nv)
+        require_finite(self, rate, "Jacobian time variation", frame=frame.name, q=q)
+        return rate
 
     def frame_placement(self, q: np.ndarray, frame: FrameRef) -> Any:
         """World placement ``oMf`` of ``frame`` at ``q`` (a copy of a ``pin.SE3``)."""
         pin.forwardKinematics(self.model, self.data, q)
-        return pin.updateFramePlacement(self.model, self.data, frame.frame_id).copy()
+        placement = pin.updateFramePlacement(self.model, self.data, frame.frame_id).copy()
+        require_finite(self, placement, "placement", frame=frame.name, q=q)
+        return placement
 
     def integrate(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """Move ``q`` along the tangent vector ``v`` on the configuration manifold."""

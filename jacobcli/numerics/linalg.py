@@ -12,6 +12,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from jacobcli.errors import NonFiniteKinematicsError
+
 DEFAULT_RANK_TOL = 1e-6
 """Relative rank tolerance: singular values below ``rank_tol * sigma_max`` are zero."""
 
@@ -43,6 +45,17 @@ def rank_threshold(
     return max(rank_tol * sigma_max, abs_tol)
 
 
+def _svd(matrix: np.ndarray, full_matrices: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``np.linalg.svd``, refusing a NaN or infinite matrix (LAPACK would not converge)."""
+    if not np.isfinite(matrix).all():
+        raise NonFiniteKinematicsError(
+            "matrix handed to the singular value decomposition",
+            detail="the robot's numbers (or the task weights) overflow double precision",
+        )
+    u, s, vt = np.linalg.svd(matrix, full_matrices=full_matrices)
+    return u, s, vt
+
+
 def analyze(
     matrix: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL, abs_tol: float = DEFAULT_ABS_TOL
 ) -> SvdAnalysis:
@@ -52,7 +65,7 @@ def analyze(
     if m == 0 or n == 0:
         k = min(m, n)
         return SvdAnalysis(np.zeros(k), np.zeros((m, k)), np.zeros((n, k)), 0, abs_tol)
-    u, s, vt = np.linalg.svd(matrix, full_matrices=False)
+    u, s, vt = _svd(matrix, full_matrices=False)
     threshold = rank_threshold(s, rank_tol, abs_tol)
     return SvdAnalysis(s, u, vt.T, int(np.count_nonzero(s > threshold)), threshold)
 
@@ -102,7 +115,7 @@ def null_space_basis(
     n = matrix.shape[1]
     if matrix.shape[0] == 0 or n == 0:
         return np.eye(n)
-    _, s, vt = np.linalg.svd(matrix, full_matrices=True)
+    _, s, vt = _svd(matrix, full_matrices=True)
     rank = int(np.count_nonzero(s > rank_threshold(s, rank_tol, abs_tol)))
     return np.asarray(vt[rank:].T)
 
@@ -239,12 +252,12 @@ def lost_directions(
     if matrix.shape[1] == 0:
         left_null = np.eye(m)
     else:
-        u, s, _ = np.linalg.svd(matrix, full_matrices=True)
+        u, s, _ = _svd(matrix, full_matrices=True)
         rank = int(np.count_nonzero(s > rank_threshold(s, rank_tol, abs_tol)))
         left_null = u[:, rank:]
     projected = generic_range @ (generic_range.T @ left_null)
     if projected.shape[1] == 0:
         return np.zeros((m, 0))
-    pu, ps, _ = np.linalg.svd(projected, full_matrices=False)
+    pu, ps, _ = _svd(projected, full_matrices=False)
     lost = pu[:, ps > 0.5]  # projections of a lost direction have norm ~1, the others ~0
     return readable_basis(lost @ lost.T, lost.shape[1])

@@ -1,7 +1,8 @@
 """The hostile-input corpus: every case is a small file tree generated in Python.
 
 Each :class:`Case` describes the files to write (the big ones are generated here, at test
-time, never committed), how to call ``jacob inspect`` on them and what must come out. Two
+time, never committed), how to call ``jacob`` on them (``inspect`` unless the case names
+another command) and what must come out. Two
 placeholders are substituted when a case is written: ``@SECRET@`` (absolute path of a canary
 file outside the corpus) and ``@SECRET_REL@`` (the same file, relative to the case directory).
 ``tests/test_hostile_corpus.py`` runs every case through the installed ``jacob`` executable.
@@ -35,6 +36,8 @@ class Case:
         names_file: Whether the error names the file (a time budget that runs out while the
             command line is parsed cannot).
         log_opens: Log every file the run opens or lists (the ``--untrusted`` test).
+        command: The command and its own options, before the entry (``jacob check`` runs
+            on the entry with ``args`` only).
     """
 
     name: str
@@ -48,6 +51,7 @@ class Case:
     names: tuple[str, ...] = ()
     names_file: bool = True
     log_opens: bool = False
+    command: tuple[str, ...] = ("inspect",)
 
     @property
     def valid(self) -> bool:
@@ -689,6 +693,81 @@ def _valid_name_cases() -> Iterator[Case]:
         )
 
 
+OVERFLOW_COMMANDS = {
+    "svd": ("svd",),
+    "svd-weighted": ("svd", "--weights", "1e300,1e300,1e300,1,1,1", "--q", "0,0"),
+    "fd-check": ("fd-check",),
+    "fd-check-cross-parser": ("fd-check", "--cross-parser"),
+    "ik-step": ("ik-step", "--twist", "0,0,0.1,0,0,0"),
+    "torque": ("torque", "--wrench", "0,0,1,0,0,0"),
+    "torque-gravity": ("torque", "--gravity"),
+    "inspect-frame": ("inspect", "-f", "l2", "--q", "0.5,0.5"),
+    "compare": ("compare", "--jacobian", "@CASE@/jacobian.json"),
+    "report": ("report", "-o", "@CASE@/report.html"),
+}
+"""Commands that compute kinematics; each runs on the overflowing models below."""
+
+
+def _overflow_models() -> dict[str, str]:
+    overflowing = {"origin": 'xyz="1e308 1e308 0" rpy="0 0 0"'}
+    dbl_max = {"origin": 'xyz="1.7976931348623157e308 0 0" rpy="0 0 0"', "axis": "0 1 0"}
+    heavy = (
+        '<inertial><origin xyz="1e300 0 0"/><mass value="1e300"/>'
+        '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>'
+    )
+    return {
+        "origins-1e308": robot(
+            link("base")
+            + joint("j1", "base", "l1", **overflowing)
+            + link("l1")
+            + joint("j2", "l1", "l2", **overflowing)
+            + link("l2")
+        ),
+        "origin-dbl-max": robot(
+            link("base")
+            + joint("j1", "base", "l1", **dbl_max)
+            + link("l1")
+            + joint("j2", "l1", "l2", **dbl_max)
+            + link("l2")
+        ),
+        "heavy-lever": arm(link_body=heavy),
+        "fixed-tip-1e300": robot(
+            link("base")
+            + joint("j1", "base", "l1")
+            + link("l1")
+            + joint("j2", "l1", "l2")
+            + link("l2")
+            + joint("tip", "l2", "l3", "fixed", origin='xyz="1e300 0 0" rpy="0 0 0"')
+            + link("l3")
+        ),
+    }
+
+
+OVERFLOWS = {
+    "origins-1e308": tuple(OVERFLOW_COMMANDS),
+    "origin-dbl-max": ("svd", "fd-check", "ik-step", "torque", "compare", "report"),
+    "heavy-lever": ("torque-gravity",),
+    "fixed-tip-1e300": ("svd-weighted",),
+}
+"""Which commands each overflowing model must refuse (exit 2, naming the file)."""
+
+
+def _overflow_cases() -> Iterator[Case]:
+    """Finite numbers that overflow once composed: exit 2 naming the file, never LAPACK's
+    "SVD did not converge" (exit 3) or a NaN result with exit 0."""
+    models = _overflow_models()
+    rows = ", ".join(["[0, 0]"] * 6)
+    jacobian = f'{{"frame": "l2", "samples": [{{"q": [0, 0], "jacobian": [{rows}]}}]}}'
+    for model, commands in OVERFLOWS.items():
+        for label in commands:
+            yield Case(
+                name=f"overflow-{model}-{label}",
+                files={"robot.urdf": models[model], "jacobian.json": jacobian},
+                command=OVERFLOW_COMMANDS[label],
+                message="is not finite",
+            )
+
+
 def all_cases() -> list[Case]:
     """Every case of the corpus, names unique."""
     cases = [
@@ -700,6 +779,7 @@ def all_cases() -> list[Case]:
         *_mesh_cases(),
         *_xacro_cases(),
         *_valid_name_cases(),
+        *_overflow_cases(),
     ]
     assert len({c.name for c in cases}) == len(cases), "duplicate case names"
     return cases
