@@ -146,6 +146,10 @@ class FrameNotFoundError(JacobError):
         self.leaves = list(leaves)
 
 
+class OutputError(JacobError):
+    """An output (a report file, standard output) cannot be written: exit 2, naming it."""
+
+
 class ConfigurationError(JacobError):
     """A joint configuration (q, qdot, joint values) is invalid."""
 

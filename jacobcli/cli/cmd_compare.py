@@ -57,7 +57,8 @@ def _export(
         joint_order=joint_order,
         joint_values=kind in ("json", "csv"),
     )
-    write_user_jacobians(path, exported)
+    note = write_user_jacobians(path, exported, [common.location or "-"]).note()
+    runtime.warn(common, [note] if note else [])
     convention = f"{reference.value}, rows {exported.rows}, {joint_order} joint order"
     if common.json:
         runtime.emit_json(
@@ -142,6 +143,10 @@ def compare_command(
         raise UsageError("pass exactly one of --jacobian FILE (compare) and --export FILE")
     if atol < 0 or rtol < 0:
         raise UsageError("--atol and --rtol must be non-negative")
+    if export is not None:
+        from jacobcli.output.files import check_target
+
+        check_target(export, [common.location or "-"])
     robot = runtime.load_robot(common)
     if export is not None:
         return _export(robot, common, export, frame_name, reference_text, rows, joint_order)

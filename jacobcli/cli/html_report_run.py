@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from jacobcli.cli import runtime
 from jacobcli.cli.options import CommonArgs
-from jacobcli.errors import InputError, UsageError
+from jacobcli.output.text import plain
 
 if TYPE_CHECKING:
     from jacobcli.html_report.collect import CheckSection, DiffSection, SvdSettings
@@ -93,29 +93,30 @@ def diff_section(
     )
 
 
-def check_output(output: str) -> None:
-    """Refuse an output path whose directory does not exist (before any work is done)."""
-    if output != "-" and not Path(output).parent.is_dir():
-        raise UsageError(f"-o {output}: no directory {Path(output).parent} to write it in")
+def report_inputs(common: CommonArgs, args: ReportArgs) -> list[str]:
+    """The files the report reads (``-o`` must never name one of them)."""
+    return [p for p in (common.location, args.against) if p]
 
 
-def write_page(text: str, output: str) -> None:
-    """Write the page to ``output`` (``-``: stdout)."""
+def write_page(text: str, output: str, inputs: list[str]) -> None:
+    """Write the page to ``output`` atomically (``-``: stdout); say so if a link was replaced."""
     if output == "-":
         sys.stdout.write(text)
         return
-    target = Path(output)
-    try:
-        target.write_text(text, encoding="utf-8")
-    except OSError as error:
-        raise InputError(
-            f"cannot write the report: {error.strerror or error}", file=output
-        ) from error
+    from jacobcli.output.files import write_file
+
+    note = write_file(output, text, inputs).note()
+    if note:
+        sys.stderr.write(f"jacob: warning: {plain(note)}\n")
 
 
 def run(common: CommonArgs, args: ReportArgs) -> int:
     """Build and write the report; 0 when written (the findings are in the page)."""
-    check_output(args.output)
+    inputs = report_inputs(common, args)
+    if args.output != "-":
+        from jacobcli.output.files import check_target
+
+        check_target(args.output, inputs)
     samples = DEFAULT_SAMPLES if common.samples is None else common.samples
     common = common._replace(samples=samples)
     robot = runtime.load_robot(common)
@@ -152,7 +153,7 @@ def run(common: CommonArgs, args: ReportArgs) -> int:
         warnings=tuple(warnings),
     )
     text = report_html(data)
-    write_page(text, args.output)
+    write_page(text, args.output, inputs)
     if args.output != "-":
         size = len(text.encode("utf-8"))
         sys.stderr.write(f"jacob: report written to {args.output} ({size / 1024:.0f} KiB)\n")

@@ -51,7 +51,18 @@ def _silence_stdout() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
+    """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code.
+
+    stdout and stderr are guarded (:mod:`jacobcli.cli.streams`): output that cannot be written
+    is exit 2, diagnostics that cannot be written are dropped without changing the exit code.
+    """
+    from jacobcli.cli import streams
+
+    with streams.guarded():
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     import typer
 
     from jacobcli.cli import budget
@@ -68,6 +79,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             if not debug:  # numpy's overflow notes: jacob reports non-finite results itself
                 warnings.simplefilter("ignore", RuntimeWarning)
             result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
+            sys.stdout.flush()  # a full or closed stdout fails here, inside the handlers
     except getattr(click, "NoArgsIsHelpError", ()) as error:  # bare ``jacob``: the help text
         sys.stderr.write(f"{error.format_message()}\n")
         return int(ExitCode.INPUT_ERROR)
@@ -94,6 +106,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             _silence_stdout()
             return int(ExitCode.OK)
         raise
+    except BrokenPipeError:
+        _silence_stdout()
+        return int(ExitCode.OK)
     except Exception as error:  # a bug: say so in one line, never a bare traceback
         if debug:
             traceback.print_exc()
@@ -111,8 +126,9 @@ def own_process() -> None:
     Set before numpy loads: jacob's matrices are 6 x nv, where BLAS threads only cost start-up
     and contend with ``jacob check --jobs``.
     """
-    from jacobcli.cli import collector
+    from jacobcli.cli import collector, streams
 
+    streams.reserve_closed_descriptors()
     collector.pause()
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 

@@ -33,12 +33,19 @@ class SourceBytes(NamedTuple):
 def read_source(location: str, max_bytes: int) -> SourceBytes:
     """Read ``location`` (a path, or ``-`` for stdin) refusing more than ``max_bytes``."""
     if location == "-":
+        if sys.stdin is None:  # the process started with descriptor 0 closed
+            raise InputError("standard input is closed: nothing to read", file="<stdin>")
         if sys.stdin.isatty():
             raise UsageError(
                 "'-' reads the robot from standard input, which is a terminal: pipe or redirect "
                 "a file into jacob (jacob inspect - < robot.urdf), or give its path"
             )
-        data = sys.stdin.buffer.read(max_bytes + 1)
+        try:
+            data = sys.stdin.buffer.read(max_bytes + 1)
+        except OSError as error:
+            raise InputError(
+                f"cannot read standard input: {error.strerror or error}", file="<stdin>"
+            ) from error
         return _checked(data, "<stdin>", None, max_bytes)
     path = Path(location)
     if path.is_dir():

@@ -27,7 +27,7 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -35,6 +35,9 @@ from jacobcli.errors import InputError, UsageError
 from jacobcli.kinematics.reference import ROW_LABELS
 from jacobcli.loading.arrays import load_npy
 from jacobcli.loading.source import read_capped
+
+if TYPE_CHECKING:
+    from jacobcli.output.files import Written
 
 FORMATS = ("json", "csv", "npz", "npy")
 ROW_ORDERS = ("vw", "wv")
@@ -392,31 +395,34 @@ def _csv_text(jacobians: UserJacobianSet) -> str:
     return out.getvalue()
 
 
-def write_user_jacobians(path: str | Path, jacobians: UserJacobianSet) -> None:
+def write_user_jacobians(
+    path: str | Path, jacobians: UserJacobianSet, inputs: Sequence[str | Path] = ()
+) -> Written:
     """Write ``jacobians`` in the format named by ``path``'s extension (see the module doc).
 
     ``.npz`` and ``.npy`` store q in Pinocchio's raw layout, so samples must carry ``q_vector``
-    there (``.npy`` stores the Jacobians only).
+    there (``.npy`` stores the Jacobians only). The file is written atomically, never over one
+    of ``inputs`` (:func:`jacobcli.output.files.write_file`).
     """
-    path = Path(path)
-    kind = file_format(path)
+    from jacobcli.output.files import write_file
+
+    kind = file_format(Path(path))
     if kind == "json":
-        path.write_text(_json_text(jacobians), encoding="utf-8")
-    elif kind == "csv":
-        path.write_text(_csv_text(jacobians), encoding="utf-8")
-    elif kind == "npy":
-        np.save(path, np.stack([s.jacobian for s in jacobians.samples]), allow_pickle=False)
-    else:
-        arrays: dict[str, Any] = {
-            "q": np.array([s.q_vector for s in jacobians.samples], dtype=float),
-            "jacobian": np.stack([s.jacobian for s in jacobians.samples]),
-            "rows": np.array(jacobians.rows or "vw"),
-        }
-        joints = jacobians.samples[0].joints if jacobians.samples else None
-        if joints is not None:
-            arrays["joints"] = np.array(joints)
-        for key in ("frame", "reference"):
-            if getattr(jacobians, key) is not None:
-                arrays[key] = np.array(getattr(jacobians, key))
-        with path.open("wb") as stream:
-            np.savez(stream, **arrays)
+        return write_file(path, _json_text(jacobians), inputs)
+    if kind == "csv":
+        return write_file(path, _csv_text(jacobians), inputs)
+    if kind == "npy":
+        stacked = np.stack([s.jacobian for s in jacobians.samples])
+        return write_file(path, lambda stream: np.save(stream, stacked, allow_pickle=False), inputs)
+    arrays: dict[str, Any] = {
+        "q": np.array([s.q_vector for s in jacobians.samples], dtype=float),
+        "jacobian": np.stack([s.jacobian for s in jacobians.samples]),
+        "rows": np.array(jacobians.rows or "vw"),
+    }
+    joints = jacobians.samples[0].joints if jacobians.samples else None
+    if joints is not None:
+        arrays["joints"] = np.array(joints)
+    for key in ("frame", "reference"):
+        if getattr(jacobians, key) is not None:
+            arrays[key] = np.array(getattr(jacobians, key))
+    return write_file(path, lambda stream: np.savez(stream, **arrays), inputs)
