@@ -112,15 +112,21 @@ class _Pool:
         pending = list(enumerate(requests))
         running: list[_Child] = []
         finished = 0
-        while pending or running:
-            while pending and len(running) < self.jobs:
-                index, request = pending.pop(0)
-                running.append(self._start(index, request))
-            for child in self._wait(running):
-                running.remove(child)
-                results[child.index] = self._collect(child)
-                finished += 1
-                self.notify(finished, len(requests), child.request.load_options.location)
+        try:
+            while pending or running:
+                while pending and len(running) < self.jobs:
+                    index, request = pending.pop(0)
+                    running.append(self._start(index, request))
+                for child in self._wait(running):
+                    running.remove(child)
+                    results[child.index] = self._collect(child)
+                    finished += 1
+                    self.notify(finished, len(requests), child.request.load_options.location)
+        finally:  # a signal (Terminated, KeyboardInterrupt) or a bug: no child outlives the run
+            for child in running:
+                child.process.kill()
+                child.process.join()
+                child.connection.close()
         return [result for result in results if result is not None]
 
     def _start(self, index: int, request: FileRequest) -> _Child:
@@ -128,7 +134,9 @@ class _Pool:
         sys.stderr.flush()
         receiver, sender = self.context.Pipe(duplex=False)
         process = self.context.Process(
-            target=_child_main, args=(request, self.plan, self.budget, sender), daemon=True
+            target=_child_main,
+            args=(request, self.plan, self.budget, sender, os.getpid()),
+            daemon=True,
         )
         process.start()
         sender.close()
@@ -215,9 +223,12 @@ def _death_message(exitcode: int | None, doing: str) -> str:
 
 
 def _child_main(
-    request: FileRequest, plan: CheckPlan, budget: Budget, connection: Connection
+    request: FileRequest, plan: CheckPlan, budget: Budget, connection: Connection, parent: int
 ) -> None:
-    """Run in the forked child: limit resources, check, send the result back."""
+    """Run in the forked child: die with ``parent``, limit resources, check, send the result."""
+    from jacobcli.children import in_child
+
+    in_child(parent)
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
     faulthandler.disable()  # a crash is reported as a finding, not a traceback on stderr
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))

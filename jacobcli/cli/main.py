@@ -10,12 +10,14 @@ alone). Every command runs inside the time and memory budget of :mod:`jacobcli.c
 from __future__ import annotations
 
 import os
+import signal
 import sys
 import traceback
 import warnings
 from collections.abc import Sequence
 from typing import Any
 
+from jacobcli.children import Terminated
 from jacobcli.errors import ExitCode, JacobError
 
 
@@ -50,15 +52,29 @@ def _silence_stdout() -> None:
     os.close(devnull)
 
 
+def _require_working_directory() -> None:
+    """Refuse to run in a working directory that was deleted (relative paths mean nothing)."""
+    from jacobcli.errors import UsageError
+
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        raise UsageError(
+            "the working directory no longer exists (it was deleted): change to an existing "
+            "directory and run jacob again"
+        ) from None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code.
 
     stdout and stderr are guarded (:mod:`jacobcli.cli.streams`): output that cannot be written
     is exit 2, diagnostics that cannot be written are dropped without changing the exit code.
     """
+    from jacobcli.children import ending_signals_raise
     from jacobcli.cli import streams
 
-    with streams.guarded():
+    with streams.guarded(), ending_signals_raise():
         return _main(argv)
 
 
@@ -74,6 +90,7 @@ def _main(argv: Sequence[str] | None) -> int:
     debug = _debug(args)
     args = [a for a in args if a != "--debug"]
     try:
+        _require_working_directory()
         args, limits = budget.split_budget_arguments(args)
         with budget.enforced(limits), warnings.catch_warnings():
             if not debug:  # numpy's overflow notes: jacob reports non-finite results itself
@@ -88,9 +105,12 @@ def _main(argv: Sequence[str] | None) -> int:
             traceback.print_exc()
         _error_line(error.format_message())
         return int(ExitCode.INPUT_ERROR)
-    except typer.Abort:
-        _error_line("aborted")
-        return 130
+    except (typer.Abort, KeyboardInterrupt):
+        _error_line("interrupted (SIGINT)")
+        return 128 + signal.SIGINT
+    except Terminated as error:  # SIGTERM, SIGHUP: children killed and files removed on the way
+        _error_line(f"terminated ({error})")
+        return 128 + error.number
     except JacobError as error:
         if debug:
             traceback.print_exc()

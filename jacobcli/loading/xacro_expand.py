@@ -357,6 +357,14 @@ def _run_worker(request: bytes, limits: XacroLimits, passed: Mapping[str, str]) 
     if sys.version_info >= (3, 11):
         command.append("-P")  # keep the working directory off sys.path
     command += ["-m", "jacobcli.loading.xacro_worker"]
+    from jacobcli.children import parent_death_hook
+
+    die_with_parent = parent_death_hook()
+
+    def prepare_child() -> None:  # the CLI is single-threaded
+        die_with_parent()
+        _limit_child(limits)
+
     process = subprocess.Popen(
         command,
         stdin=subprocess.PIPE,
@@ -365,7 +373,7 @@ def _run_worker(request: bytes, limits: XacroLimits, passed: Mapping[str, str]) 
         env=_child_environment(passed),
         cwd="/",
         start_new_session=True,
-        preexec_fn=lambda: _limit_child(limits),  # the CLI is single-threaded
+        preexec_fn=prepare_child,
     )
     try:
         return _communicate(process, request, limits)
