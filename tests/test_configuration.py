@@ -303,7 +303,10 @@ def test_outside_limits_warns_or_fails_when_strict(planar) -> None:
     ("args", "message"),
     [
         (["--q", "1,2,3"], "--q has 3 values but the model needs nq = 2 (joint1, joint2)"),
-        (["--q", "nan,1"], "--q contains NaN or infinite values"),
+        (["--q", "nan,1"], "--q expects numbers separated by commas: 'nan' is not finite"),
+        (["--q", "1_0,1"], "--q expects numbers separated by commas: '1_0' is not a decimal"),
+        (["--q", "1e400,1"], "'1e400' is not finite (too large"),
+        (["--joint", "joint1=true"], "--joint joint1: 'true' is not a decimal number"),
         (["--q", "a,b"], "--q expects numbers"),
         (["--joint", "nope=1"], "no joint named 'nope'"),
         (["--joint", "joint1"], "--joint expects NAME=VALUE"),

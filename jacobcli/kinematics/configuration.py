@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from jacobcli.errors import ConfigurationError
+from jacobcli.numerics.number_text import parse_decimal
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.joints import JointInfo
@@ -60,7 +61,7 @@ def parse_q_text(text: str) -> list[float]:
     """Parse ``v1,v2,...`` (commas and/or spaces)."""
     parts = [p for p in text.replace(",", " ").split() if p]
     try:
-        return [float(p) for p in parts]
+        return [parse_decimal(p) for p in parts]
     except ValueError as error:
         raise ConfigurationError(f"--q expects numbers separated by commas: {error}") from error
 
@@ -73,9 +74,9 @@ def parse_joint_assignments(items: Sequence[str]) -> dict[str, float]:
         if not found or not name.strip():
             raise ConfigurationError(f"--joint expects NAME=VALUE, got '{item}'")
         try:
-            values[name.strip()] = float(value)
+            values[name.strip()] = parse_decimal(value)
         except ValueError as error:
-            raise ConfigurationError(f"--joint {name}: '{value}' is not a number") from error
+            raise ConfigurationError(f"--joint {name}: {error}") from error
     return values
 
 

@@ -33,8 +33,9 @@ import numpy as np
 
 from jacobcli.errors import InputError, UsageError
 from jacobcli.kinematics.reference import ROW_LABELS
-from jacobcli.loading.arrays import load_npy
+from jacobcli.loading.arrays import NUMERIC_KINDS, load_npy, load_npz, numeric
 from jacobcli.loading.source import read_capped
+from jacobcli.numerics.number_text import parse_decimal
 
 if TYPE_CHECKING:
     from jacobcli.output.files import Written
@@ -81,7 +82,22 @@ def file_format(path: Path) -> str:
     return suffix
 
 
+def _only_numbers(value: Any) -> bool:
+    """Whether ``value`` is an array or nested lists of numbers (``true``, ``"1"`` are not)."""
+    if isinstance(value, np.ndarray):
+        return value.dtype.kind in NUMERIC_KINDS
+    if isinstance(value, list | tuple):
+        return all(_only_numbers(item) for item in value)
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
 def _matrix(value: Any, where: str, file: str) -> np.ndarray:
+    if not _only_numbers(value):
+        raise InputError(
+            f"{where}: the Jacobian is not a matrix of numbers (it holds booleans, strings "
+            "or null)",
+            file=file,
+        )
     try:
         array = np.asarray(value, dtype=float)
     except (TypeError, ValueError) as error:
@@ -214,12 +230,9 @@ def _csv_q(fields: list[str], line: int, file: str) -> tuple[Any, Any]:
 
 def _csv_float(text: str, line: int, file: str) -> float:
     try:
-        value = float(text)
+        return parse_decimal(text)
     except ValueError as error:
-        raise InputError(f"'{text.strip()}' is not a number", file=file, line=line) from error
-    if not math.isfinite(value):
-        raise InputError(f"'{text.strip()}' is not finite", file=file, line=line)
-    return value
+        raise InputError(str(error), file=file, line=line) from error
 
 
 def _read_csv(text: str, file: str) -> UserJacobianSet:
@@ -277,23 +290,27 @@ def _read_csv(text: str, file: str) -> UserJacobianSet:
     )
 
 
-def _scalar_text(archive: Any, key: str) -> str | None:
+def _scalar_text(archive: Mapping[str, np.ndarray], key: str) -> str | None:
     if key not in archive:
         return None
-    return str(np.asarray(archive[key]).reshape(-1)[0])
+    value = np.asarray(archive[key])
+    if value.dtype.kind not in "US" or value.size != 1:
+        raise ValueError(f"'{key}' must be one string, got a {value.shape} {value.dtype} array")
+    return str(value.reshape(-1)[0])
 
 
 def _read_npz(path: Path, file: str) -> UserJacobianSet:
     try:
-        with np.load(path, allow_pickle=False) as archive:
-            if "jacobian" not in archive:
-                raise InputError("the .npz needs an array named 'jacobian' (S x R x N)", file=file)
-            jac = np.asarray(archive["jacobian"], dtype=float)
-            q = np.asarray(archive["q"], dtype=float) if "q" in archive else None
-            joints = tuple(str(j) for j in archive["joints"]) if "joints" in archive else None
-            frame = _scalar_text(archive, "frame")
-            reference = _scalar_text(archive, "reference")
-            rows = _rows(_scalar_text(archive, "rows"), file)
+        archive = load_npz(path, MAX_FILE_BYTES)
+        if "jacobian" not in archive:
+            raise InputError("the .npz needs an array named 'jacobian' (S x R x N)", file=file)
+        jac = numeric(archive["jacobian"], "jacobian")
+        q = numeric(archive["q"], "q") if "q" in archive else None
+        names = archive.get("joints")
+        joints = tuple(str(j) for j in names.reshape(-1)) if names is not None else None
+        frame = _scalar_text(archive, "frame")
+        reference = _scalar_text(archive, "reference")
+        rows = _rows(_scalar_text(archive, "rows"), file)
     except (ValueError, OSError) as error:
         raise InputError(f"cannot read .npz: {error}", file=file) from error
     stack = jac[None] if jac.ndim == 2 else jac
@@ -318,7 +335,7 @@ def _read_npz(path: Path, file: str) -> UserJacobianSet:
 
 def _read_npy(path: Path, file: str) -> UserJacobianSet:
     try:
-        array = np.asarray(load_npy(read_capped(path, MAX_FILE_BYTES, "the file")), dtype=float)
+        array = numeric(load_npy(read_capped(path, MAX_FILE_BYTES, "the file")), "the array")
     except (ValueError, OSError) as error:
         raise InputError(f"cannot read .npy: {error}", file=file) from error
     stack = array[None] if array.ndim == 2 else array

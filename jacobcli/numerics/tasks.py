@@ -16,6 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from jacobcli.errors import UsageError
+from jacobcli.numerics.number_text import parse_decimal
 
 ROWS: tuple[str, ...] = ("vx", "vy", "vz", "wx", "wy", "wz")
 LINEAR_ROWS = (0, 1, 2)
@@ -75,12 +76,9 @@ def parse_numbers(text: str, option: str) -> list[float]:
     """Parse ``a,b,c`` (commas and/or spaces) into finite floats, naming ``option`` on error."""
     parts = [p for p in text.replace(",", " ").split() if p]
     try:
-        values = [float(p) for p in parts]
+        return [parse_decimal(p) for p in parts]
     except ValueError as error:
         raise UsageError(f"{option} expects numbers separated by commas: {error}") from error
-    if not all(math.isfinite(v) for v in values):
-        raise UsageError(f"{option}: values must be finite")
-    return values
 
 
 def make_task(

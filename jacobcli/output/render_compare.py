@@ -77,12 +77,24 @@ def compare_json(result: CompareResult) -> dict[str, Any]:
     )
 
 
+SHOWN_SAMPLES = 50
+"""The table lists at most this many samples (the worst, in file order); JSON lists all."""
+
+
 def _samples_table(result: CompareResult) -> Table:
-    table = Table(title="Samples", header_style="bold")
+    samples = result.samples
+    caption = None
+    if len(samples) > SHOWN_SAMPLES:
+        worst = sorted(range(len(samples)), key=lambda i: -samples[i].max_error)
+        samples = tuple(samples[i] for i in sorted(worst[:SHOWN_SAMPLES]))
+        caption = (
+            f"the {SHOWN_SAMPLES} worst of {len(result.samples)} samples; --json lists every one"
+        )
+    table = Table(title="Samples", header_style="bold", caption=caption)
     for column, justify in (("sample", "left"), ("max error", "right"), ("worst entry", "left")):
         table.add_column(column, justify=justify)  # type: ignore[arg-type]
     table.add_column("verdict")
-    for s in result.samples:
+    for s in samples:
         worst = f"{s.worst[0]} / {safe(s.worst[1])}" if s.worst else "-"
         verdict = "[green]pass[/green]" if s.passed else "[red]FAIL[/red]"
         table.add_row(safe(s.label), number(s.max_error, 4), worst, verdict)
