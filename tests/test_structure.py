@@ -120,7 +120,7 @@ def test_all_problems_are_accumulated_in_line_order() -> None:
 
 
 def test_every_rule_has_a_kebab_case_name() -> None:
-    assert sorted(RULES) == [f"J{n}" for n in range(101, 130)]
+    assert sorted(RULES) == [f"J{n}" for n in (*range(101, 130), 144, 145)]
     assert all(name == name.lower() and " " not in name for name in RULES.values())
 
 

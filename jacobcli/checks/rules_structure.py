@@ -1,9 +1,9 @@
-"""Structure rules (J101-J126): the strict validator's problems, one registered rule per id.
+"""Structure rules (J101-J126, J144, J145): the strict validator's problems, one rule per id.
 
 :mod:`jacobcli.loading.structure` finds the problems while loading (``description.problems``);
 each rule here reports the problems of its own id with the validator's severity, line,
 element and subject. The ids and names are the validator's (``structure.RULES``). This module
-holds the name and tree rules (J101-J110); :mod:`jacobcli.checks.rules_structure_values` the
+holds the name and tree rules (J101-J110, J145); :mod:`jacobcli.checks.rules_structure_values` the
 axis, limit, mimic, inertia and origin rules (J111-J126).
 """
 
@@ -204,6 +204,27 @@ _TREE_DOCS: dict[str, tuple[Severity, str]] = {
         Passing::
 
             <origin xyz="0 0 0.3" rpy="0 0 0"/>
+        """,
+    ),
+    "J145": (
+        Severity.ERROR,
+        """A ``<robot>`` inside the robot: its links and joints are not part of the model.
+
+        What: a ``<robot>`` element anywhere below the top-level ``<robot>`` (a whole file
+        pasted into another, or an include done by hand). The message counts the links and
+        joints it holds.
+
+        Why: URDF has one ``<robot>``; urdfdom (Pinocchio), yourdfpy and jacob read only the
+        top level's links and joints, so the nested robot's parts vanish without a word and
+        every check passes on a robot that is not the one written.
+
+        Failing::
+
+            <robot name="arm"> ... <robot name="gripper"><link name="finger"/> ...</robot></robot>
+
+        Passing: the gripper's links and joints at the top level, or a xacro include::
+
+            <robot name="arm"> ... <link name="finger"/> ... </robot>
         """,
     ),
 }

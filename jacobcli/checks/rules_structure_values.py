@@ -1,4 +1,4 @@
-"""Structure rules J111-J126: axes, limits, mimics, inertias, origins and duplicates as validated.
+"""Structure rules J111-J126 and J144: axes, limits, mimics, inertias, origins and duplicates.
 
 Registered through :func:`jacobcli.checks.rules_structure.register_structure_rules`; see that
 module for how a validator problem becomes a finding.
@@ -302,6 +302,28 @@ _VALUE_DOCS: dict[str, tuple[Severity, str]] = {
         Passing::
 
             <origin xyz="0 0 0.35" rpy="0 0 0"/>
+        """,
+    ),
+    "J144": (
+        Severity.WARNING,
+        """A link has a second ``<inertial>``, ``<mass>``, ``<geometry>`` or another single element.
+
+        What: ``<inertial>`` twice in one ``<link>``; ``<origin>``, ``<mass>`` or ``<inertia>``
+        twice in one ``<inertial>``; ``<origin>``, ``<geometry>`` or ``<material>`` twice in one
+        ``<visual>`` or ``<collision>``; two shapes in one ``<geometry>``. (Several ``<visual>``
+        and ``<collision>`` elements are allowed.) J126 is the same check for joints.
+
+        Why: URDF allows each once; urdfdom (Pinocchio), yourdfpy and jacob read the first and
+        silently drop the rest, so the mass you edited in the second copy is not the mass the
+        dynamics use.
+
+        Failing::
+
+            <inertial><mass value="2.0"/><mass value="2.5"/> ... </inertial>
+
+        Passing::
+
+            <inertial><mass value="2.5"/> ... </inertial>
         """,
     ),
 }

@@ -101,7 +101,7 @@ def inspect_command(
     robot = runtime.load_robot(common)
     from jacobcli.commands.inspect import inspect_robot
     from jacobcli.output.envelope import make_envelope
-    from jacobcli.output.render_inspect import inspect_json, render_inspect
+    from jacobcli.output.render_inspect import inspect_json_stream, render_inspect
 
     frame = runtime.resolve_frame(robot, common, required=reach)
     reference = common.reference_frame()
@@ -129,6 +129,7 @@ def inspect_command(
         with_tree=tree or common.format in GRAPH_FORMATS,
         with_frames=frames,
         qdot=velocity,
+        stream=True,
     )
     reach_result = None
     if reach:
@@ -141,7 +142,7 @@ def inspect_command(
     elif common.json:
         from jacobcli.output.render_reach import reach_json
 
-        document = inspect_json(result)
+        document = inspect_json_stream(result)
         if reach_result is not None:
             document["reach"] = reach_json(reach_result)
         runtime.emit_json(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import NamedTuple
 
 import numpy as np
@@ -53,7 +54,8 @@ class FrameReport(NamedTuple):
     reference: Reference
     chain: tuple[str, ...]
     columns: tuple[str, ...]
-    evaluations: tuple[FrameAtConfiguration, ...]
+    evaluations: Iterable[FrameAtConfiguration]
+    """A tuple; a one-pass iterator computing each configuration when asked, when streamed."""
 
 
 class InspectResult(NamedTuple):
@@ -116,10 +118,16 @@ def frame_report(
     reference: Reference,
     configurations: tuple[Configuration, ...],
     qdot: np.ndarray | None = None,
+    *,
+    stream: bool = False,
 ) -> FrameReport:
     """Placement and Jacobian (6 x nv, rows [v; w] in ``reference``) at each configuration,
-    and the frame's motion with joint velocity ``qdot`` (length nv) when given."""
-    evaluations = tuple(
+    and the frame's motion with joint velocity ``qdot`` (length nv) when given.
+
+    With ``stream`` the evaluations are computed one at a time as they are read (once): 200,000
+    ``--q-file`` rows are written without being held.
+    """
+    evaluations = (
         FrameAtConfiguration(
             label=c.label,
             q=c.q,
@@ -134,7 +142,7 @@ def frame_report(
         reference=reference,
         chain=supporting_chain(robot, frame),
         columns=tuple(robot.velocity_labels()),
-        evaluations=evaluations,
+        evaluations=evaluations if stream else tuple(evaluations),
     )
 
 
@@ -147,9 +155,11 @@ def inspect_robot(
     with_tree: bool = False,
     with_frames: bool = False,
     qdot: np.ndarray | None = None,
+    stream: bool = False,
 ) -> InspectResult:
     """Collect the model summary, joint table and (optionally) tree, frames and frame report
-    (with the frame's motion at joint velocity ``qdot``, length nv, when given)."""
+    (with the frame's motion at joint velocity ``qdot``, length nv, when given; its evaluations
+    computed as they are read with ``stream``)."""
     return InspectResult(
         model=summarize_model(robot),
         joints=robot.joints,
@@ -157,5 +167,7 @@ def inspect_robot(
         frames=tuple(robot.frame_at(i) for i in range(robot.model.nframes))
         if with_frames
         else None,
-        frame_report=frame_report(robot, frame, reference, configurations, qdot) if frame else None,
+        frame_report=frame_report(robot, frame, reference, configurations, qdot, stream=stream)
+        if frame
+        else None,
     )

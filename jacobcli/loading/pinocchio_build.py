@@ -138,6 +138,8 @@ def build_model(
             f"the URDF already has a joint or link named 'root_joint': the {root_joint} root "
             f"joint jacob adds is named '{name}'"
         )
+    if any(j.mimic is not None and not j.mimic.joint for j in joints):
+        urdf_text = _without_targetless_mimics(urdf_text)
     full = _build(urdf_text, root_joint, name, file)
     if not any(j.mimic is not None for j in joints):
         return BuiltModel(full, (), tuple(warnings))
@@ -162,6 +164,25 @@ def build_model(
 
 
 NO_MIMIC_REASON = "--no-mimic was given"
+
+
+def _without_targetless_mimics(urdf_text: str) -> str:
+    """The text without ``<mimic>`` elements that name no joint.
+
+    urdfdom refuses ``<mimic/>`` ("no mimic joint specified") but reads ``<mimic joint=""/>``;
+    jacob builds mimics itself (and keeps such a joint independent, J116), so Pinocchio gets
+    neither and the two spellings of one defect behave alike.
+    """
+    from lxml import etree
+
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False)
+    root = etree.fromstring(urdf_text.encode("utf-8"), parser)
+    for mimic in root.iterfind("joint/mimic"):
+        if not mimic.get("joint"):
+            parent = mimic.getparent()
+            assert parent is not None
+            parent.remove(mimic)
+    return etree.tostring(root, encoding="unicode")
 
 
 def _independent_warning(independent: Sequence[MimicDecision]) -> str:

@@ -81,6 +81,7 @@ def validate_structure(
         _declare(state, element, "joint", state.joints, "J103")
         check_joint(state, element)
     state.owner, state.subject = "", ""
+    _check_nested_robots(state, root)
     check_schema(state, root)
     check_mimics(state)
     check_inertias(state)
@@ -94,6 +95,20 @@ def validate_structure(
         children=MappingProxyType({k: tuple(v) for k, v in children.items()}),
         joint_links=MappingProxyType(joint_links),
     )
+
+
+def _check_nested_robots(state: ValidationPass, root: etree._Element) -> None:
+    """J145: a ``<robot>`` inside the robot, whose links and joints every parser drops."""
+    for nested in root.iterdescendants("robot"):
+        links = sum(1 for _ in nested.iterdescendants("link"))
+        joints = sum(1 for _ in nested.iterdescendants("joint"))
+        name = nested.get("name")
+        what = f"<robot name={name!r}>" if name is not None else "<robot>"
+        message = (
+            f"a {what} inside robot '{root.get('name')}': its {links} link(s) and {joints} "
+            "joint(s) are not part of the model (parsers read only the top level)"
+        )
+        state.add("J145", "error", nested, message, subject=name or "")
 
 
 def _in_report_order(problems: list[StructureProblem]) -> tuple[StructureProblem, ...]:

@@ -1,9 +1,11 @@
-"""Link checks: visual/collision numbers, negative masses (J121) and inertia tensors (J122, J123).
+"""Link checks: numbers, duplicate elements (J144), negative masses (J121), inertias (J122, J123).
 
 A zero mass is judged where it matters, with the tree in view: J134 (``checks/rules_dynamics``).
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping
 
 from lxml import etree
 
@@ -21,8 +23,45 @@ _GEOMETRY_NUMBERS = {
 }
 
 
+SINGLE_LINK_ELEMENTS: Mapping[str, frozenset[str]] = {
+    "link": frozenset({"inertial"}),
+    "inertial": frozenset({"origin", "mass", "inertia"}),
+    "visual": frozenset({"origin", "geometry", "material"}),
+    "collision": frozenset({"origin", "geometry"}),
+}
+"""Elements URDF allows once inside a link (and its parts): parsers read the first only."""
+
+
+def check_duplicates(state: ValidationPass, link: etree._Element) -> None:
+    """J144: a second ``<inertial>``, ``<mass>``, ``<geometry>`` (or a second shape in one
+    ``<geometry>``) that every parser silently drops."""
+    parts = [link, *link.iterchildren("inertial", "visual", "collision")]
+    for part in parts:
+        single = SINGLE_LINK_ELEMENTS[part.tag]
+        first: dict[str, etree._Element] = {}
+        for element in part.iterchildren(*single):
+            if element.tag in first:
+                state.warn(
+                    "J144",
+                    element,
+                    f"{state.owner} has a second <{element.tag}> in its <{part.tag}> (the first "
+                    f"is at {state.where(first[element.tag])}); parsers read only the first",
+                )
+            first.setdefault(element.tag, element)
+        for geometry in part.iterchildren("geometry") if part.tag != "link" else ():
+            shapes = [e for e in geometry if isinstance(e.tag, str)]
+            for extra in shapes[1:]:
+                state.warn(
+                    "J144",
+                    extra,
+                    f"{state.owner} has a second shape <{extra.tag}> in one <geometry> (the first "
+                    f"is <{shapes[0].tag}>); parsers read only the first",
+                )
+
+
 def check_link(state: ValidationPass, link: etree._Element) -> None:
     """Check a ``<link>``'s numbers and mass; queue its inertia for :func:`check_inertias`."""
+    check_duplicates(state, link)
     for part in link.iterchildren("visual", "collision"):
         state.origin(part)
         for shape in part.iterfind("geometry/*"):

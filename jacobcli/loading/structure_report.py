@@ -41,6 +41,8 @@ RULES: Mapping[str, str] = MappingProxyType(
         "J127": "urdf-schema",
         "J128": "package-found-twice",
         "J129": "xacro-environment",
+        "J144": "duplicate-link-element",
+        "J145": "nested-robot",
     }
 )
 """Rule id -> kebab-case rule name; ids are stable (``jacob check`` uses them)."""

@@ -219,6 +219,8 @@ def _unknown_element(
     extensions: set[tuple[str, str]],
 ) -> None:
     tag = str(element.tag)
+    if tag == "robot":
+        return  # a nested robot is J145 nested-robot's error
     container = element.getparent()
     assert container is not None
     where = _where(container)

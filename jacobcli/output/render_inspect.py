@@ -5,9 +5,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-from jacobcli.commands.inspect import FrameMotion, FrameReport, InspectResult, TreeNode
+from jacobcli.commands.inspect import (
+    FrameAtConfiguration,
+    FrameMotion,
+    FrameReport,
+    InspectResult,
+    TreeNode,
+)
 from jacobcli.kinematics.reference import ROW_LABELS
-from jacobcli.output.jsonable import labelled_matrix, to_jsonable
+from jacobcli.output.jsonable import JsonStream, labelled_matrix, to_jsonable
 from jacobcli.output.tables import key_value_table, matrix_table, number, vector
 from jacobcli.output.text import safe
 
@@ -55,17 +61,28 @@ def inspect_json(result: InspectResult) -> dict[str, Any]:
     report = result.frame_report
     if report is not None:
         document["chain"] = list(report.chain)
-        document["evaluations"] = [
-            {
-                "label": e.label,
-                "q": e.q,
-                "placement": to_jsonable(e.placement),
-                "jacobian": labelled_matrix(e.jacobian, ROW_LABELS, report.columns),
-                **({"motion": _motion_json(e.motion, report)} if e.motion is not None else {}),
-            }
-            for e in report.evaluations
-        ]
+        document["evaluations"] = [_evaluation_json(e, report) for e in report.evaluations]
     return to_jsonable(document)
+
+
+def inspect_json_stream(result: InspectResult) -> dict[str, Any]:
+    """:func:`inspect_json`, its ``evaluations`` written as they are computed (a JsonStream)."""
+    report = result.frame_report
+    if report is None:
+        return inspect_json(result)
+    document = inspect_json(result._replace(frame_report=report._replace(evaluations=())))
+    document["evaluations"] = JsonStream(_evaluation_json(e, report) for e in report.evaluations)
+    return document
+
+
+def _evaluation_json(e: FrameAtConfiguration, report: FrameReport) -> dict[str, Any]:
+    return {
+        "label": e.label,
+        "q": e.q,
+        "placement": to_jsonable(e.placement),
+        "jacobian": labelled_matrix(e.jacobian, ROW_LABELS, report.columns),
+        **({"motion": _motion_json(e.motion, report)} if e.motion is not None else {}),
+    }
 
 
 def tree_rows(node: TreeNode) -> list[dict[str, Any]]:
