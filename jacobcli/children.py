@@ -45,16 +45,36 @@ def ending_signals_raise() -> Iterator[None]:
             signal.signal(number, handler)
 
 
+HELD_SIGNALS = frozenset({signal.SIGINT, *ENDING_SIGNALS})
+
+
+@contextlib.contextmanager
+def signals_held() -> Iterator[None]:
+    """Hold SIGINT, SIGTERM and SIGHUP back while forking; deliver them after the block.
+
+    A signal handled in Python during a fork runs inside an at-fork hook (``logging``'s lock
+    release), where the exception it raises is printed and swallowed: the run would go on as
+    if Ctrl-C had not been pressed. The child starts with them held too: :func:`in_child`
+    releases them once its own handlers are set.
+    """
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def in_child(parent: int) -> None:
     """In a freshly forked child: die with ``parent``; leave SIGINT and SIGTERM to it.
 
     SIGINT (Ctrl-C reaches the whole process group) is ignored: the parent kills its children
     as it unwinds. SIGTERM regains its default action (a Python handler inherited over fork
-    would raise inside the child's work).
+    would raise inside the child's work). Signals held over the fork are then released.
     """
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for number in ENDING_SIGNALS:
         signal.signal(number, signal.SIG_DFL)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, HELD_SIGNALS)
     die_with_parent(parent)
 
 

@@ -221,7 +221,7 @@ def _checkable(case: Case) -> bool:
     ``check``, which rightly refuses them as usage errors.
     """
     not_for_check = ("--time-limit", "--memory-limit", "--tree", "--frames")
-    return not any(arg in not_for_check for arg in case.args)
+    return case.checkable and not any(arg in not_for_check for arg in case.args)
 
 
 CHECK_SAMPLE = (
@@ -235,6 +235,8 @@ CHECK_SAMPLE = (
     "xacro-include-outside",
     "xacro-untrusted",
     "name-rich-link",
+    "overflow-origins-1e308-svd",
+    "nested-robot",
 )
 """The cases ``jacob check`` runs on in the fast suite (one per kind); ``-m slow`` runs all."""
 
@@ -353,7 +355,8 @@ def test_inspect(case: Case, corpus_runs: dict[str, CaseRuns], sandbox: Sandbox)
     if not case.valid:
         line = _error_line(outcome)
         if case.names_file:
-            assert str(runs.entry) in line, f"error does not name the file: {line}"
+            named = runs.entry.parent / case.error_file if case.error_file else runs.entry
+            assert str(named) in line, f"error does not name the file: {line}"
         assert case.message.lower().replace("@secret@", str(sandbox.secret_file).lower()) in (
             line.lower()
         ), line

@@ -26,6 +26,7 @@ from typing import Any, NamedTuple
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file, internal_finding
 from jacobcli.checks.model import Finding
 from jacobcli.checks.report import FileResult
+from jacobcli.children import signals_held
 
 GIB = 1024**3
 DEFAULT_FILE_TIMEOUT = 120.0
@@ -138,8 +139,16 @@ class _Pool:
             args=(request, self.plan, self.budget, sender, os.getpid()),
             daemon=True,
         )
-        process.start()
-        sender.close()
+        try:
+            with signals_held():  # a Ctrl-C during the fork is raised here, not swallowed
+                process.start()
+        except BaseException:
+            if process.pid is not None:
+                process.kill()
+                process.join()
+            raise
+        finally:
+            sender.close()
         deadline = time.monotonic() + self.budget.seconds if self.budget.seconds else None
         return _Child(index, request, process, receiver, deadline)
 

@@ -31,7 +31,7 @@ from jacobcli.checks.settings import (
 from jacobcli.checks.settings_lookup import ConfigLookup
 from jacobcli.cli import collector, extra_outputs
 from jacobcli.cli.common_args import check_samples
-from jacobcli.errors import InputError, UsageError
+from jacobcli.errors import UsageError
 from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
 from jacobcli.loading.overrides import parse_overrides
@@ -276,6 +276,7 @@ def run(args: CheckArgs) -> int:
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
     extras = extra_outputs.parse(args.extra_outputs)
     found = targets(args, settings, configs)
+    _check_outputs(args.output, extras, found.files)
     if not args.quiet:
         for note in found.notes:
             sys.stderr.write(f"jacob: warning: {note}\n")
@@ -286,9 +287,19 @@ def run(args: CheckArgs) -> int:
     if show_progress:
         sys.stderr.write("\r\x1b[K")
     style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
-    _write(report, name, style, args.output)
-    extra_outputs.write_all(report, extras, style)
+    _write(report, name, style, args.output, found.files)
+    extra_outputs.write_all(report, extras, style, found.files)
     return int(report.exit_code())
+
+
+def _check_outputs(
+    output: Path | None, extras: Sequence[extra_outputs.ExtraOutput], files: Sequence[str]
+) -> None:
+    """Refuse, before checking, a report path that would overwrite an input or a device."""
+    from jacobcli.output.files import check_target
+
+    for path in ([output] if output is not None else []) + [e.path for e in extras]:
+        check_target(path, files)
 
 
 def check_report(
@@ -350,7 +361,13 @@ def taking_part(rules: Sequence[Rule], selections: Sequence[RuleSelection]) -> t
     return tuple(chosen[key] for key in sorted(chosen))
 
 
-def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | None) -> None:
+def _write(
+    report: CheckReport,
+    name: str,
+    style: ReportStyle,
+    output: Path | None,
+    inputs: Sequence[str] = (),
+) -> None:
     write = reporter(name)
     if output is None:
         write(report, sys.stdout, style)
@@ -358,13 +375,9 @@ def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | No
         if name in MACHINE_FORMATS and not style.quiet:
             sys.stderr.write(f"jacob: {summary_line(report)}\n")
         return
-    try:
-        with output.open("w", encoding="utf-8") as stream:
-            write(report, stream, style)
-    except OSError as error:
-        raise InputError(
-            f"cannot write the report: {error.strerror or error}", file=str(output)
-        ) from error
+    note = extra_outputs.write_report_file(output, report, name, style, inputs)
+    if note:
+        sys.stderr.write(f"jacob: warning: {plain(note)}\n")
     sys.stderr.write(f"jacob: {summary_line(report)} Report ({name}) written to {output}.\n")
 
 

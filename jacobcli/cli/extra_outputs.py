@@ -11,8 +11,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
-from jacobcli.errors import InputError, UsageError
+from jacobcli.errors import UsageError
 from jacobcli.output.reporters import FORMATS, ReportStyle, reporter
+from jacobcli.output.text import plain
 
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport
@@ -43,15 +44,31 @@ def parse(specs: Sequence[str]) -> list[ExtraOutput]:
     return outputs
 
 
-def write_all(report: CheckReport, outputs: Sequence[ExtraOutput], style: ReportStyle) -> None:
-    """Write each extra report; name each on stderr (unless quiet)."""
+def write_all(
+    report: CheckReport,
+    outputs: Sequence[ExtraOutput],
+    style: ReportStyle,
+    inputs: Sequence[str] = (),
+) -> None:
+    """Write each extra report atomically, never over one of ``inputs``; name each on stderr
+    (unless quiet)."""
     for output in outputs:
-        try:
-            with output.path.open("w", encoding="utf-8") as stream:
-                reporter(output.format)(report, stream, style)
-        except OSError as error:
-            raise InputError(
-                f"cannot write the report: {error.strerror or error}", file=str(output.path)
-            ) from error
+        note = write_report_file(output.path, report, output.format, style, inputs)
+        if note:
+            sys.stderr.write(f"jacob: warning: {plain(note)}\n")
         if not style.quiet:
             sys.stderr.write(f"jacob: report ({output.format}) written to {output.path}\n")
+
+
+def write_report_file(
+    path: Path, report: CheckReport, name: str, style: ReportStyle, inputs: Sequence[str]
+) -> str | None:
+    """Write the report atomically to ``path`` (never over one of ``inputs``); the warning to
+    print when ``path`` was a symbolic link that was replaced."""
+    import io
+
+    from jacobcli.output.files import write_file
+
+    text = io.StringIO()
+    reporter(name)(report, text, style)
+    return write_file(path, text.getvalue(), inputs).note()

@@ -6,7 +6,6 @@ Imported by :mod:`jacobcli.cli.cmd_report` inside the command, never by another 
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 from typing import TYPE_CHECKING, NamedTuple
 
 from jacobcli.cli import runtime

@@ -52,7 +52,8 @@ class _Output:
         self._call("writelines", lines)
 
     def flush(self) -> None:
-        self._call("flush")
+        if self._stream is not None or self._failure != "it is closed":
+            self._call("flush")  # a closed stdout nothing was written to needs no flush
 
     def isatty(self) -> bool:
         return self._stream is not None and self._stream.isatty()

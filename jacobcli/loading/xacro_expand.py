@@ -357,32 +357,41 @@ def _run_worker(request: bytes, limits: XacroLimits, passed: Mapping[str, str]) 
     if sys.version_info >= (3, 11):
         command.append("-P")  # keep the working directory off sys.path
     command += ["-m", "jacobcli.loading.xacro_worker"]
-    from jacobcli.children import parent_death_hook
+    from jacobcli.children import HELD_SIGNALS, parent_death_hook, signals_held
 
     die_with_parent = parent_death_hook()
 
     def prepare_child() -> None:  # the CLI is single-threaded
         die_with_parent()
         _limit_child(limits)
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, HELD_SIGNALS)  # held over the fork
 
-    process = subprocess.Popen(
-        command,
-        stdin=subprocess.PIPE,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        env=_child_environment(passed),
-        cwd="/",
-        start_new_session=True,
-        preexec_fn=prepare_child,
-    )
+    process = None
     try:
+        with signals_held():  # a SIGTERM during the fork is raised here, not swallowed
+            process = subprocess.Popen(
+                command,
+                stdin=subprocess.PIPE,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.PIPE,
+                env=_child_environment(passed),
+                cwd="/",
+                start_new_session=True,
+                preexec_fn=prepare_child,
+            )
         return _communicate(process, request, limits)
     finally:
-        if process.poll() is None:
-            _kill_group(process)
-        for stream in (process.stdin, process.stdout, process.stderr):
-            if stream is not None and not stream.closed:
-                stream.close()
+        if process is not None:
+            _end(process)
+
+
+def _end(process: subprocess.Popen[bytes]) -> None:
+    """Kill the worker's group if it still runs; close its pipes."""
+    if process.poll() is None:
+        _kill_group(process)
+    for stream in (process.stdin, process.stdout, process.stderr):
+        if stream is not None and not stream.closed:
+            stream.close()
 
 
 def _communicate(process: subprocess.Popen[bytes], request: bytes, limits: XacroLimits) -> _Outcome:

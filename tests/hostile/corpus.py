@@ -38,6 +38,9 @@ class Case:
         log_opens: Log every file the run opens or lists (the ``--untrusted`` test).
         command: The command and its own options, before the entry (``jacob check`` runs
             on the entry with ``args`` only).
+        error_file: The file the error must name when it is not the entry (a compare input).
+        checkable: Whether ``jacob check`` on the entry meets the problem (not when it is in
+            a command's own input or option).
     """
 
     name: str
@@ -52,6 +55,8 @@ class Case:
     names_file: bool = True
     log_opens: bool = False
     command: tuple[str, ...] = ("inspect",)
+    error_file: str | None = None
+    checkable: bool = True
 
     @property
     def valid(self) -> bool:
@@ -768,6 +773,146 @@ def _overflow_cases() -> Iterator[Case]:
             )
 
 
+def _npz(**arrays: object) -> Callable[[], bytes]:
+    """An ``.npz`` archive of ``arrays`` (built when the case is written)."""
+
+    def build() -> bytes:
+        import io
+
+        import numpy as np
+
+        stream = io.BytesIO()
+        np.savez(stream, **{k: np.asarray(v) for k, v in arrays.items()})
+        return stream.getvalue()
+
+    return build
+
+
+def _zip_bomb(inflated: int) -> Callable[[], bytes]:
+    """A valid-looking ``.npz`` whose one member inflates to ``inflated`` bytes of zeros."""
+
+    def build() -> bytes:
+        import io
+        import zipfile
+
+        import numpy as np
+
+        stream = io.BytesIO()
+        count = inflated // (6 * 2 * 8)
+        archive = zipfile.ZipFile(stream, "w", compression=zipfile.ZIP_DEFLATED)
+        with archive, archive.open("jacobian.npy", "w", force_zip64=True) as member:
+            header = np.lib.format.header_data_from_array_1_0(np.zeros((1, 6, 2)))
+            header["shape"] = (count, 6, 2)
+            np.lib.format.write_array_header_1_0(member, header)
+            chunk = bytes(1 << 20)
+            for _ in range(count * 96 // len(chunk) + 1):
+                member.write(chunk)
+        return stream.getvalue()
+
+    return build
+
+
+def _compare_case(name: str, file: str, content: Content, message: str) -> Case:
+    return Case(
+        name=name,
+        files={"robot.urdf": arm(), file: content},
+        command=("compare", "-f", "l2", "--jacobian", f"@CASE@/{file}"),
+        message=message,
+        error_file=file,
+        checkable=False,
+    )
+
+
+def _user_value_cases() -> Iterator[Case]:
+    """Values a user types or a file holds: a number is a decimal number, a Jacobian holds
+    real numbers, an archive is read within a size cap (compare exits 2 naming the file)."""
+    rows = ", ".join(["[0, 0]"] * 5)
+    yield _compare_case(
+        "compare-json-booleans",
+        "mine.json",
+        f'{{"samples": [{{"q": [0, 0], "jacobian": [[true, false], {rows}]}}]}}',
+        "not a matrix of numbers",
+    )
+    yield _compare_case(
+        "compare-json-strings",
+        "mine.json",
+        f'{{"samples": [{{"q": [0, 0], "jacobian": [["1_0", "0"], {rows}]}}]}}',
+        "not a matrix of numbers",
+    )
+    yield _compare_case(
+        "compare-csv-underscore", "mine.csv", "q,0,0\nJ,1_0,0\n", "'1_0' is not a decimal number"
+    )
+    yield _compare_case("compare-npz-not-zip", "mine.npz", b"PK" + bytes(200), "not a zip")
+    yield _compare_case(
+        "compare-npz-complex",
+        "mine.npz",
+        _npz(q=[[0.0, 0.0]], jacobian=[[[1j, 0]] * 6]),
+        "complex numbers",
+    )
+    yield _compare_case(
+        "compare-npz-structured",
+        "mine.npz",
+        lambda: _npz(q=[[0.0, 0.0]], jacobian=_records())(),
+        "records",
+    )
+    yield _compare_case(
+        "compare-npz-booleans", "mine.npz", _npz(jacobian=[[[True, False]] * 6]), "booleans"
+    )
+    yield _compare_case(
+        "compare-npz-bomb", "mine.npz", _zip_bomb(256 * 1024**2), "bytes once inflated"
+    )
+    for label, value in {"underscore": "1_0", "boolean": "true", "overflow": "1e400"}.items():
+        yield urdf(
+            f"cli-q-{label}",
+            arm(),
+            args=("-f", "l2", "--q", f"{value},0"),
+            message=f"'{value}' is not",
+            checkable=False,
+        )
+        yield urdf(
+            f"cli-joint-{label}",
+            arm(),
+            args=("-f", "l2", "--joint", f"j1={value}"),
+            message=f"'{value}' is not",
+            checkable=False,
+        )
+
+
+def _records() -> object:
+    import numpy as np
+
+    return np.zeros((1, 6, 2), dtype=[("a", "f8"), ("b", "f8")])
+
+
+def _element_cases() -> Iterator[Case]:
+    """Elements every parser drops: a nested robot is refused (J145), a second mass warned
+    (J144, exit 0), ``<mimic/>`` without a joint is an independent joint, like J116's others."""
+    yield urdf(
+        "nested-robot",
+        robot(link("base") + '  <robot name="inner">\n' + link("lost") + "  </robot>\n"),
+        message="j145",
+        line_of='<robot name="inner">',
+    )
+    yield urdf(
+        "duplicate-mass",
+        arm(link_body=INERTIAL.replace("<inertia ", '<mass value="2"/><inertia ')),
+        exit_code=0,
+        names=("l2",),
+    )
+    yield urdf(
+        "mimic-no-joint-attribute",
+        robot(
+            link("base")
+            + link("l1")
+            + link("l2")
+            + joint("j1", "base", "l1")
+            + joint("j2", "l1", "l2", extra="<mimic/>")
+        ),
+        exit_code=0,
+        message="its <mimic> names no joint",
+    )
+
+
 def all_cases() -> list[Case]:
     """Every case of the corpus, names unique."""
     cases = [
@@ -780,6 +925,8 @@ def all_cases() -> list[Case]:
         *_xacro_cases(),
         *_valid_name_cases(),
         *_overflow_cases(),
+        *_user_value_cases(),
+        *_element_cases(),
     ]
     assert len({c.name for c in cases}) == len(cases), "duplicate case names"
     return cases
