@@ -17,8 +17,9 @@ import numpy as np
 import pinocchio as pin
 
 from jacobcli.commands.joint_columns import JointColumns, joint_columns
+from jacobcli.errors import NonFiniteKinematicsError
 from jacobcli.kinematics.configuration import Configuration
-from jacobcli.kinematics.finite import require_finite
+from jacobcli.kinematics.finite import is_finite, require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics import statics
@@ -155,6 +156,8 @@ def torque_at(
     for part in (g, from_payload):
         if part is not None:
             total = total + part
+    if not is_finite(total):  # the model's own numbers passed the seam: the loads overflow
+        raise _load_overflow(robot, frame, q, wrench, payload)
     ratios = statics.effort_ratios(total, columns.effort_limits)
     return TorqueEvaluation(
         label=label,
@@ -166,6 +169,23 @@ def torque_at(
         over_limit=tuple(columns.labels[i] for i in statics.over_limit(ratios)),
         from_payload=from_payload,
         payload_wrench=held,
+    )
+
+
+def _load_overflow(
+    robot: Robot, frame: FrameRef, q: np.ndarray, wrench: np.ndarray, payload: Payload | None
+) -> NonFiniteKinematicsError:
+    """The error for joint torques that overflow although the Jacobian and g(q) are finite."""
+    loads = [f"wrench [{', '.join(f'{v:.6g}' for v in wrench)}]"] if wrench.any() else []
+    if payload is not None:
+        centre = ", ".join(f"{v:.6g}" for v in payload.com)
+        loads.append(f"payload {payload.mass:.6g} kg at [{centre}] m")
+    return NonFiniteKinematicsError(
+        "joint torque",
+        frame=frame.name,
+        configuration=[float(v) for v in np.asarray(q, dtype=float).reshape(-1)],
+        detail=f"the load ({' and '.join(loads)}) overflows double precision through the Jacobian",
+        file=robot.description.display_name,
     )
 
 

@@ -29,9 +29,6 @@ from jacobcli.errors import OutputError
 Content = bytes | str | Callable[[BinaryIO], None]
 """What to write: bytes, text (UTF-8) or a function writing into a binary stream."""
 
-_LIVE: set[str] = set()
-"""Temporary files being written (removed by :func:`remove_temporary_files` on a signal)."""
-
 
 class Written(NamedTuple):
     """Where the output went; ``replaced_link`` is the link's old target when one was replaced."""
@@ -67,14 +64,6 @@ def write_file(path: str | Path, content: Content, inputs: Iterable[str | Path] 
     except OSError as error:
         raise _error(target, error) from error
     return Written(str(target), replaced)
-
-
-def remove_temporary_files() -> None:
-    """Remove the temporary files of writes in progress (called when a signal ends the run)."""
-    for name in list(_LIVE):
-        with contextlib.suppress(OSError):
-            os.unlink(name)
-        _LIVE.discard(name)
 
 
 def _plan(target: Path, inputs: Iterable[str | Path]) -> tuple[bool, str | None]:
@@ -143,7 +132,6 @@ def _replace(target: Path, content: Content) -> None:
     import tempfile
 
     fd, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    _LIVE.add(name)
     try:
         with os.fdopen(fd, "wb") as stream:
             _put(stream, content)
@@ -151,12 +139,10 @@ def _replace(target: Path, content: Content) -> None:
             os.fsync(stream.fileno())
         os.chmod(name, 0o666 & ~_umask())
         os.replace(name, target)  # replaces a symbolic link itself, never its target
-    except BaseException:
+    except BaseException:  # also Terminated (SIGTERM) and KeyboardInterrupt
         with contextlib.suppress(OSError):
             os.unlink(name)
         raise
-    finally:
-        _LIVE.discard(name)
 
 
 def _put(stream: BinaryIO, content: Content) -> None:

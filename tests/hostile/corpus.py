@@ -823,6 +823,22 @@ def _compare_case(name: str, file: str, content: Content, message: str) -> Case:
     )
 
 
+def _load_overflow_cases() -> Iterator[Case]:
+    """Loads that overflow through a finite Jacobian: exit 2, never a NaN torque with exit 0."""
+    for label, options in {
+        "payload": ("--payload", "1e308"),
+        "payload-capacity": ("--payload", "1e308", "--capacity"),
+        "payload-com": ("--payload", "10", "--payload-com", "1e308,0,0"),
+    }.items():
+        yield Case(
+            name=f"overflow-torque-{label}",
+            files={"robot.urdf": arm()},
+            command=("torque", "-f", "l2", *options),
+            message="joint torque of frame 'l2' at q = [0, 0] is not finite",
+            checkable=False,
+        )
+
+
 def _user_value_cases() -> Iterator[Case]:
     """Values a user types or a file holds: a number is a decimal number, a Jacobian holds
     real numbers, an archive is read within a size cap (compare exits 2 naming the file)."""
@@ -925,6 +941,7 @@ def all_cases() -> list[Case]:
         *_xacro_cases(),
         *_valid_name_cases(),
         *_overflow_cases(),
+        *_load_overflow_cases(),
         *_user_value_cases(),
         *_element_cases(),
     ]
