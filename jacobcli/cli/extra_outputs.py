@@ -71,4 +71,4 @@ def write_report_file(
 
     text = io.StringIO()
     reporter(name)(report, text, style)
-    return write_file(path, text.getvalue(), inputs).note()
+    return write_file(path, text.getvalue(), inputs, what="the report").note()

@@ -104,7 +104,7 @@ def write_page(text: str, output: str, inputs: list[str]) -> None:
         return
     from jacobcli.output.files import write_file
 
-    note = write_file(output, text, inputs).note()
+    note = write_file(output, text, inputs, what="the report").note()
     if note:
         sys.stderr.write(f"jacob: warning: {plain(note)}\n")
 

@@ -425,12 +425,17 @@ def write_user_jacobians(
 
     kind = file_format(Path(path))
     if kind == "json":
-        return write_file(path, _json_text(jacobians), inputs)
+        return write_file(path, _json_text(jacobians), inputs, what="the export")
     if kind == "csv":
-        return write_file(path, _csv_text(jacobians), inputs)
+        return write_file(path, _csv_text(jacobians), inputs, what="the export")
     if kind == "npy":
         stacked = np.stack([s.jacobian for s in jacobians.samples])
-        return write_file(path, lambda stream: np.save(stream, stacked, allow_pickle=False), inputs)
+        return write_file(
+            path,
+            lambda stream: np.save(stream, stacked, allow_pickle=False),
+            inputs,
+            what="the export",
+        )
     arrays: dict[str, Any] = {
         "q": np.array([s.q_vector for s in jacobians.samples], dtype=float),
         "jacobian": np.stack([s.jacobian for s in jacobians.samples]),
@@ -442,4 +447,4 @@ def write_user_jacobians(
     for key in ("frame", "reference"):
         if getattr(jacobians, key) is not None:
             arrays[key] = np.array(getattr(jacobians, key))
-    return write_file(path, lambda stream: np.savez(stream, **arrays), inputs)
+    return write_file(path, lambda stream: np.savez(stream, **arrays), inputs, what="the export")

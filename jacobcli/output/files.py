@@ -51,8 +51,15 @@ def check_target(path: str | Path, inputs: Iterable[str | Path] = ()) -> None:
     _plan(Path(path), inputs)
 
 
-def write_file(path: str | Path, content: Content, inputs: Iterable[str | Path] = ()) -> Written:
-    """Write ``content`` to ``path`` atomically (see the module doc); never over ``inputs``."""
+def write_file(
+    path: str | Path,
+    content: Content,
+    inputs: Iterable[str | Path] = (),
+    *,
+    what: str = "the file",
+) -> Written:
+    """Write ``content`` to ``path`` atomically (see the module doc); never over ``inputs``.
+    ``what`` names the output in an error (``cannot write the report: ...``)."""
     target = Path(path)
     stream_target, replaced = _plan(target, inputs)
     try:
@@ -62,7 +69,7 @@ def write_file(path: str | Path, content: Content, inputs: Iterable[str | Path] 
         else:
             _replace(target, content)
     except OSError as error:
-        raise _error(target, error) from error
+        raise _error(target, error, what) from error
     return Written(str(target), replaced)
 
 
@@ -160,6 +167,6 @@ def _umask() -> int:
     return mask
 
 
-def _error(target: Path, error: OSError) -> OutputError:
+def _error(target: Path, error: OSError, what: str = "the file") -> OutputError:
     reason = error.strerror or str(error)
-    return OutputError(f"cannot write it: {reason}", file=str(target))
+    return OutputError(f"cannot write {what}: {reason}", file=str(target))
