@@ -35,7 +35,7 @@ def jacobian_html(section: FrameSection, reference: str) -> str:
     """The frame Jacobian at the reference configuration as a labelled heat map."""
     report = section.inspect.frame_report
     assert report is not None
-    evaluation = report.evaluations[0]
+    evaluation = next(iter(report.evaluations))  # a tuple here: the page never streams
     supporting = set(report.chain)
     dimmed = [label.split(":")[0] not in supporting for label in report.columns]
     placement = evaluation.placement

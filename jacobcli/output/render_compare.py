@@ -85,8 +85,8 @@ def _samples_table(result: CompareResult) -> Table:
     samples = result.samples
     caption = None
     if len(samples) > SHOWN_SAMPLES:
-        worst = sorted(range(len(samples)), key=lambda i: -samples[i].max_error)
-        samples = tuple(samples[i] for i in sorted(worst[:SHOWN_SAMPLES]))
+        ranked = sorted(range(len(samples)), key=lambda i: -samples[i].max_error)
+        samples = tuple(samples[i] for i in sorted(ranked[:SHOWN_SAMPLES]))
         caption = (
             f"the {SHOWN_SAMPLES} worst of {len(result.samples)} samples; --json lists every one"
         )
