@@ -361,3 +361,17 @@ def test_sigterm_during_xacro_ends_the_xacro_child(tmp_path: Path) -> None:
     finally:
         with contextlib.suppress(ProcessLookupError):
             os.killpg(process.pid, signal.SIGKILL)
+
+
+def test_a_signal_during_a_fork_is_raised_after_it_not_swallowed() -> None:
+    """Held over the fork (where an at-fork hook would print and drop the exception), then
+    raised in the caller once the fork is done."""
+    from jacobcli.children import signals_held
+
+    reached_the_end_of_the_block = False
+    with pytest.raises(KeyboardInterrupt), signals_held():
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(0.05)  # the handler would have run by now, were SIGINT not held
+        reached_the_end_of_the_block = True
+    assert reached_the_end_of_the_block
+    assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])
