@@ -10,12 +10,14 @@ alone). Every command runs inside the time and memory budget of :mod:`jacobcli.c
 from __future__ import annotations
 
 import os
+import signal
 import sys
 import traceback
 import warnings
 from collections.abc import Sequence
 from typing import Any
 
+from jacobcli.children import Terminated
 from jacobcli.errors import ExitCode, JacobError
 
 
@@ -50,8 +52,33 @@ def _silence_stdout() -> None:
     os.close(devnull)
 
 
+def _require_working_directory() -> None:
+    """Refuse to run in a working directory that was deleted (relative paths mean nothing)."""
+    from jacobcli.errors import UsageError
+
+    try:
+        os.getcwd()
+    except FileNotFoundError:
+        raise UsageError(
+            "the working directory no longer exists (it was deleted): change to an existing "
+            "directory and run jacob again"
+        ) from None
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
+    """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code.
+
+    stdout and stderr are guarded (:mod:`jacobcli.cli.streams`): output that cannot be written
+    is exit 2, diagnostics that cannot be written are dropped without changing the exit code.
+    """
+    from jacobcli.children import ending_signals_raise
+    from jacobcli.cli import streams
+
+    with streams.guarded(), ending_signals_raise():
+        return _main(argv)
+
+
+def _main(argv: Sequence[str] | None) -> int:
     import typer
 
     from jacobcli.cli import budget
@@ -63,11 +90,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     debug = _debug(args)
     args = [a for a in args if a != "--debug"]
     try:
+        _require_working_directory()
         args, limits = budget.split_budget_arguments(args)
         with budget.enforced(limits), warnings.catch_warnings():
             if not debug:  # numpy's overflow notes: jacob reports non-finite results itself
                 warnings.simplefilter("ignore", RuntimeWarning)
             result = build_app()(args=args, prog_name="jacob", standalone_mode=False)
+            sys.stdout.flush()  # a full or closed stdout fails here, inside the handlers
     except getattr(click, "NoArgsIsHelpError", ()) as error:  # bare ``jacob``: the help text
         sys.stderr.write(f"{error.format_message()}\n")
         return int(ExitCode.INPUT_ERROR)
@@ -76,9 +105,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             traceback.print_exc()
         _error_line(error.format_message())
         return int(ExitCode.INPUT_ERROR)
-    except typer.Abort:
-        _error_line("aborted")
-        return 130
+    except (typer.Abort, KeyboardInterrupt):
+        _error_line("interrupted (SIGINT)")
+        return 128 + signal.SIGINT
+    except Terminated as error:  # SIGTERM, SIGHUP: children killed and files removed on the way
+        _error_line(f"terminated ({error})")
+        return 128 + error.number
     except JacobError as error:
         if debug:
             traceback.print_exc()
@@ -94,6 +126,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             _silence_stdout()
             return int(ExitCode.OK)
         raise
+    except BrokenPipeError:
+        _silence_stdout()
+        return int(ExitCode.OK)
     except Exception as error:  # a bug: say so in one line, never a bare traceback
         if debug:
             traceback.print_exc()
@@ -111,8 +146,9 @@ def own_process() -> None:
     Set before numpy loads: jacob's matrices are 6 x nv, where BLAS threads only cost start-up
     and contend with ``jacob check --jobs``.
     """
-    from jacobcli.cli import collector
+    from jacobcli.cli import collector, streams
 
+    streams.reserve_closed_descriptors()
     collector.pause()
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 

@@ -1,7 +1,8 @@
 """The hostile-input corpus: every case is a small file tree generated in Python.
 
 Each :class:`Case` describes the files to write (the big ones are generated here, at test
-time, never committed), how to call ``jacob inspect`` on them and what must come out. Two
+time, never committed), how to call ``jacob`` on them (``inspect`` unless the case names
+another command) and what must come out. Two
 placeholders are substituted when a case is written: ``@SECRET@`` (absolute path of a canary
 file outside the corpus) and ``@SECRET_REL@`` (the same file, relative to the case directory).
 ``tests/test_hostile_corpus.py`` runs every case through the installed ``jacob`` executable.
@@ -35,6 +36,11 @@ class Case:
         names_file: Whether the error names the file (a time budget that runs out while the
             command line is parsed cannot).
         log_opens: Log every file the run opens or lists (the ``--untrusted`` test).
+        command: The command and its own options, before the entry (``jacob check`` runs
+            on the entry with ``args`` only).
+        error_file: The file the error must name when it is not the entry (a compare input).
+        checkable: Whether ``jacob check`` on the entry meets the problem (not when it is in
+            a command's own input or option).
     """
 
     name: str
@@ -48,6 +54,9 @@ class Case:
     names: tuple[str, ...] = ()
     names_file: bool = True
     log_opens: bool = False
+    command: tuple[str, ...] = ("inspect",)
+    error_file: str | None = None
+    checkable: bool = True
 
     @property
     def valid(self) -> bool:
@@ -689,6 +698,237 @@ def _valid_name_cases() -> Iterator[Case]:
         )
 
 
+OVERFLOW_COMMANDS = {
+    "svd": ("svd",),
+    "svd-weighted": ("svd", "--weights", "1e300,1e300,1e300,1,1,1", "--q", "0,0"),
+    "fd-check": ("fd-check",),
+    "fd-check-cross-parser": ("fd-check", "--cross-parser"),
+    "ik-step": ("ik-step", "--twist", "0,0,0.1,0,0,0"),
+    "torque": ("torque", "--wrench", "0,0,1,0,0,0"),
+    "torque-gravity": ("torque", "--gravity"),
+    "inspect-frame": ("inspect", "-f", "l2", "--q", "0.5,0.5"),
+    "compare": ("compare", "--jacobian", "@CASE@/jacobian.json"),
+    "report": ("report", "-o", "@CASE@/report.html"),
+}
+"""Commands that compute kinematics; each runs on the overflowing models below."""
+
+
+def _overflow_models() -> dict[str, str]:
+    overflowing = {"origin": 'xyz="1e308 1e308 0" rpy="0 0 0"'}
+    dbl_max = {"origin": 'xyz="1.7976931348623157e308 0 0" rpy="0 0 0"', "axis": "0 1 0"}
+    heavy = (
+        '<inertial><origin xyz="1e300 0 0"/><mass value="1e300"/>'
+        '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>'
+    )
+    return {
+        "origins-1e308": robot(
+            link("base")
+            + joint("j1", "base", "l1", **overflowing)
+            + link("l1")
+            + joint("j2", "l1", "l2", **overflowing)
+            + link("l2")
+        ),
+        "origin-dbl-max": robot(
+            link("base")
+            + joint("j1", "base", "l1", **dbl_max)
+            + link("l1")
+            + joint("j2", "l1", "l2", **dbl_max)
+            + link("l2")
+        ),
+        "heavy-lever": arm(link_body=heavy),
+        "fixed-tip-1e300": robot(
+            link("base")
+            + joint("j1", "base", "l1")
+            + link("l1")
+            + joint("j2", "l1", "l2")
+            + link("l2")
+            + joint("tip", "l2", "l3", "fixed", origin='xyz="1e300 0 0" rpy="0 0 0"')
+            + link("l3")
+        ),
+    }
+
+
+OVERFLOWS = {
+    "origins-1e308": tuple(OVERFLOW_COMMANDS),
+    "origin-dbl-max": ("svd", "fd-check", "ik-step", "torque", "compare", "report"),
+    "heavy-lever": ("torque-gravity",),
+    "fixed-tip-1e300": ("svd-weighted",),
+}
+"""Which commands each overflowing model must refuse (exit 2, naming the file)."""
+
+
+def _overflow_cases() -> Iterator[Case]:
+    """Finite numbers that overflow once composed: exit 2 naming the file, never LAPACK's
+    "SVD did not converge" (exit 3) or a NaN result with exit 0."""
+    models = _overflow_models()
+    rows = ", ".join(["[0, 0]"] * 6)
+    jacobian = f'{{"frame": "l2", "samples": [{{"q": [0, 0], "jacobian": [{rows}]}}]}}'
+    for model, commands in OVERFLOWS.items():
+        for label in commands:
+            yield Case(
+                name=f"overflow-{model}-{label}",
+                files={"robot.urdf": models[model], "jacobian.json": jacobian},
+                command=OVERFLOW_COMMANDS[label],
+                message="is not finite",
+            )
+
+
+def _npz(**arrays: object) -> Callable[[], bytes]:
+    """An ``.npz`` archive of ``arrays`` (built when the case is written)."""
+
+    def build() -> bytes:
+        import io
+
+        import numpy as np
+
+        stream = io.BytesIO()
+        np.savez(stream, **{k: np.asarray(v) for k, v in arrays.items()})
+        return stream.getvalue()
+
+    return build
+
+
+def _zip_bomb(inflated: int) -> Callable[[], bytes]:
+    """A valid-looking ``.npz`` whose one member inflates to ``inflated`` bytes of zeros."""
+
+    def build() -> bytes:
+        import io
+        import zipfile
+
+        import numpy as np
+
+        stream = io.BytesIO()
+        count = inflated // (6 * 2 * 8)
+        archive = zipfile.ZipFile(stream, "w", compression=zipfile.ZIP_DEFLATED)
+        with archive, archive.open("jacobian.npy", "w", force_zip64=True) as member:
+            header = np.lib.format.header_data_from_array_1_0(np.zeros((1, 6, 2)))
+            header["shape"] = (count, 6, 2)
+            np.lib.format.write_array_header_1_0(member, header)
+            chunk = bytes(1 << 20)
+            for _ in range(count * 96 // len(chunk) + 1):
+                member.write(chunk)
+        return stream.getvalue()
+
+    return build
+
+
+def _compare_case(name: str, file: str, content: Content, message: str) -> Case:
+    return Case(
+        name=name,
+        files={"robot.urdf": arm(), file: content},
+        command=("compare", "-f", "l2", "--jacobian", f"@CASE@/{file}"),
+        message=message,
+        error_file=file,
+        checkable=False,
+    )
+
+
+def _load_overflow_cases() -> Iterator[Case]:
+    """Loads that overflow through a finite Jacobian: exit 2, never a NaN torque with exit 0."""
+    for label, options in {
+        "payload": ("--payload", "1e308"),
+        "payload-capacity": ("--payload", "1e308", "--capacity"),
+        "payload-com": ("--payload", "10", "--payload-com", "1e308,0,0"),
+    }.items():
+        yield Case(
+            name=f"overflow-torque-{label}",
+            files={"robot.urdf": arm()},
+            command=("torque", "-f", "l2", *options),
+            message="joint torque of frame 'l2' at q = [0, 0] is not finite",
+            checkable=False,
+        )
+
+
+def _user_value_cases() -> Iterator[Case]:
+    """Values a user types or a file holds: a number is a decimal number, a Jacobian holds
+    real numbers, an archive is read within a size cap (compare exits 2 naming the file)."""
+    rows = ", ".join(["[0, 0]"] * 5)
+    yield _compare_case(
+        "compare-json-booleans",
+        "mine.json",
+        f'{{"samples": [{{"q": [0, 0], "jacobian": [[true, false], {rows}]}}]}}',
+        "not a matrix of numbers",
+    )
+    yield _compare_case(
+        "compare-json-strings",
+        "mine.json",
+        f'{{"samples": [{{"q": [0, 0], "jacobian": [["1_0", "0"], {rows}]}}]}}',
+        "not a matrix of numbers",
+    )
+    yield _compare_case(
+        "compare-csv-underscore", "mine.csv", "q,0,0\nJ,1_0,0\n", "'1_0' is not a decimal number"
+    )
+    yield _compare_case("compare-npz-not-zip", "mine.npz", b"PK" + bytes(200), "not a zip")
+    yield _compare_case(
+        "compare-npz-complex",
+        "mine.npz",
+        _npz(q=[[0.0, 0.0]], jacobian=[[[1j, 0]] * 6]),
+        "complex numbers",
+    )
+    yield _compare_case(
+        "compare-npz-structured",
+        "mine.npz",
+        lambda: _npz(q=[[0.0, 0.0]], jacobian=_records())(),
+        "records",
+    )
+    yield _compare_case(
+        "compare-npz-booleans", "mine.npz", _npz(jacobian=[[[True, False]] * 6]), "booleans"
+    )
+    yield _compare_case(
+        "compare-npz-bomb", "mine.npz", _zip_bomb(256 * 1024**2), "bytes once inflated"
+    )
+    for label, value in {"underscore": "1_0", "boolean": "true", "overflow": "1e400"}.items():
+        yield urdf(
+            f"cli-q-{label}",
+            arm(),
+            args=("-f", "l2", "--q", f"{value},0"),
+            message=f"'{value}' is not",
+            checkable=False,
+        )
+        yield urdf(
+            f"cli-joint-{label}",
+            arm(),
+            args=("-f", "l2", "--joint", f"j1={value}"),
+            message=f"'{value}' is not",
+            checkable=False,
+        )
+
+
+def _records() -> object:
+    import numpy as np
+
+    return np.zeros((1, 6, 2), dtype=[("a", "f8"), ("b", "f8")])
+
+
+def _element_cases() -> Iterator[Case]:
+    """Elements every parser drops: a nested robot is refused (J145), a second mass warned
+    (J144, exit 0), ``<mimic/>`` without a joint is an independent joint, like J116's others."""
+    yield urdf(
+        "nested-robot",
+        robot(link("base") + '  <robot name="inner">\n' + link("lost") + "  </robot>\n"),
+        message="j145",
+        line_of='<robot name="inner">',
+    )
+    yield urdf(
+        "duplicate-mass",
+        arm(link_body=INERTIAL.replace("<inertia ", '<mass value="2"/><inertia ')),
+        exit_code=0,
+        names=("l2",),
+    )
+    yield urdf(
+        "mimic-no-joint-attribute",
+        robot(
+            link("base")
+            + link("l1")
+            + link("l2")
+            + joint("j1", "base", "l1")
+            + joint("j2", "l1", "l2", extra="<mimic/>")
+        ),
+        exit_code=0,
+        message="its <mimic> names no joint",
+    )
+
+
 def all_cases() -> list[Case]:
     """Every case of the corpus, names unique."""
     cases = [
@@ -700,6 +940,10 @@ def all_cases() -> list[Case]:
         *_mesh_cases(),
         *_xacro_cases(),
         *_valid_name_cases(),
+        *_overflow_cases(),
+        *_load_overflow_cases(),
+        *_user_value_cases(),
+        *_element_cases(),
     ]
     assert len({c.name for c in cases}) == len(cases), "duplicate case names"
     return cases
