@@ -1,7 +1,11 @@
 """Turning results into strict JSON: numpy arrays to lists, NaN/inf to null with a flag.
 
-``json.dumps`` would otherwise write ``NaN`` and ``Infinity``, which are not JSON. Characters a
-terminal would act on are escaped (``\\u009b``), so names from robot files round-trip exactly.
+``json.dumps`` would otherwise write ``NaN`` and ``Infinity``, which are not JSON. Strings follow
+the JSON text policy of :mod:`jacobcli.output.text`: control, format and bidi characters, line
+separators and noncharacters are ``\\uXXXX`` escapes (``\\u009b``), so names from robot files
+round-trip exactly; a byte that is not UTF-8 (a lone surrogate) becomes the text ``\\xff``, so
+the document is always valid UTF-8. On a stream that cannot encode every character (an ASCII
+terminal) every non-ASCII character is escaped.
 
 Documents are written incrementally (:func:`write_json`): objects and arrays of records are
 written piece by piece, each piece encoded by ``json`` and escaped on its own, and an array
@@ -22,10 +26,14 @@ from enum import Enum
 from pathlib import Path
 from typing import IO, Any
 
+from jacobcli.output.text import UNSAFE_RANGES, char_class, is_unicode_stream, unicode_text
+
 
 def to_jsonable(value: Any, non_finite: list[str] | None = None, path: str = "$") -> Any:
     """Convert ``value`` to JSON-safe Python; record the paths of NaN/inf in ``non_finite``."""
-    if isinstance(value, bool) or value is None or isinstance(value, str):
+    if isinstance(value, str):
+        return unicode_text(value)
+    if isinstance(value, bool) or value is None:
         return value
     if isinstance(value, int):
         return int(value)
@@ -52,7 +60,10 @@ def to_jsonable(value: Any, non_finite: list[str] | None = None, path: str = "$"
             for f in dataclasses.fields(value)
         }
     if isinstance(value, Mapping):
-        return {str(k): to_jsonable(v, non_finite, f"{path}.{k}") for k, v in value.items()}
+        return {
+            unicode_text(str(k)): to_jsonable(v, non_finite, f"{path}.{k}")
+            for k, v in value.items()
+        }
     if isinstance(value, JsonStream | JsonObjectStream):
         raise TypeError(f"a {type(value).__name__} at {path} can only be written by write_json")
     if isinstance(value, Sequence | set | frozenset):
@@ -85,22 +96,31 @@ class JsonObjectStream(JsonStream):
     """
 
 
-_TERMINAL_UNSAFE = re.compile(r"[\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069]")
-"""Characters ``json.dumps`` leaves raw that a terminal acts on (DEL, C1 controls such as the
-8-bit CSI, bidi overrides). They can only occur inside strings, so escaping them keeps the
-document valid and the strings exact (and can be done piece by piece); C0 controls (ESC...)
-are always escaped by ``json``."""
+_TERMINAL_UNSAFE = char_class(
+    tuple((max(low, 0x20), high) for low, high in UNSAFE_RANGES if high >= 0x20 and low != 0xD800)
+)
+"""Characters ``json.dumps`` leaves raw that the text policy escapes (DEL, C1 controls such as
+the 8-bit CSI, bidi and other format characters, U+2028, noncharacters). They can only occur
+inside strings, so escaping them keeps the document valid and the strings exact (and can be
+done piece by piece); C0 controls (ESC...) are always escaped by ``json``, lone surrogates are
+gone before (:func:`~jacobcli.output.text.unicode_text`)."""
 
-_ENCODER = json.JSONEncoder(allow_nan=False, ensure_ascii=False, indent=2)
 _INDENT = "  "
-_encode_string = json.encoder.encode_basestring  # what _ENCODER uses for str (ensure_ascii off)
+_ENCODERS = {
+    ascii_only: json.JSONEncoder(allow_nan=False, ensure_ascii=ascii_only, indent=2)
+    for ascii_only in (False, True)
+}
+_STRING_ENCODERS = {
+    False: json.encoder.encode_basestring,  # what the encoders use for str
+    True: json.encoder.encode_basestring_ascii,
+}
 
 
-def _encode_scalar(value: Any) -> str | None:
-    """The text ``_ENCODER`` gives a plain str, int, finite float, bool or None; else None."""
+def _encode_scalar(value: Any, encode_string: Any) -> str | None:
+    """The text the encoder gives a plain str, int, finite float, bool or None; else None."""
     kind = type(value)
     if kind is str:
-        return _encode_string(value)
+        return encode_string(unicode_text(value))
     if kind is float:
         return float.__repr__(value) if math.isfinite(value) else None
     if kind is int:
@@ -112,8 +132,16 @@ def _encode_scalar(value: Any) -> str | None:
     return None
 
 
+def _json_escape(match: re.Match[str]) -> str:
+    code = ord(match.group())
+    if code <= 0xFFFF:
+        return f"\\u{code:04x}"
+    code -= 0x10000  # a UTF-16 surrogate pair, as JSON spells characters beyond the BMP
+    return f"\\u{0xD800 + (code >> 10):04x}\\u{0xDC00 + (code & 0x3FF):04x}"
+
+
 def _escape(text: str) -> str:
-    return _TERMINAL_UNSAFE.sub(lambda match: f"\\u{ord(match.group()):04x}", text)
+    return _TERMINAL_UNSAFE.sub(_json_escape, text)
 
 
 def _is_container(value: Any) -> bool:
@@ -130,6 +158,9 @@ class _Writer:
 
     def __init__(self, stream: IO[str]) -> None:
         self.write = stream.write
+        ascii_only = not is_unicode_stream(stream)
+        self._encoder = _ENCODERS[ascii_only]
+        self._encode_string = _STRING_ENCODERS[ascii_only]
         self.non_finite: list[str] = []
         self._names: dict[str, str] = {}  # key -> its escaped text and ": " (records repeat keys)
 
@@ -141,7 +172,7 @@ class _Writer:
         elif _is_container(value):
             self.items(value, path, level)
         else:
-            text = _ENCODER.encode(to_jsonable(value, self.non_finite, path))
+            text = self._encoder.encode(to_jsonable(value, self.non_finite, path))
             if "\n" in text:
                 text = text.replace("\n", "\n" + _INDENT * level)
             self.write(_escape(text))
@@ -153,10 +184,10 @@ class _Writer:
         for key, value in pairs:
             name = names.get(key)
             if name is None:
-                name = names[key] = _escape(_encode_string(key)) + ": "
+                name = names[key] = _escape(self._encode_string(unicode_text(key))) + ": "
             head = ("," if opened else "{") + inner + name
             opened = True
-            text = _encode_scalar(value)  # the common case, written with its key at once
+            text = _encode_scalar(value, self._encode_string)  # the common case, written with its key at once
             if text is None:
                 self.write(head)
                 self.value(value, f"{path}.{key}", level + 1)

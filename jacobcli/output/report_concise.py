@@ -5,16 +5,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, TextIO
 
 from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line, summary_line
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding
     from jacobcli.checks.report import CheckReport
-
-
-def one_line(text: object) -> str:
-    """``text`` without control characters, on one line."""
-    return " ".join(plain(text).split())
 
 
 def finding_line(finding: Finding) -> str:

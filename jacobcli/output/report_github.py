@@ -2,8 +2,9 @@
 
 GitHub shows at most 10 error and 10 warning annotations per step; the last line says how
 many more are only in the log. Selected rules that did not run are a ``notice`` per file and
-reason. Values are escaped as the runner expects (``%``, CR and LF
-everywhere; ``:`` and ``,`` too inside properties).
+reason. Values are human text on one line (:func:`jacobcli.output.text.one_line`: a newline in a
+name is the two characters ``\\n``), then escaped as the runner expects (``%`` everywhere;
+``:`` and ``,`` too inside properties).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from typing import TYPE_CHECKING, TextIO
 
 from jacobcli.checks.model import Severity
 from jacobcli.output.reporters import ReportStyle, not_run_line, summary_line
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding
@@ -23,9 +24,8 @@ COMMANDS = {Severity.ERROR: "error", Severity.WARNING: "warning", Severity.INFO:
 
 
 def escape_data(text: object) -> str:
-    """Escape a command's message (control characters other than CR/LF are stripped)."""
-    escaped = str(text).replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
-    return plain(escaped)
+    """Escape a command's message: one line, then ``%`` as the runner expects."""
+    return one_line(text).replace("%", "%25")
 
 
 def escape_property(text: object) -> str:

@@ -8,6 +8,12 @@ findings below the threshold (warnings by default) are listed in the case's ``<s
 ``internal-error`` findings are ``<error>``s; rules whose stage was not reached are
 ``<skipped>``. Each suite has the file's checking ``time`` (seconds) and a ``timestamp`` (UTC,
 when the report was written; the run has no other clock), the root the total time.
+
+The dialect is the common ``junit-10`` one (Jenkins xUnit, GitLab, colcon): ``testsuites``
+carries ``name``, ``tests``, ``failures``, ``errors`` and ``time``; each ``testsuite`` those and
+``skipped``, ``timestamp`` and ``file``; each ``testcase`` ``name``, ``classname`` (the file) and
+``time``. Text follows :mod:`jacobcli.output.text` (human text on one line, nothing XML forbids);
+on a stream that cannot encode a character it is a character reference (``&#233;``).
 """
 
 from __future__ import annotations
@@ -18,7 +24,7 @@ from typing import TYPE_CHECKING, TextIO
 
 from jacobcli.checks.report import JUnitCase, junit_cases
 from jacobcli.output.reporters import ReportStyle
-from jacobcli.output.text import plain
+from jacobcli.output.text import is_unicode_stream, one_line, xml_text
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding
@@ -28,13 +34,14 @@ INTERNAL_ERROR = "internal-error"
 
 
 def _text(value: object) -> str:
-    """XML-safe text: control characters (illegal in XML 1.0) replaced."""
-    return plain(value)
+    """XML-safe human text on one line."""
+    return xml_text(value)
 
 
 def _describe(finding: Finding) -> str:
+    """``path:line: J201 [error] message (name)``, one line whatever the names hold."""
     line = f":{finding.location.line}" if finding.location.line else ""
-    return (
+    return one_line(
         f"{finding.location.file}{line}: {finding.rule_id} [{finding.severity.value}] "
         f"{finding.message} ({finding.rule_name})"
     )
@@ -42,7 +49,6 @@ def _describe(finding: Finding) -> str:
 
 def _case_element(case: JUnitCase) -> ET.Element:
     element = ET.Element("testcase", {"classname": _text(case.classname), "name": _text(case.name)})
-    element.set("file", _text(case.classname))
     if case.skipped is not None:
         ET.SubElement(element, "skipped", {"message": _text(case.skipped)})
     for finding in case.failures:
@@ -50,10 +56,10 @@ def _case_element(case: JUnitCase) -> ET.Element:
         child = ET.SubElement(
             element, tag, {"message": _text(finding.message), "type": finding.rule_id}
         )
-        child.text = _text(_describe(finding))
+        child.text = xml_text(_describe(finding))
     if case.notes:
         out = ET.SubElement(element, "system-out")
-        out.text = _text("\n".join(_describe(f) for f in case.notes))
+        out.text = xml_text("\n".join(_describe(f) for f in case.notes), lines=True)
     return element
 
 
@@ -84,9 +90,9 @@ def junit_document(report: CheckReport, written: datetime | None = None) -> ET.E
     stamp = (written or datetime.now(timezone.utc)).astimezone(timezone.utc)
     timestamp = stamp.replace(tzinfo=None, microsecond=0).isoformat()
     total = sum(result.seconds for result in report.files)
-    root = ET.Element(
-        "testsuites", {"name": "jacob check", **_counts(cases), "time": _seconds(total)}
-    )
+    counts = _counts(cases)
+    del counts["skipped"]  # not a testsuites attribute in junit-10: each suite has its count
+    root = ET.Element("testsuites", {"name": "jacob check", **counts, "time": _seconds(total)})
     for result in report.files:
         own = [c for c in cases if c.classname == result.path]
         attributes = {
@@ -94,6 +100,7 @@ def junit_document(report: CheckReport, written: datetime | None = None) -> ET.E
             **_counts(own),
             "time": _seconds(result.seconds),
             "timestamp": timestamp,
+            "file": _text(result.path),
         }
         suite = ET.SubElement(root, "testsuite", attributes)
         suite.extend(_case_element(case) for case in own)
@@ -104,6 +111,9 @@ def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
     """Write the JUnit XML document."""
     root = junit_document(report)
     ET.indent(root)
+    text = ET.tostring(root, encoding="unicode")
+    if not is_unicode_stream(stream):  # still UTF-8: ASCII with character references
+        text = text.encode("ascii", "xmlcharrefreplace").decode("ascii")
     stream.write('<?xml version="1.0" encoding="utf-8"?>\n')
-    stream.write(ET.tostring(root, encoding="unicode"))
+    stream.write(text)
     stream.write("\n")

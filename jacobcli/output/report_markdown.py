@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, TextIO
 from jacobcli.checks.model import Severity
 from jacobcli.output.reporters import ReportStyle, summary_line
 from jacobcli.output.repository import Repository, current_repository
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding
@@ -31,8 +31,7 @@ SEVERITY_ICONS = {Severity.ERROR: "🔴", Severity.WARNING: "🟡", Severity.INF
 
 def escape(text: object) -> str:
     """``text`` on one line, safe in a Markdown paragraph, heading or table cell."""
-    one_line = " ".join(plain(text).split())
-    escaped = _SPECIAL.sub(r"\\\1", one_line)
+    escaped = _SPECIAL.sub(r"\\\1", one_line(text))
     escaped = _AUTOLINK.sub(lambda m: "\\/\\/" if m.group(0) == "//" else "\\.", escaped)
     return "".join(_HTML.get(ch, ch) for ch in escaped)
 

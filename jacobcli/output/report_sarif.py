@@ -11,7 +11,7 @@ carries ``partialFingerprints`` that survive reruns and line moves
 from __future__ import annotations
 
 import posixpath
-from pathlib import PurePosixPath, PureWindowsPath
+from pathlib import PureWindowsPath
 from typing import TYPE_CHECKING, Any, TextIO
 
 from jacobcli import __version__
@@ -20,7 +20,13 @@ from jacobcli.output.doc_markdown import doc_markdown
 from jacobcli.output.fingerprint import fingerprints
 from jacobcli.output.jsonable import dumps_strict, to_jsonable
 from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line
-from jacobcli.output.repository import Repository, current_repository, is_file_path, uri_path
+from jacobcli.output.repository import (
+    Repository,
+    current_repository,
+    file_uri,
+    is_file_path,
+    uri_path,
+)
 
 if TYPE_CHECKING:
     from jacobcli.checks.model import Finding, Rule
@@ -43,8 +49,7 @@ def artifact_location(path: str, repository: Repository) -> dict[str, str]:
         return {"uri": uri_path(path)}
     posix = path.replace("\\", "/") if PureWindowsPath(path).drive == "" else path
     absolute = posixpath.normpath(posixpath.join(repository.cwd.as_posix(), posix))
-    pure = PurePosixPath(absolute)
-    return {"uri": pure.as_uri()}
+    return {"uri": file_uri(absolute)}
 
 
 def _descriptor(rule: Rule) -> dict[str, Any]:
@@ -126,7 +131,7 @@ def _file_location(path: str, repository: Repository) -> dict[str, Any]:
 
 
 def _directory_uri(repository: Repository) -> str:
-    uri = repository.root.as_uri()
+    uri = file_uri(repository.root.as_posix())
     return uri if uri.endswith("/") else uri + "/"
 
 

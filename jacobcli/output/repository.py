@@ -14,15 +14,24 @@ import os
 from collections.abc import Mapping
 from pathlib import Path, PurePosixPath
 from typing import NamedTuple
-from urllib.parse import quote
+from urllib.parse import quote_from_bytes
+
+from jacobcli.output.text import name_bytes
 
 ROOT_VARIABLES = ("GITHUB_WORKSPACE", "CI_PROJECT_DIR")
 
 
 def uri_path(path: str) -> str:
-    """A posix path as a URI path: the UTF-8 bytes of everything but RFC 3986's unreserved
-    characters and ``/`` percent-encoded (``a€b.urdf`` -> ``a%E2%82%ACb.urdf``)."""
-    return quote(path, safe="/", encoding="utf-8", errors="surrogateescape")
+    """A posix path as an RFC 3986 URI path: the UTF-8 bytes of everything but the unreserved
+    characters and ``/`` percent-encoded (``a€b.urdf`` -> ``a%E2%82%ACb.urdf``); a byte of the
+    file name that is not UTF-8 (a lone surrogate from ``os.fsdecode``) as itself
+    (``bad\xff.urdf`` -> ``bad%FF.urdf``)."""
+    return quote_from_bytes(name_bytes(path), safe="/")
+
+
+def file_uri(absolute: str) -> str:
+    """The ``file://`` URI of an absolute posix path (``file:///tmp/a%20b.urdf``)."""
+    return "file://" + uri_path(absolute if absolute.startswith("/") else "/" + absolute)
 
 
 def is_file_path(path: str) -> bool:
