@@ -88,8 +88,8 @@ def test_concise_is_the_default_off_a_terminal(
 ) -> None:
     _, out, _ = run(capsys, *ARGS)
     assert out.splitlines()[0] == (
-        "sample_urdfs/planar_2r.urdf:52:1: J112 [warning] joint2 is bad\ufffd[31m name: 50%, "
-        '"q" <&> second line (fake-joint-two)'
+        "sample_urdfs/planar_2r.urdf:52:1: J112 [warning] joint2 is bad\\x1b[31m name: 50%, "
+        '"q" <&>\\nsecond line (fake-joint-two)'
     )
 
 
@@ -151,7 +151,8 @@ def test_junit_parses_and_counts(fake: None, capsys: pytest.CaptureFixture[str])
     warning = next(c for c in cases if c.get("name") == "J112 fake-joint-two [joint2]")
     assert warning.find("failure") is None and "joint2 is bad" in warning.find("system-out").text
     assert "\x1b" not in out
-    assert int(root.get("skipped")) == len(root.findall(".//skipped")) > 0
+    suites = root.findall("testsuite")
+    assert sum(int(s.get("skipped")) for s in suites) == len(root.findall(".//skipped")) > 0
 
 
 def test_junit_cases_per_frame_for_frame_rules_only() -> None:
@@ -219,13 +220,13 @@ def test_output_file_keeps_a_summary_on_stderr(
 
 
 def test_github_escaping_and_order() -> None:
-    assert escape_data("50%\r\nnext") == "50%25%0D%0Anext"
+    assert escape_data("50%\r\nnext") == "50%25\\r\\nnext"  # one line: a record never splits
     assert escape_property("a:b,c%") == "a%3Ab%2Cc%25"
     finding = Finding(
         "J112", "non-unit-axis", Severity.WARNING, "x\x1b[2J", Location("dir,a:b.urdf", 3)
     )
     assert annotation(finding) == (
-        "::warning file=dir%2Ca%3Ab.urdf,line=3,title=J112 non-unit-axis::x\ufffd[2J"
+        "::warning file=dir%2Ca%3Ab.urdf,line=3,title=J112 non-unit-axis::x\\x1b[2J"
     )
 
 

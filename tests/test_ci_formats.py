@@ -238,7 +238,7 @@ def test_markdown_escapes_what_the_robot_wrote() -> None:
     hostile = "x|y <img src=1> *b* [l](http://e.vil) @team `c` $m$ ~~s~~\nnext\x1b[2J"
     assert escape(hostile) == (
         "x\\|y &lt;img src=1&gt; \\*b\\* \\[l\\](http:\\/\\/e.vil) \\@team \\`c\\` \\$m\\$ "
-        "\\~\\~s\\~\\~ next\ufffd\\[2J"
+        "\\~\\~s\\~\\~\\\\nnext\\\\x1b\\[2J"
     )
     rule = next(r for r in all_rules() if r.id == "J111")
     finding = Finding(

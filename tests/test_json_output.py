@@ -6,6 +6,7 @@ import io
 import json
 import math
 import re
+import unicodedata
 
 import jsonschema
 import numpy as np
@@ -250,8 +251,9 @@ def test_json_keeps_names_verbatim(jacob, tmp_path) -> None:
 
 
 def test_plain_and_safe() -> None:
-    assert plain("a\x1b[31mb\x9bc\u202ed") == "a\ufffd[31mb\ufffdc\ufffdd"
+    assert plain("a\x1b[31mb\x9bc\u202ed") == "a\\x1b[31mb\\u009bc\\u202ed"
     assert plain("tab\tand\nnewline") == "tab\tand\nnewline"
+    assert safe("tab\tand\nnewline") == "tab\\tand\\nnewline"  # one line, for tables
     from rich.text import Text
 
     for name in HOSTILE:
@@ -286,10 +288,23 @@ def _reference_dumps(document) -> str:
     if non_finite:
         safe_document["non_finite"] = non_finite
     text = json.dumps(safe_document, allow_nan=False, ensure_ascii=False, indent=2)
-    return re.sub(
-        r"[\x7f-\x9f\u200b-\u200f\u202a-\u202e\u2066-\u2069]",
-        lambda m: f"\\u{ord(m.group()):04x}",
-        text,
+    return "".join(_json_escaped(char) for char in text)
+
+
+def _json_escaped(char: str) -> str:
+    """A character json.dumps leaves raw as the text policy writes it: controls, format
+    characters, line separators and noncharacters as (UTF-16) \\u escapes."""
+    code = ord(char)
+    if code < 0x7F:  # json escapes C0 controls itself; a raw newline is the indentation
+        return char
+    unsafe = unicodedata.category(char) in ("Cc", "Cf", "Zl", "Zp")
+    unsafe |= 0xFDD0 <= code <= 0xFDEF or code & 0xFFFE == 0xFFFE
+    unsafe |= 0x13430 <= code <= 0x1343F  # format controls in Unicode 15, unassigned in 14
+    if not unsafe:
+        return char
+    units = char.encode("utf-16-be")
+    return "".join(
+        f"\\u{int.from_bytes(units[i : i + 2], 'big'):04x}" for i in (0, 2)[: len(units) // 2]
     )
 
 

@@ -36,7 +36,7 @@ from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
 from jacobcli.loading.overrides import parse_overrides
 from jacobcli.output.reporters import FORMATS, MACHINE_FORMATS, ReportStyle, reporter, summary_line
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 
 class CheckArgs(NamedTuple):
@@ -372,5 +372,5 @@ def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | No
 
 def _progress(done: int, total: int, path: str) -> None:
     stream: TextIO = sys.stderr
-    stream.write(f"\r\x1b[Kjacob: checked {done}/{total} files ({plain(path)[-60:]})")
+    stream.write(f"\r\x1b[Kjacob: checked {done}/{total} files ({one_line(path)[-60:]})")
     stream.flush()

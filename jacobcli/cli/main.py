@@ -33,9 +33,9 @@ def _click_exceptions() -> Any:
 
 
 def _error_line(text: str) -> None:
-    from jacobcli.output.text import plain
+    from jacobcli.output.text import one_line
 
-    sys.stderr.write(f"jacob: error: {plain(text)}\n")
+    sys.stderr.write(f"jacob: error: {one_line(text)}\n")
     sys.stderr.flush()
 
 
@@ -50,6 +50,15 @@ def _silence_stdout() -> None:
     os.close(devnull)
 
 
+def _escape_unencodable() -> None:
+    """Standard streams that cannot encode a character (``PYTHONIOENCODING=ascii``) escape it
+    rather than raise (:func:`jacobcli.output.text.escape_unencodable`)."""
+    from jacobcli.output.text import escape_unencodable
+
+    escape_unencodable(sys.stdout)
+    escape_unencodable(sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run jacob with ``argv`` (default ``sys.argv[1:]``) and return the exit code."""
     import typer
@@ -58,6 +67,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from jacobcli.cli.app import build_app
 
     click = _click_exceptions()
+    _escape_unencodable()
 
     args = list(sys.argv[1:] if argv is None else argv)
     debug = _debug(args)

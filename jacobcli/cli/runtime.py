@@ -120,11 +120,11 @@ def stdout_console(common: CommonArgs) -> Console:
 
 def warn(common: CommonArgs, messages: Iterable[str], *, file: str | None = None) -> None:
     """Print warnings on stderr, one line each (never into machine output)."""
-    from jacobcli.output.text import plain
+    from jacobcli.output.text import one_line
 
     for message in messages:
-        prefix = f"{plain(file)}: " if file else ""
-        sys.stderr.write(f"jacob: warning: {prefix}{plain(' '.join(message.split()))}\n")
+        prefix = f"{one_line(file)}: " if file else ""
+        sys.stderr.write(f"jacob: warning: {prefix}{one_line(' '.join(message.split()))}\n")
 
 
 def emit_json(document: Mapping[str, Any]) -> None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from html import escape
 
 from jacobcli.commands.svd import SvdReport
 from jacobcli.html_report.collect import FrameSection
@@ -18,6 +17,7 @@ from jacobcli.html_report.svg import (
 from jacobcli.kinematics.reference import ROW_LABELS
 from jacobcli.numerics.histogram import histogram
 from jacobcli.output.render_svd import WORST_ROWS, worst_first
+from jacobcli.output.text import html_text as escape
 
 
 def key_values(pairs: list[tuple[str, str]], css: str = "kv") -> str:

@@ -8,7 +8,6 @@ Each section is a ``<section data-section=NAME>``; the script marks the ones it 
 
 from __future__ import annotations
 
-from html import escape
 from importlib.resources import files
 
 from jacobcli import __version__
@@ -19,6 +18,7 @@ from jacobcli.html_report.svg import fmt
 from jacobcli.html_report.tree_svg import tree_svg
 from jacobcli.output.render_diff import _structure_lines, headline
 from jacobcli.output.render_inspect import tree_rows
+from jacobcli.output.text import html_text as escape
 from jacobcli.output.tree_graph import tree_graph
 
 POLICY = (

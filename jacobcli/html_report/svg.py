@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from html import escape
 
 from jacobcli.numerics.histogram import Histogram
+from jacobcli.output.text import html_text as escape
 
 FONT = 'font-family="system-ui, sans-serif" font-size="11"'
 MARGIN = (16, 20, 46, 64)

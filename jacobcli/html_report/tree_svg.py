@@ -8,8 +8,7 @@ nodes ``data-link``, so the page can highlight any frame's chain.
 
 from __future__ import annotations
 
-from html import escape
-
+from jacobcli.output.text import html_text as escape
 from jacobcli.output.tree_graph import GraphEdge, TreeGraph, edge_label, mimic_label
 
 CHAR = 6.6

@@ -187,7 +187,8 @@ class _Writer:
                 name = names[key] = _escape(self._encode_string(unicode_text(key))) + ": "
             head = ("," if opened else "{") + inner + name
             opened = True
-            text = _encode_scalar(value, self._encode_string)  # the common case, written with its key at once
+            # the common case, written with its key at once
+            text = _encode_scalar(value, self._encode_string)
             if text is None:
                 self.write(head)
                 self.value(value, f"{path}.{key}", level + 1)
@@ -220,6 +221,19 @@ def write_json(document: Mapping[str, Any], stream: IO[str]) -> None:
             yield "non_finite", list(writer.non_finite)
 
     writer.members(members(), "$", 0)
+    stream.write("\n")
+    stream.flush()
+
+
+def write_json_array(items: Sequence[Any], stream: IO[str]) -> None:
+    """Write a top-level JSON array and a newline to ``stream`` (strings as :func:`write_json`).
+
+    A top-level array has no room for a ``non_finite`` member: a NaN or infinity is an error.
+    """
+    writer = _Writer(stream)
+    writer.items(items, "$", 0)
+    if writer.non_finite:
+        raise ValueError(f"non-finite numbers at {', '.join(writer.non_finite)}")
     stream.write("\n")
     stream.flush()
 

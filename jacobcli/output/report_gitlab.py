@@ -9,11 +9,11 @@ line is unknown). Upload it with ``artifacts: reports: codequality: jacob-qualit
 
 from __future__ import annotations
 
-import json
 from typing import TYPE_CHECKING, Any, TextIO
 
 from jacobcli.checks.model import Severity
 from jacobcli.output.fingerprint import fingerprints
+from jacobcli.output.jsonable import write_json_array
 from jacobcli.output.reporters import ReportStyle
 from jacobcli.output.repository import Repository, current_repository
 
@@ -46,6 +46,6 @@ def gitlab_document(report: CheckReport, repository: Repository | None = None) -
 
 
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
-    """Write the Code Quality JSON array (ASCII, so no control character reaches a log)."""
-    stream.write(json.dumps(gitlab_document(report), indent=2, allow_nan=False))
-    stream.write("\n")
+    """Write the Code Quality JSON array (strings as every JSON output: no control character
+    reaches a log, and the document is valid UTF-8 whatever the file names)."""
+    write_json_array(gitlab_document(report), stream)

@@ -18,7 +18,7 @@ from jacobcli import __version__
 from jacobcli.checks.model import Severity
 from jacobcli.output.doc_markdown import doc_markdown
 from jacobcli.output.fingerprint import fingerprints
-from jacobcli.output.jsonable import dumps_strict, to_jsonable
+from jacobcli.output.jsonable import to_jsonable, write_json
 from jacobcli.output.reporters import ReportStyle, not_run_line, skipped_line
 from jacobcli.output.repository import (
     Repository,
@@ -175,5 +175,4 @@ def sarif_document(report: CheckReport, repository: Repository | None = None) ->
 
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
     """Write the SARIF document."""
-    stream.write(dumps_strict(sarif_document(report)))
-    stream.write("\n")
+    write_json(sarif_document(report), stream)

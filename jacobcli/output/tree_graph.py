@@ -14,7 +14,7 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Any, NamedTuple
 
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 HIGHLIGHT = "#d62728"
 """Colour of the joints that move the chosen frame."""
@@ -155,10 +155,11 @@ def mimic_label(mimic: MimicEdge) -> str:
 
 
 # ----- Graphviz DOT ----------------------------------------------------------------------------
-def _dot_string(text: str) -> str:
-    """A DOT double-quoted string showing ``text`` literally (one line per ``\\n``)."""
-    cleaned = plain(text).replace("\\", "\\\\").replace('"', '\\"')
-    return '"' + cleaned.replace("\r", "").replace("\n", "\\n") + '"'
+def _dot_string(*lines: str) -> str:
+    """A DOT double-quoted string showing each of ``lines`` literally on a line of its own
+    (a newline inside a name is the visible ``\\n`` of :func:`~jacobcli.output.text.one_line`)."""
+    cleaned = (one_line(line).replace("\\", "\\\\").replace('"', '\\"') for line in lines)
+    return '"' + "\\n".join(cleaned) + '"'
 
 
 def to_dot(graph: TreeGraph) -> str:
@@ -179,7 +180,7 @@ def to_dot(graph: TreeGraph) -> str:
     for edge in graph.edges:
         name, kind = edge_label(edge)
         extra = f', color="{HIGHLIGHT}", penwidth=2.5' if edge.highlighted else ""
-        label = _dot_string(f"{name}\n{kind}")
+        label = _dot_string(name, kind)
         lines.append(f"  n{edge.parent} -> n{edge.child} [label={label}{extra}];")
     for mimic in graph.mimics:
         lines.append(
@@ -196,8 +197,8 @@ _MERMAID_SPECIAL = re.compile(r'[#"<>|`]')
 
 
 def _mermaid_text(text: str) -> str:
-    """``text`` for a quoted Mermaid label: entity codes for ``# " < > | ```, no newlines."""
-    cleaned = plain(text).replace("\r", " ").replace("\n", " ")
+    """``text`` for a quoted Mermaid label on one line: entity codes for ``# " < > | ```."""
+    cleaned = one_line(text)
     return _MERMAID_SPECIAL.sub(lambda m: _MERMAID_ENTITIES.get(m.group(), "#96;"), cleaned)
 
 
