@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from jacobcli.checks.model import Rule
 from jacobcli.checks.settings import (
@@ -20,6 +21,9 @@ from jacobcli.checks.settings import (
     resolve,
     validate_rule_keys,
 )
+
+if TYPE_CHECKING:
+    from jacobcli.checks.untrusted import ConfigBoundary
 
 
 class ConfigLookup:
@@ -33,11 +37,14 @@ class ConfigLookup:
         *,
         config_file: Path | None = None,
         no_config: bool = False,
+        boundary: ConfigBoundary | None = None,
     ) -> None:
         self.command_line = validate_rule_keys(command_line, rules, "the command line")
         self.environment = validate_rule_keys(environment, rules, "the environment")
         self.rules = tuple(rules)
         self.no_config = no_config
+        self.boundary = boundary
+        """With ``--untrusted``: where the lookup stops (:mod:`jacobcli.checks.untrusted`)."""
         self._found: dict[Path, Path | None] = {}
         self._loaded: dict[Path, Settings] = {}
         self.fixed = self._load(config_file.resolve()) if config_file is not None else None
@@ -50,7 +57,8 @@ class ConfigLookup:
             return self.fixed
         directory = directory.resolve()
         if directory not in self._found:
-            self._found[directory] = find_config(directory)
+            stop = self.boundary.stops_at if self.boundary is not None else None
+            self._found[directory] = find_config(directory, stop)
         found = self._found[directory]
         return self._load(found) if found is not None else Settings()
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -56,10 +56,16 @@ _TOP_KEYS = {
 _ROBOT_KEYS = {"path", "frames", "xacro-args", "packages", "root-joint", "mimic"}
 
 
-def find_config(start: Path) -> Path | None:
-    """The nearest ``jacob.toml``, or ``pyproject.toml`` with ``[tool.jacob]``, at or above."""
+def find_config(start: Path, stop: Callable[[Path], bool] | None = None) -> Path | None:
+    """The nearest ``jacob.toml``, or ``pyproject.toml`` with ``[tool.jacob]``, at or above.
+
+    ``stop(directory)`` is asked before each directory is looked in: True ends the walk there
+    (``--untrusted`` looks nowhere outside the input's tree).
+    """
     directory = start if start.is_dir() else start.parent
     for candidate in [directory.resolve(), *directory.resolve().parents]:
+        if stop is not None and stop(candidate):
+            return None
         jacob = candidate / "jacob.toml"
         if jacob.is_file():
             return jacob

@@ -20,6 +20,7 @@ from jacobcli.checks.classify import Classification, classify_load_error, classi
 from jacobcli.checks.model import CheckContext, Rule, Severity
 from jacobcli.checks.selection import RuleSelection
 from jacobcli.errors import JacobError
+from jacobcli.loading.confinement import refuse_outside_trees
 from jacobcli.loading.description import Description, UrdfJoint
 from jacobcli.loading.loader import NON_BLOCKING_RULES
 
@@ -64,6 +65,12 @@ def prepare(
 
     options = context.load_options
     path = None if options.location == "-" else Path(options.location)
+    if options.untrusted:  # before anything reads the file, classification included
+        try:
+            refuse_outside_trees(options.location, options.trees)
+        except JacobError as error:
+            context.load_error = error
+            return Prepared(model_skipped=NOT_LOADED)
     if path is not None and path.is_file() and options.xacro is not False:
         known = classify_source(path)
         if known is not None:

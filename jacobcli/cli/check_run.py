@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import NamedTuple, TextIO
 
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
-from jacobcli.checks.discovery import NearestExclusions, discover, fixed_prefix
+from jacobcli.checks.discovery import NearestExclusions, discover, expand_glob, fixed_prefix
 from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule, rules_not_run_rule
 from jacobcli.checks.model import Rule
 from jacobcli.checks.registry import all_rules
@@ -29,6 +29,12 @@ from jacobcli.checks.settings import (
     split_list,
 )
 from jacobcli.checks.settings_lookup import ConfigLookup
+from jacobcli.checks.untrusted import (
+    ConfigBoundary,
+    input_trees,
+    refuse_robots_outside,
+    trees_holding,
+)
 from jacobcli.cli import collector, extra_outputs
 from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import InputError, UsageError
@@ -116,16 +122,26 @@ def command_line_settings(args: CheckArgs) -> Settings:
     )
 
 
+def is_untrusted(args: CheckArgs) -> bool:
+    """``--untrusted`` or ``JACOB_UNTRUSTED=1``."""
+    return args.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
+
+
 def config_lookup(args: CheckArgs, rules: Sequence[Rule]) -> ConfigLookup:
-    """The per-file settings of this run: command line > environment > nearest configuration."""
+    """The per-file settings of this run: command line > environment > nearest configuration.
+
+    With ``--untrusted`` the lookup stays inside the inputs' trees (:mod:`.untrusted`).
+    """
     if args.config_file is not None and not args.config_file.is_file():
         raise UsageError(f"--config-file {args.config_file}: no such file")
+    boundary = ConfigBoundary(input_trees(args.inputs)) if is_untrusted(args) else None
     return ConfigLookup(
         command_line_settings(args),
         environment_settings(os.environ),
         rules,
         config_file=args.config_file,
         no_config=args.no_config,
+        boundary=boundary,
     )
 
 
@@ -151,12 +167,14 @@ def targets(args: CheckArgs, settings: Settings, configs: ConfigLookup) -> Targe
     files: list[str] = []
     swept: set[str] = set()
     notes: list[str] = []
+    if is_untrusted(args):
+        refuse_robots_outside(settings.robots, input_trees(()), settings.source)
     for entry in settings.robots:
         pattern = glob.has_magic(entry.path)
         matches = (
             [
                 match
-                for match in sorted(glob.glob(entry.path, recursive=True))
+                for match in expand_glob(entry.path)
                 if not exclusions.below(fixed_prefix(entry.path), match)
             ]
             if pattern
@@ -203,7 +221,7 @@ def file_request(
 ) -> FileRequest:
     """How to load and check one file: command line over its configured robot entry."""
     entry = _entry_for((*settings.robots, *run_robots), location) or RobotEntry(path=location)
-    untrusted = args.untrusted or os.environ.get("JACOB_UNTRUSTED", "") not in ("", "0")
+    untrusted = is_untrusted(args)
     mimic = args.mimic if args.mimic is not None else entry.mimic
     options = LoadOptions(
         location=location,
@@ -217,6 +235,7 @@ def file_request(
         xacro_env=args.xacro_env,
         workspace=swept_directories(args.inputs, location),
         overrides=parse_overrides(args.overrides),
+        trees=trees_holding(input_trees(args.inputs), location) if untrusted else (),
     )
     return FileRequest(
         options,
@@ -280,13 +299,16 @@ def run(args: CheckArgs) -> int:
         raise UsageError("nothing to check: " + "; ".join(found.notes))
     if not args.quiet:
         for note in found.notes:
-            sys.stderr.write(f"jacob: warning: {note}\n")
+            sys.stderr.write(f"jacob: warning: {one_line(note)}\n")
     show_progress = len(found.files) > 1 and sys.stderr.isatty() and not args.quiet
     report = check_report(
         args, rules, configs, settings, found, done=_progress if show_progress else None
     )
     if show_progress:
         sys.stderr.write("\r\x1b[K")
+    if configs.boundary is not None and not args.quiet:
+        for note in configs.boundary.notes():
+            sys.stderr.write(f"jacob: warning: {one_line(note)}\n")
     style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
     _write(report, name, style, args.output)
     extra_outputs.write_all(report, extras, style)

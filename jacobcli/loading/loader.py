@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.errors import JacobError, ResourceLimitError, UrdfStructureError, UsageError
 from jacobcli.loading import mjcf
+from jacobcli.loading.confinement import refuse_outside_trees
 from jacobcli.loading.description import Description, read_joints, read_links, tree_roots_and_leaves
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
 from jacobcli.loading.source import SourceBytes, read_source
@@ -60,6 +61,9 @@ class LoadOptions(NamedTuple):
     """Directories being swept that hold the input, crawled for sibling packages."""
     overrides: tuple[Any, ...] = ()
     """What-if edits (:class:`jacobcli.loading.overrides.Override`), applied before validation."""
+    trees: Sequence[str] = ()
+    """The input's trees: with ``untrusted`` it must lie inside one of them (empty: its own
+    directory), see :mod:`jacobcli.loading.confinement`."""
 
 
 def parse_xacro_args(items: Sequence[str]) -> dict[str, str]:
@@ -150,6 +154,8 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     from jacobcli.loading.structure import validate_structure
     from jacobcli.loading.xml_strict import parse_strict
 
+    if options.untrusted:
+        refuse_outside_trees(options.location, options.trees)
     source = read_source(options.location, options.limits.max_bytes)
     if not options.xacro and mjcf.is_mjcf(source.data):
         return mjcf.load_mjcf_description(options, source)
