@@ -16,6 +16,8 @@ if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport, FileResult, RuleRun
 
 STYLES = {Severity.ERROR: "bold red", Severity.WARNING: "yellow", Severity.INFO: "cyan"}
+UNWRAPPED_WIDTH = 1_000_000
+"""Columns of a table written off a terminal: wide enough that no record is ever wrapped."""
 
 
 def _findings_table(result: FileResult) -> Table:
@@ -45,11 +47,15 @@ def _run_state(run: RuleRun) -> str:
 def write(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
     """Write one block per checked file, the rules that did not run, skipped files, a summary.
 
-    A file without findings whose rules all ran is one ``ok`` line (none when quiet). Rules
+    Off a terminal nothing wraps: each finding is one line however long its path or message
+    (on a terminal rich fits the table to its width). A file without findings whose rules
+    all ran is one ``ok`` line (none when quiet). Rules
     that did not run are listed under their file with the reason whatever the verbosity;
     ``--verbose`` adds every rule run and each file a sweep skipped.
     """
     console = make_console(style.color, file=stream)
+    if not stream.isatty():  # a log or a file: one record per line, whatever COLUMNS says
+        console.width = UNWRAPPED_WIDTH
     not_run = report.not_run()
     for result in report.checked():
         frames = f" [dim](frames: {safe(', '.join(result.frames))})[/]" if result.frames else ""
