@@ -309,3 +309,19 @@ def test_every_rule_name_is_plain_ascii() -> None:
     """Rule ids and names reach every format unescaped: they are the tool's own ASCII words."""
     for rule in all_rules():
         assert re.fullmatch(r"J\d{3}", rule.id) and re.fullmatch(r"[a-z0-9-]+", rule.name)
+
+
+def test_report_paths_on_stderr_stay_on_one_line(corpus, clean_env) -> None:
+    root, tree = corpus
+    clean_env.chdir(root)
+    target, extra = root / "out\n1.sarif", root / "out\u202e2.json"
+    run = run_jacob(
+        ["check", tree.directory, "--no-config", "-F", "sarif", "-o", target]
+        + [f"--output-format=json:{extra}"]
+    )
+    assert run.code == 1
+    lines = run.stderr.rstrip("\n").split("\n")
+    assert len(lines) == 2, run.stderr
+    assert "out\\n1.sarif" in run.stderr and "out\\u202e2.json" in run.stderr
+    assert not raw_unsafe(run.stderr.replace("\n", ""))
+    json.loads(target.read_text("utf-8")) and json.loads(extra.read_text("utf-8"))

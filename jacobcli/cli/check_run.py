@@ -389,7 +389,9 @@ def _write(report: CheckReport, name: str, style: ReportStyle, output: Path | No
         raise InputError(
             f"cannot write the report: {error.strerror or error}", file=str(output)
         ) from error
-    sys.stderr.write(f"jacob: {summary_line(report)} Report ({name}) written to {output}.\n")
+    sys.stderr.write(
+        f"jacob: {summary_line(report)} Report ({name}) written to {one_line(output)}.\n"
+    )
 
 
 def _progress(done: int, total: int, path: str) -> None:

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from jacobcli.errors import InputError, UsageError
 from jacobcli.output.reporters import FORMATS, ReportStyle, reporter
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport
@@ -54,4 +55,6 @@ def write_all(report: CheckReport, outputs: Sequence[ExtraOutput], style: Report
                 f"cannot write the report: {error.strerror or error}", file=str(output.path)
             ) from error
         if not style.quiet:
-            sys.stderr.write(f"jacob: report ({output.format}) written to {output.path}\n")
+            sys.stderr.write(
+                f"jacob: report ({output.format}) written to {one_line(output.path)}\n"
+            )

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, NamedTuple
 from jacobcli.cli import runtime
 from jacobcli.cli.options import CommonArgs
 from jacobcli.errors import InputError, UsageError
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.html_report.collect import CheckSection, DiffSection, SvdSettings
@@ -155,5 +156,7 @@ def run(common: CommonArgs, args: ReportArgs) -> int:
     write_page(text, args.output)
     if args.output != "-":
         size = len(text.encode("utf-8"))
-        sys.stderr.write(f"jacob: report written to {args.output} ({size / 1024:.0f} KiB)\n")
+        sys.stderr.write(
+            f"jacob: report written to {one_line(args.output)} ({size / 1024:.0f} KiB)\n"
+        )
     return 0
