@@ -315,13 +315,12 @@ def test_report_paths_on_stderr_stay_on_one_line(corpus, clean_env) -> None:
     root, tree = corpus
     clean_env.chdir(root)
     target, extra = root / "out\n1.sarif", root / "out\u202e2.json"
-    run = run_jacob(
-        ["check", tree.directory, "--no-config", "-F", "sarif", "-o", target]
-        + [f"--output-format=json:{extra}"]
-    )
+    args = ["check", tree.directory, "--no-config", "-F", "sarif", "-o", target]
+    run = run_jacob([*args, f"--output-format=json:{extra}"])
     assert run.code == 1
     lines = run.stderr.rstrip("\n").split("\n")
     assert len(lines) == 2, run.stderr
     assert "out\\n1.sarif" in run.stderr and "out\\u202e2.json" in run.stderr
     assert not raw_unsafe(run.stderr.replace("\n", ""))
-    json.loads(target.read_text("utf-8")) and json.loads(extra.read_text("utf-8"))
+    for written in (target, extra):
+        json.loads(written.read_text("utf-8"))
