@@ -324,3 +324,35 @@ def test_report_paths_on_stderr_stay_on_one_line(corpus, clean_env) -> None:
     assert not raw_unsafe(run.stderr.replace("\n", ""))
     for written in (target, extra):
         json.loads(written.read_text("utf-8"))
+
+
+@pytest.mark.parametrize(
+    "command",
+    [["inspect"], ["inspect", "-F", "json"], ["inspect", "--format", "dot"], ["svd", "-F", "json"]],
+)
+def test_other_commands_on_an_ascii_stream(command: list[str], corpus) -> None:
+    """A robot whose names hold a tag character and bidi isolates, in a file whose name is not
+    UTF-8: ASCII out, JSON with the names exact, text with them escaped."""
+    root, tree = corpus
+    source = root / os.fsdecode(tree.files[-1])
+    copy = os.fsdecode(os.fsencode(root) + b"/arm\xff\n.urdf")
+    Path(copy).write_bytes(source.read_bytes())
+    environment = {k: v for k, v in os.environ.items() if not k.startswith(("JACOB_", "LC_"))}
+    environment["PYTHONIOENCODING"] = "ascii"
+    done = subprocess.run(
+        [str(JACOB), *command, copy],
+        cwd=root,
+        env=environment,
+        capture_output=True,
+        timeout=HANG_GUARD,
+    )
+    assert done.returncode == 0, done.stderr
+    text, errors = done.stdout.decode("ascii"), done.stderr.decode("ascii")
+    assert "Traceback" not in errors
+    if "json" in command:
+        document = json.loads(text)
+        if command[0] == "inspect":
+            assert "l\u2066ink\u2069" in strings(document)
+        assert any(s.endswith("arm\\xff\n.urdf") for s in strings(document))
+    else:
+        assert "\\u2066" in text and not raw_unsafe(text.replace("\n", ""))

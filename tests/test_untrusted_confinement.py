@@ -264,3 +264,14 @@ def test_the_working_directory_above_a_named_file_is_outside_its_tree(tree: Path
         assert run.code == code, run.stderr  # "." also meets the link: J006
         rules = json.loads(run.stdout)["result"]["files"][0]["rules"]
         assert {r["id"] for r in rules} == {"J001", "J006"}
+
+
+@pytest.mark.parametrize("given", ["robots", "robots/**/*.urdf", "."])
+def test_a_link_to_a_directory_outside_is_not_entered(given: str, tree: Path, seen: Seen) -> None:
+    (tree / "repo" / "robots" / "link.urdf").unlink()
+    (tree / "repo" / "robots" / "elsewhere").symlink_to(Path("..", "..", "outside"))
+    seen.clear()
+    run = check("--untrusted", "--no-config", given)
+    assert run.code == 0, run.stdout
+    assert list(findings(run)) == ["robots/ok.urdf"]
+    assert outside_reads(seen, tree) == []
