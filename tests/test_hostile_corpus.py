@@ -323,8 +323,14 @@ def _strict_json(text: str) -> dict:
 
 
 def _shown(name: str) -> str:
-    """How a name must appear in the human report: controls and bidi replaced, nothing else."""
-    return DANGEROUS.sub("\N{REPLACEMENT CHARACTER}", name)
+    """How a name must appear in the human report: controls and bidi as visible escapes
+    (``\\x1b``, ``\\u202e``: the text policy of ``jacobcli.output.text``), nothing else."""
+
+    def escape(match: re.Match[str]) -> str:
+        code = ord(match.group())
+        return f"\\x{code:02x}" if code < 0x80 else f"\\u{code:04x}"
+
+    return DANGEROUS.sub(escape, name)
 
 
 def _strings(value: object) -> Iterator[str]:
