@@ -490,9 +490,7 @@ def test_every_format_shows_the_rules_that_did_not_run(jacob, tmp_path: Path, na
             assert "::notice file=" in out
 
 
-def test_inputs_that_hold_no_description_are_a_usage_error_not_green(
-    jacob, tmp_path: Path
-) -> None:
+def test_inputs_that_hold_no_description_are_a_usage_error_not_green(jacob, tmp_path: Path) -> None:
     empty = tmp_path / "robots"
     empty.mkdir()
     (empty / "notes.txt").write_text("not a robot\n", encoding="utf-8")
