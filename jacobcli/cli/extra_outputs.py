@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, NamedTuple
 
 from jacobcli.errors import UsageError
 from jacobcli.output.reporters import FORMATS, ReportStyle, reporter
-from jacobcli.output.text import plain
+from jacobcli.output.text import one_line
 
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport
@@ -55,9 +55,11 @@ def write_all(
     for output in outputs:
         note = write_report_file(output.path, report, output.format, style, inputs)
         if note:
-            sys.stderr.write(f"jacob: warning: {plain(note)}\n")
+            sys.stderr.write(f"jacob: warning: {one_line(note)}\n")
         if not style.quiet:
-            sys.stderr.write(f"jacob: report ({output.format}) written to {output.path}\n")
+            sys.stderr.write(
+                f"jacob: report ({output.format}) written to {one_line(output.path)}\n"
+            )
 
 
 def write_report_file(
