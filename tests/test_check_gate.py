@@ -502,3 +502,17 @@ def test_inputs_that_hold_no_description_are_a_usage_error_not_green(jacob, tmp_
     write(tmp_path, "arm.urdf", arm())
     mixed = jacob(["check", str(empty), str(tmp_path / "arm.urdf"), "--no-config"])
     assert mixed.code == 0 and "no URDF or xacro files" in mixed.stderr
+
+
+def test_a_file_that_did_not_load_is_never_green_when_only_other_input_rules_run(
+    jacob, tmp_path: Path
+) -> None:
+    # a malformed file, checked with only the xacro rule selected: J002 finds nothing, J001
+    # (which would say why) is not selected, so the run says the file was not checked
+    path = write(tmp_path, "broken.urdf", '<robot name="x"><link name="a">\n')
+    code, result = check_json(jacob, path, "--select", "J002")
+    (file,) = result["files"]
+    (finding,) = file["findings"]
+    assert code == 1 and (finding["id"], finding["severity"]) == ("J010", "error")
+    assert "did not load" in finding["message"] and "malformed" in finding["message"]
+    assert "All checks passed" not in jacob(["check", str(path), "--select", "J002"]).stdout

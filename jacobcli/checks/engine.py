@@ -156,7 +156,9 @@ def check_file(
     runs: list[RuleRun] = []
     running = {rule.id for rule in rules}
     deselected = any(r.stage is Stage.INPUT and r.id not in running for r in plan.rules)
+    before_input = len(findings)
     _run_input_stage(rules, deselected, context, internal, display, findings, runs, tell)
+    unread = context.load_error is not None and len(findings) == before_input
     later: dict[Stage, str | None]
     if classification is not None:
         not_robot = f"not a robot ({classification.kind.noun})"
@@ -183,7 +185,9 @@ def check_file(
     reported = [selection.apply_severity(_at_source(f, context.description)) for f in findings]
     if classification is None:
         cause = context.load_error.one_line() if context.load_error else None
-        reported.extend(_rules_not_run(plan, selection, location, display, reported, runs, cause))
+        reported.extend(
+            _rules_not_run(plan, selection, location, display, reported, runs, cause, unread)
+        )
     return FileResult(
         path=display,
         findings=tuple(reported),
@@ -288,24 +292,37 @@ def _rules_not_run(
     reported: Sequence[Finding],
     runs: Sequence[RuleRun],
     cause: str | None,
+    unread: bool = False,
 ) -> list[Finding]:
     """J010 when selected rules could not run and no error finding says why (``cause``: the
     load error, ignored or downgraded). Rules with nothing to check or that do not apply to the
-    file's format (:data:`NOT_BLOCKING`) are shown as not run but are no gap."""
+    file's format (:data:`NOT_BLOCKING`) are shown as not run but are no gap. ``unread``: the
+    file did not load and no finding said so (only input rules that found nothing were
+    selected): J010 too, since nothing was checked."""
     blocked = [
         run
         for run in runs
         if run.status is RunStatus.SKIPPED and not (run.reason or "").startswith(NOT_BLOCKING)
     ]
-    if not blocked or any(f.severity is Severity.ERROR for f in reported):
+    if not (blocked or unread) or any(f.severity is Severity.ERROR for f in reported):
         return []
     rule = rules_not_run_rule(plan.rules)
     ignored = (*selection.ignore, *selection.ignored_for(location))
     if any(matches(rule.id, rule.name, key) for key in ignored):
         return []
+    because = f" ({cause})" if cause else ""
+    if not blocked:
+        reason = NOT_LOADED
+        finding = rule.finding(
+            f"the file did not load{because}: the selected rules checked nothing",
+            Location(file=display),
+            rules=[],
+            reason=reason,
+            cause=cause,
+        )
+        return [selection.apply_severity(finding)]
     reason = blocked[0].reason or "not run"
     ids = [run.rule_id for run in blocked]
-    because = f" ({cause})" if cause else ""
     finding = rule.finding(
         f"{len(ids)} selected rule{'' if len(ids) == 1 else 's'} did not run "
         f"({_id_list(ids)}): {reason}{because}",

@@ -24,6 +24,8 @@ def rules_not_run(context: CheckContext, options: Mapping[str, Any]) -> Iterator
     there did not run: the file did not load, its kinematic tree is invalid, or Pinocchio could
     not build the model; and the finding that says so was ignored or downgraded below error
     (``--ignore J002``, ``--severity J113=warning``). The message names the rules and the cause.
+    A file that did not load while only input rules that found nothing were selected
+    (``--select J002`` on malformed XML) is J010 too: nothing in it was checked.
     It is not reported when an error finding already stops the file (one cause, one error), nor
     for a file that is not a robot (J004 reports that). It applies whatever ``--select`` says;
     only ``--ignore J010`` turns it off.
