@@ -63,7 +63,7 @@ def test_find_config_walks_up_and_prefers_jacob_toml(tmp_path: Path) -> None:
         ("fail-on = [", "invalid TOML"),
         ('colour = "red"', "unknown key 'colour'"),
         ('fail-on = "fatal"', "fail-on: expected error, warning or info"),
-        ("samples = -1", "samples: must be 0 or more"),
+        ("samples = -1", "samples: expected an integer from 0 to 100000, got -1"),
         ('[severity]\nJ112 = "loud"', "severity.J112: expected error"),
         ('[[robots]]\nframes = ["tool"]', "robots[0]: a robot needs a path"),
         ('[[robots]]\npath = "a.urdf"\nroot-joint = "hinge"', "robots[0]: root-joint must be"),

@@ -67,7 +67,7 @@ def test_inspect_help_shows_the_shared_options(jacob) -> None:
         "--q",
         "--joint",
         "--q-file",
-        "--config",
+        "--at",
         "--seed",
         "--degrees",
         "--strict-limits",
@@ -93,19 +93,25 @@ def test_positional_and_urdf_option_are_the_same(jacob) -> None:
     [
         (["inspect"], "no input: pass a URDF/xacro path, --urdf PATH, or - for stdin"),
         (["inspect", PLANAR, "--urdf", SAMPLES / "arm7.urdf"], "two inputs given"),
-        (["svd", PLANAR, "--format", "xml"], "--format must be table or json"),
-        (["inspect", PLANAR, "--format", "xml"], "--format must be table, json, dot or mermaid"),
-        (["inspect", PLANAR, "--color", "rainbow"], "--color must be auto, always or never"),
-        (["inspect", PLANAR, "-f", "tip", "--reference", "body"], "unknown reference frame"),
+        (["svd", PLANAR, "--format", "xml"], "'-F': expected table or json, got 'xml'"),
+        (["inspect", PLANAR, "--format", "xml"], "expected table, json, dot or mermaid, got 'xml'"),
+        (["inspect", PLANAR, "--color", "rainbow"], "'--color': expected auto, always or never"),
+        (
+            ["inspect", PLANAR, "-f", "tip", "--reference", "body"],
+            "expected local, world or local-world-aligned",
+        ),
         # click words it "No such option: --x" (Typer >= 0.29) or "No such option '--x'."
         (["inspect", PLANAR, "--no-such-option"], "No such option"),
         (["no-such-command"], "No such command"),
         (["inspect", PLANAR, "--seed", "x"], "Invalid value for '--seed'"),
         (
-            ["inspect", PLANAR, "-f", "tip", "-c", "random", "--seed", "-1"],
-            "--seed must be >= 0, got -1",
+            ["inspect", PLANAR, "-f", "tip", "--at", "random", "--seed", "-1"],
+            "'--seed': expected an integer from 0 to 4294967295, got -1",
         ),
-        (["inspect", PLANAR, "-f", "tip", "--samples", "-2"], "--samples must be >= 0, got -2"),
+        (
+            ["inspect", PLANAR, "-f", "tip", "--samples", "-2"],
+            "expected an integer from 0 to 100000, got -2",
+        ),
     ],
 )
 def test_usage_errors_are_one_line_exit_2(jacob, args, message) -> None:
@@ -201,15 +207,21 @@ def test_table_output_prints_values_never_python_objects(jacob, args: list[str])
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["inspect", "-f", "tip", "-n", "100000001"], "--samples must be at most 100000"),
-        (["svd", "-f", "tip", "--generic-samples", "100001"], "--generic-samples must be at most"),
-        (["check", "-n", "100001"], "--samples must be at most 100000"),
+        (
+            ["inspect", "-f", "tip", "-n", "100000001"],
+            "'--samples' / '-n': expected an integer from 0 to 100000",
+        ),
+        (
+            ["svd", "-f", "tip", "--generic-samples", "100001"],
+            "expected an integer from 1 to 100000",
+        ),
+        (["check", "-n", "100001"], "'--samples' / '-n': expected an integer from 0 to 100000"),
         (
             ["ik-step", "-f", "tip", "--target-xyz", "1,0,0", "--iterations", "100001"],
-            "between 1 and 100000",
+            "'--iterations': expected an integer from 1 to 100000",
         ),
-        (["check", "--file-timeout", "-1"], "--file-timeout must be a positive number"),
-        (["check", "--file-timeout", "nan"], "--file-timeout must be a positive number"),
+        (["check", "--file-timeout", "-1"], "'--file-timeout': expected a finite number > 0"),
+        (["check", "--file-timeout", "nan"], "> 0 and <= 604800 seconds, got nan"),
         (["check", "-o", "/nonexistent/dir/report.json"], "no directory /nonexistent/dir"),
     ],
     ids=lambda v: v[0] if isinstance(v, list) else "",

@@ -16,18 +16,13 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+from jacobcli.checks.selection import SelectorError, check_selector
 from jacobcli.checks.settings_model import RobotEntry, Settings
 from jacobcli.checks.settings_toml import find_config, load_config
-from jacobcli.checks.settings_values import (
-    integer,
-    non_negative_int,
-    parse_severity,
-    parse_size,
-    positive_int,
-    seconds,
-    split_list,
-)
+from jacobcli import bounds
+from jacobcli.checks.settings_values import bounded, parse_severity, parse_size, split_list
 from jacobcli.errors import SettingsError
+from jacobcli.kinematics.reference import Reference
 
 __all__ = [
     "RobotEntry",
@@ -52,7 +47,7 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
         value = environ.get(f"JACOB_{name}", "").strip()
         return value or None
 
-    where = "environment variable JACOB_"
+    where = "JACOB_"
     values: dict[str, Any] = {}
     for name, key in (("SELECT", "select"), ("IGNORE", "ignore")):
         text = get(name)
@@ -60,10 +55,10 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
             values[key] = split_list(text)
     converters: dict[str, tuple[str, Callable[[str], Any]]] = {
         "FAIL_ON": ("fail_on", parse_severity),
-        "SAMPLES": ("samples", non_negative_int),
-        "SEED": ("seed", integer),
-        "JOBS": ("jobs", positive_int),
-        "FILE_TIMEOUT": ("file_timeout", seconds),
+        "SAMPLES": ("samples", bounded(bounds.SAMPLES, text=True)),
+        "SEED": ("seed", bounded(bounds.SEED, text=True)),
+        "JOBS": ("jobs", bounded(bounds.JOBS, text=True)),
+        "FILE_TIMEOUT": ("file_timeout", bounded(bounds.SECONDS, text=True)),
         "FILE_MEMORY": ("file_memory", parse_size),
         "FORMAT": ("output_format", str),
     }
@@ -95,8 +90,6 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
     ``origin`` says where the layer came from ("the command line", "the environment"); a file
     layer names its file instead.
     """
-    from jacobcli.checks.selection import SelectorError, check_selector
-
     def fix(keys: Sequence[str] | None, key: str) -> tuple[str, ...] | None:
         if keys is None:
             return None
@@ -114,14 +107,64 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
             (pattern, fix(keys, "per-file-ignores") or ())
             for pattern, keys in layer.per_file_ignores
         )
-    for key in layer.rules or {}:
-        fix([key], "rules")
+    rule_tables = None
+    if layer.rules is not None:
+        rule_tables = {}
+        for key, options in layer.rules.items():
+            try:
+                rule = _one_rule(key, rules)
+                name = rule.id if key.upper() == rule.id else key  # j201 is J201
+                rule_tables[name] = _rule_options(rule, options)
+            except ValueError as error:
+                raise _layer_error(layer, f"rules.{key}", str(error), origin) from None
     return layer._replace(
         select=fix(layer.select, "select"),
         ignore=fix(layer.ignore, "ignore"),
         severity=severity,
         per_file_ignores=per_file,
+        rules=rule_tables,
     )
+
+
+def _one_rule(key: str, rules: Sequence[Any]) -> Any:
+    """The rule a ``[rules.<key>]`` table configures: its id (any case) or its name."""
+    found = [rule for rule in rules if key.upper() == rule.id or key == rule.name]
+    if not found:
+        raise ValueError(
+            f"unknown rule '{key}' (a rule table is named by a rule id like J201 or a name)"
+        )
+    return found[0]
+
+
+def _rule_options(rule: Any, options: Mapping[str, Any]) -> dict[str, Any]:
+    """``options`` checked against what ``rule`` declares: known names, bounded values."""
+    checked = {}
+    for name, value in options.items():
+        key = str(name).replace("-", "_")
+        if key not in rule.options:
+            known = ", ".join(sorted(rule.options)) or "none"
+            raise ValueError(f"unknown option '{name}' of {rule.id} (its options: {known})")
+        default = rule.options[key]
+        try:
+            if key in bounds.RULE_OPTIONS:
+                checked[key] = bounds.RULE_OPTIONS[key].convert(value, text=False)
+            elif isinstance(default, str):
+                checked[key] = _rule_text(key, value)
+            elif type(value) is not type(default):
+                raise ValueError(f"expected a {type(default).__name__}, got {value!r}")
+            else:
+                checked[key] = value
+        except ValueError as error:
+            raise ValueError(f"{name}: {error}") from None
+    return checked
+
+
+def _rule_text(key: str, value: Any) -> str:
+    if not isinstance(value, str):
+        raise ValueError(f"expected a string, got {value!r}")
+    if key == "reference":
+        Reference.parse(value)  # a ValueError names the choices
+    return value
 
 
 def _layer_error(layer: Settings, key: str, message: str, origin: str) -> SettingsError:

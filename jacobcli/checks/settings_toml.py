@@ -15,16 +15,13 @@ from typing import Any
 
 from jacobcli.checks.model import Severity
 from jacobcli.checks.settings_model import RobotEntry, Settings
+from jacobcli import bounds
 from jacobcli.checks.settings_values import (
-    integer,
-    non_negative_int,
+    bounded,
     parse_severity,
     parse_size,
-    positive_int,
-    seconds,
     string,
     string_list,
-    tolerance,
 )
 from jacobcli.errors import SettingsError
 
@@ -128,13 +125,13 @@ def _from_table(raw: Any, path: Path, prefix: str) -> Settings:
         "severity": ("severity", _severity_table),
         "per-file-ignores": ("per_file_ignores", _per_file_ignores),
         "fail-on": ("fail_on", parse_severity),
-        "samples": ("samples", non_negative_int),
-        "seed": ("seed", integer),
-        "atol": ("atol", tolerance),
-        "rtol": ("rtol", tolerance),
-        "eps": ("eps", tolerance),
-        "jobs": ("jobs", positive_int),
-        "file-timeout": ("file_timeout", seconds),
+        "samples": ("samples", bounded(bounds.SAMPLES, text=False)),
+        "seed": ("seed", bounded(bounds.SEED, text=False)),
+        "atol": ("atol", bounded(bounds.NON_NEGATIVE, text=False)),
+        "rtol": ("rtol", bounded(bounds.NON_NEGATIVE, text=False)),
+        "eps": ("eps", bounded(bounds.STEP, text=False)),
+        "jobs": ("jobs", bounded(bounds.JOBS, text=False)),
+        "file-timeout": ("file_timeout", bounded(bounds.SECONDS, text=False)),
         "file-memory": ("file_memory", parse_size),
         "output-format": ("output_format", string),
         "rules": ("rules", _rule_tables),

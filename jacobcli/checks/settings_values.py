@@ -1,4 +1,4 @@
-"""Converters for configuration values: lists, severities, sizes, counts, seconds, tolerances.
+"""Converters for configuration values: lists, severities, sizes and bounded numbers.
 
 Each raises :class:`ValueError` with a message naming what was expected; the callers add
 where the value came from (a file key, an environment variable, an option).
@@ -6,9 +6,10 @@ where the value came from (a file key, an environment variable, an option).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
+from jacobcli import bounds
 from jacobcli.checks.model import Severity
 
 GIB = 1024**3
@@ -29,65 +30,36 @@ def parse_severity(text: str) -> Severity:
         raise ValueError(f"expected error, warning or info, got '{text}'") from None
 
 
+MAX_SIZE = bounds.MAX_MEMORY_MIB * 1024**2
+"""The largest size: 16 TiB (``1e20`` overflows ``setrlimit``)."""
+
+
 def parse_size(text: str | int) -> int:
-    """Bytes from ``4294967296``, ``4G``, ``4GiB``, ``512M``, ``512MB``."""
+    """Bytes from ``4294967296``, ``4G``, ``4GiB``, ``512M``, ``512MB``: positive, at most 16 TiB."""
+    expected = "a size like 4G or 512M, at most 16T"
     if isinstance(text, int) and not isinstance(text, bool):
-        value = text
-    else:
-        raw = str(text).strip().upper().removesuffix("IB").removesuffix("B")
+        value: float = text
+    elif isinstance(text, str):
+        raw = text.strip().upper().removesuffix("IB").removesuffix("B")
         unit = raw[-1:] if raw[-1:] in _SIZE_UNITS and raw[-1:] else ""
-        number = raw[: len(raw) - len(unit)].strip()
         try:
-            value = int(float(number) * _SIZE_UNITS[unit])
+            value = bounds.parse_float(raw[: len(raw) - len(unit)]) * _SIZE_UNITS[unit]
         except ValueError:
-            raise ValueError(f"expected a size like 4G or 512M, got '{text}'") from None
-    if value <= 0:
-        raise ValueError(f"a size must be positive, got '{text}'")
-    return value
+            raise ValueError(f"expected {expected}, got {text!r}") from None
+    else:
+        raise ValueError(f"expected {expected}, got {text!r}")
+    if not 0 < value <= MAX_SIZE:  # NaN fails too
+        raise ValueError(f"expected {expected} (positive), got {text!r}")
+    return int(value)
 
 
-def integer(text: Any) -> int:
-    """An integer (not a boolean) from a number or its text."""
-    if isinstance(text, bool):
-        raise ValueError(f"expected an integer, got {text!r}")
-    try:
-        return int(text)
-    except (TypeError, ValueError):
-        raise ValueError(f"expected an integer, got {text!r}") from None
+def bounded(bound: bounds.Bound, *, text: bool) -> Callable[[Any], Any]:
+    """A converter checking ``bound`` (``text``: the source writes numbers as text)."""
 
+    def convert(value: Any) -> Any:
+        return bound.convert(value, text=text)
 
-def non_negative_int(text: Any) -> int:
-    """An integer >= 0."""
-    value = integer(text)
-    if value < 0:
-        raise ValueError(f"must be 0 or more, got {value}")
-    return value
-
-
-def positive_int(text: Any) -> int:
-    """An integer >= 1."""
-    value = integer(text)
-    if value < 1:
-        raise ValueError(f"must be 1 or more, got {value}")
-    return value
-
-
-def seconds(text: Any) -> float:
-    """A positive duration in seconds."""
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        raise ValueError(f"expected seconds, got {text!r}") from None
-    if not value > 0:
-        raise ValueError(f"must be positive, got {text!r}")
-    return value
-
-
-def tolerance(value: Any) -> float:
-    """A non-negative number (a TOML integer or float, not a string)."""
-    if isinstance(value, bool) or not isinstance(value, int | float) or not value >= 0:
-        raise ValueError(f"expected a non-negative number, got {value!r}")
-    return float(value)
+    return convert
 
 
 def string(value: Any) -> str:

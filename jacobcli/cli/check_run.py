@@ -6,13 +6,13 @@ Imported by :mod:`jacobcli.cli.cmd_check` inside the command, never at ``jacob -
 from __future__ import annotations
 
 import glob
-import math
 import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import NamedTuple, TextIO
 
+from jacobcli import bounds
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
 from jacobcli.checks.discovery import NearestExclusions, discover, fixed_prefix
 from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule, rules_not_run_rule
@@ -30,7 +30,6 @@ from jacobcli.checks.settings import (
 )
 from jacobcli.checks.settings_lookup import ConfigLookup
 from jacobcli.cli import collector, extra_outputs
-from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import InputError, UsageError
 from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
@@ -89,18 +88,20 @@ def command_line_settings(args: CheckArgs) -> Settings:
             raise UsageError(f"--severity {item}: {error}") from None
     try:
         fail_on = parse_severity(args.fail_on) if args.fail_on else None
+    except ValueError as error:
+        raise UsageError(f"--fail-on: {error}") from None
+    try:
         memory = parse_size(args.file_memory) if args.file_memory else None
     except ValueError as error:
-        raise UsageError(str(error)) from None
-    if args.jobs is not None and args.jobs < 1:
-        raise UsageError("--jobs must be 1 or more")
-    if args.file_timeout is not None and not 0 < args.file_timeout < math.inf:
-        raise UsageError(
-            f"--file-timeout must be a positive number of seconds, got {args.file_timeout}"
-        )
-    if args.samples is not None and args.samples < 0:
-        raise UsageError("--samples must be 0 or more")
-    check_samples("--samples", args.samples or 0)
+        raise UsageError(f"--file-memory: {error}") from None
+    for value, bound, option in (  # checked by the CLI already; the Python API comes here too
+        (args.jobs, bounds.JOBS, "--jobs"),
+        (args.file_timeout, bounds.SECONDS, "--file-timeout"),
+        (args.samples, bounds.SAMPLES, "--samples"),
+        (args.seed, bounds.SEED, "--seed"),
+    ):
+        if value is not None:
+            bound.check(value, option)
     return Settings(
         select=split_list(args.select) or None,
         ignore=split_list(args.ignore) or None,

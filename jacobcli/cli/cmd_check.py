@@ -4,9 +4,14 @@ from __future__ import annotations
 
 from functools import partial
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import typer
+
+from jacobcli import bounds
+from jacobcli.cli import options
+from jacobcli.cli.options import bounded
+from jacobcli.output.reporters import FORMATS
 
 INPUT = "Input"
 RULES = "Rules"
@@ -27,48 +32,17 @@ def check_command(
             show_default=False,
         ),
     ] = None,
-    urdf: Annotated[
-        str | None, input_option("--urdf", metavar="FILE", help="A URDF or xacro file.")
-    ] = None,
-    frame: Annotated[
-        list[str],
-        typer.Option(
-            "--frame",
-            "-f",
-            metavar="FRAME",
-            help="Frame to check (repeatable; default every leaf link).",
-        ),
-    ] = [],  # noqa: B006 - Typer needs a list default
-    xacro: Annotated[
-        bool | None,
-        input_option("--xacro/--no-xacro", help="Force xacro on or off."),
-    ] = None,
-    xacro_arg: Annotated[
-        list[str],
-        input_option("--xacro-arg", metavar="NAME:=VALUE", help="xacro argument name:=value."),
-    ] = [],  # noqa: B006
-    xacro_env: Annotated[
-        list[str],
-        input_option(
-            "--xacro-env", metavar="NAME", help="Pass environment variable NAME to xacro."
-        ),
-    ] = [],  # noqa: B006
-    package: Annotated[
-        list[str],
-        input_option("--package", metavar="NAME=DIR", help="Package location NAME=DIR."),
-    ] = [],  # noqa: B006
-    package_path: Annotated[
-        list[str],
-        input_option("--package-path", metavar="DIR", help="Directory searched for packages."),
-    ] = [],  # noqa: B006
-    root_joint: Annotated[
-        str | None,
-        input_option("--root-joint", help="fixed, free-flyer or planar."),
-    ] = None,
-    mimic: Annotated[
-        bool | None,
-        input_option("--mimic/--no-mimic", help="Honour mimic joints."),
-    ] = None,
+    urdf: options.Urdf = None,
+    frame: options.Frames = [],  # noqa: B006 - Typer needs a list default
+    xacro: options.Xacro = None,
+    xacro_arg: options.XacroArg = [],  # noqa: B006
+    xacro_env: options.XacroEnv = [],  # noqa: B006
+    package: options.Package = [],  # noqa: B006
+    package_path: options.PackagePath = [],  # noqa: B006
+    root_joint: options.RootJointOption = None,
+    mimic: options.Mimic = None,
+    untrusted: options.Untrusted = False,
+    override: options.Override = [],  # noqa: B006
     exclude: Annotated[
         list[str],
         input_option(
@@ -90,18 +64,6 @@ def check_command(
             help="Skip named files that are not robots, as sweeps do, instead of J004.",
         ),
     ] = False,
-    untrusted: Annotated[
-        bool,
-        input_option("--untrusted", help="Refuse xacro (also JACOB_UNTRUSTED=1)."),
-    ] = False,
-    override: Annotated[
-        list[str],
-        input_option(
-            "--override",
-            metavar="NAME.FIELD=VALUE",
-            help="What-if edit, the file unchanged (repeatable; see jacob inspect --help).",
-        ),
-    ] = [],  # noqa: B006
     select: Annotated[
         list[str],
         rules_option(
@@ -119,26 +81,18 @@ def check_command(
         ),
     ] = [],  # noqa: B006
     fail_on: Annotated[
-        str | None,
-        rules_option("--fail-on", help="error (default), warning or info."),
+        Literal["error", "warning", "info"] | None,
+        rules_option(
+            "--fail-on", help="Lowest severity that fails (default: error).", show_default=False
+        ),
     ] = None,
     exit_zero: Annotated[
         bool, rules_option("--exit-zero", help="Exit 0 even with findings.")
     ] = False,
-    samples: Annotated[
-        int | None,
-        rules_option("--samples", "-n", help="Random configurations per check."),
-    ] = None,
-    seed: Annotated[int | None, rules_option("--seed", help="Seed of the samples.")] = None,
-    output_format: Annotated[
-        str | None,
-        output_option(
-            "--format",
-            "-F",
-            help="table, concise, json, junit, github, sarif, markdown or gitlab "
-            "(default: table on a terminal).",
-        ),
-    ] = None,
+    samples: options.Samples = None,
+    seed: options.Seed = None,
+    output_format: options.format_option(FORMATS, None) = None,  # type: ignore[valid-type]
+    json_flag: options.JsonFlag = False,
     output_formats: Annotated[
         list[str],
         output_option(
@@ -147,24 +101,33 @@ def check_command(
             help="Also write a FORMAT report to PATH (repeatable): sarif:jacob.sarif.",
         ),
     ] = [],  # noqa: B006
-    output: Annotated[
-        Path | None,
-        output_option("--output", "-o", help="Write the report to FILE."),
-    ] = None,
-    color: Annotated[str, output_option("--color", help="auto, always or never.")] = "auto",
+    output: options.Output = None,
+    color: options.ColorOption = "auto",
     verbose: Annotated[bool, output_option("--verbose", "-v", help="List every rule run.")] = False,
     quiet: Annotated[bool, output_option("--quiet", "-q", help="Findings only.")] = False,
     jobs: Annotated[
         int | None,
-        run_option("--jobs", "-j", help="Files checked in parallel."),
+        bounded(
+            bounds.JOBS,
+            "--jobs",
+            help="Files checked in parallel (default 1).",
+            rich_help_panel=RUN,
+            show_default=False,
+        ),
     ] = None,
     file_timeout: Annotated[
         float | None,
-        run_option("--file-timeout", help="Seconds per file (default 120)."),
+        bounded(
+            bounds.SECONDS,
+            "--file-timeout",
+            help="Seconds per file (default 120).",
+            rich_help_panel=RUN,
+            show_default=False,
+        ),
     ] = None,
     file_memory: Annotated[
         str | None,
-        run_option("--file-memory", help="Memory per file, e.g. 4G (default)."),
+        run_option("--file-memory", help="Memory per file, e.g. 4G (default; at most 16T)."),
     ] = None,
     config_file: Annotated[
         Path | None,
@@ -200,7 +163,7 @@ def check_command(
             exit_zero=exit_zero,
             samples=samples,
             seed=seed,
-            output_format=output_format,
+            output_format="json" if json_flag else output_format,
             output=output,
             extra_outputs=tuple(output_formats),
             color=color,

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from functools import partial
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 import typer
 
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import Atol, CommonArgs, Rtol, shared_options
+from jacobcli.errors import UsageError
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
@@ -85,7 +86,6 @@ def _normal(text: str) -> str:
 
 
 def _reference(text: str | None) -> Any:
-    from jacobcli.errors import UsageError
     from jacobcli.kinematics.reference import Reference
 
     try:
@@ -94,7 +94,7 @@ def _reference(text: str | None) -> Any:
         raise UsageError(str(error)) from error
 
 
-@shared_options(frame=False, configuration=True)
+@shared_options()
 def compare_command(
     common: CommonArgs,
     jacobian: Annotated[
@@ -107,41 +107,30 @@ def compare_command(
             "--export", help="Write jacob's Jacobians (at --q/--samples/...) to this file instead."
         ),
     ] = None,
-    frame_name: Annotated[
-        str | None,
-        compare_option(
-            "--frame",
-            "-f",
-            metavar="FRAME",
-            help="Frame (default: the file's, else the leaf link).",
-        ),
-    ] = None,
-    reference_text: Annotated[
-        str | None,
-        compare_option(
-            "--reference",
-            "-r",
-            help="local, world or local-world-aligned (default: the file's, else LWA).",
-        ),
-    ] = None,
     rows: Annotated[
-        str | None,
-        compare_option("--rows", help="Row order vw or wv (default: the file's, else vw)."),
+        Literal["vw", "wv"] | None,
+        compare_option(
+            "--rows", help="Row order (default: the file's, else vw).", show_default=False
+        ),
     ] = None,
     joint_order: Annotated[
-        str,
-        compare_option("--joint-order", help="--export columns: pinocchio or urdf."),
+        Literal["pinocchio", "urdf"],
+        compare_option("--joint-order", help="Column order of --export."),
     ] = "pinocchio",
-    atol: Annotated[float, compare_option("--atol", help="Absolute tolerance.")] = 1e-6,
-    rtol: Annotated[float, compare_option("--rtol", help="Relative tolerance.")] = 1e-6,
+    atol: Atol = None,
+    rtol: Rtol = None,
 ) -> int:
-    """Compare your Jacobians with jacob's and diagnose convention mistakes."""
-    from jacobcli.errors import UsageError
+    """Compare your Jacobians with jacob's and diagnose convention mistakes.
 
+    The frame and reference default to what the file declares, else the leaf link and
+    local-world-aligned; --atol and --rtol default to 1e-6.
+    """
     if (jacobian is None) == (export is None):
         raise UsageError("pass exactly one of --jacobian FILE (compare) and --export FILE")
-    if atol < 0 or rtol < 0:
-        raise UsageError("--atol and --rtol must be non-negative")
+    atol = 1e-6 if atol is None else atol
+    rtol = 1e-6 if rtol is None else rtol
+    frame_name = runtime.single_frame(common)
+    reference_text = common.reference
     robot = runtime.load_robot(common)
     if export is not None:
         return _export(robot, common, export, frame_name, reference_text, rows, joint_order)

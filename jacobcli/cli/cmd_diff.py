@@ -6,9 +6,9 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from jacobcli.cli import runtime
-from jacobcli.cli.common_args import check_samples
-from jacobcli.cli.options import CommonArgs
+from jacobcli import bounds
+from jacobcli.cli import options, runtime
+from jacobcli.cli.options import CommonArgs, bounded
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import Robot
@@ -17,6 +17,7 @@ INPUT = "Input"
 DIFF = "Diff"
 OUTPUT = "Output"
 FORMATS = ("table", "json", "concise", "github")
+DEFAULT_SAMPLES = 20
 
 
 def load_revision(location: str, common: CommonArgs) -> Robot:
@@ -34,88 +35,25 @@ def load_revision(location: str, common: CommonArgs) -> Robot:
 
 
 def diff_command(
-    old: Annotated[str, typer.Argument(help="Old description: a path or git:REV:path.")],
-    new: Annotated[str, typer.Argument(help="New description: a path or git:REV:path.")],
-    xacro: Annotated[
-        bool | None,
-        typer.Option("--xacro/--no-xacro", help="Force xacro on or off.", rich_help_panel=INPUT),
-    ] = None,
-    xacro_arg: Annotated[
-        list[str] | None,
-        typer.Option(
-            "--xacro-arg",
-            metavar="NAME:=VALUE",
-            help="xacro argument name:=value.",
-            rich_help_panel=INPUT,
-        ),
-    ] = None,
-    package: Annotated[
-        list[str] | None,
-        typer.Option(
-            "--package",
-            metavar="NAME=DIR",
-            help="Package location NAME=DIR.",
-            rich_help_panel=INPUT,
-        ),
-    ] = None,
-    package_path: Annotated[
-        list[str] | None,
-        typer.Option(
-            "--package-path",
-            metavar="DIR",
-            help="Directory with package.xml.",
-            rich_help_panel=INPUT,
-        ),
-    ] = None,
-    root_joint: Annotated[
-        str,
-        typer.Option("--root-joint", help="fixed, free-flyer or planar.", rich_help_panel=INPUT),
-    ] = "fixed",
-    mimic: Annotated[
-        bool, typer.Option("--mimic/--no-mimic", help="Honour mimic joints.", rich_help_panel=INPUT)
-    ] = True,
-    untrusted: Annotated[
-        bool, typer.Option("--untrusted", help="Refuse xacro.", rich_help_panel=INPUT)
-    ] = False,
-    override: Annotated[
-        list[str] | None,
-        typer.Option(
-            "--override",
-            metavar="NAME.FIELD=VALUE",
-            help="What-if edit of NEW only (repeatable): diff a file with its edited self.",
-            rich_help_panel=INPUT,
-        ),
-    ] = None,
-    frame: Annotated[
-        list[str] | None,
-        typer.Option(
-            "--frame",
-            "-f",
-            metavar="FRAME",
-            help="Only these frames (repeatable).",
-            rich_help_panel=DIFF,
-        ),
-    ] = None,
-    reference: Annotated[
-        str,
-        typer.Option("--reference", "-r", help="Jacobian reference frame.", rich_help_panel=DIFF),
-    ] = "local-world-aligned",
-    samples: Annotated[
-        int,
-        typer.Option(
-            "--samples", "-n", help="Random configurations (plus neutral).", rich_help_panel=DIFF
-        ),
-    ] = 20,
-    seed: Annotated[int, typer.Option("--seed", help="Random seed.", rich_help_panel=DIFF)] = 0,
+    old: Annotated[
+        str, typer.Argument(metavar="OLD", help="Old description: a path or git:REV:path.")
+    ],
+    new: Annotated[
+        str, typer.Argument(metavar="NEW", help="New description: a path or git:REV:path.")
+    ],
     max_pose_change: Annotated[
         float | None,
-        typer.Option(
-            "--max-pose-change", help="Fail above this frame move (m).", rich_help_panel=DIFF
+        bounded(
+            bounds.NON_NEGATIVE,
+            "--max-pose-change",
+            help="Fail above this frame move (m).",
+            rich_help_panel=DIFF,
         ),
     ] = None,
     max_rotation_change: Annotated[
         float | None,
-        typer.Option(
+        bounded(
+            bounds.NON_NEGATIVE,
             "--max-rotation-change",
             help="Fail above this frame rotation (rad).",
             rich_help_panel=DIFF,
@@ -123,47 +61,48 @@ def diff_command(
     ] = None,
     max_jacobian_change: Annotated[
         float | None,
-        typer.Option(
+        bounded(
+            bounds.NON_NEGATIVE,
             "--max-jacobian-change",
             help="Fail above this Jacobian entry change.",
             rich_help_panel=DIFF,
         ),
     ] = None,
-    output_format: Annotated[
-        str,
-        typer.Option(
-            "--format", "-F", help="table, json, concise or github.", rich_help_panel=OUTPUT
-        ),
-    ] = "table",
-    json_flag: Annotated[
-        bool, typer.Option("--json", help="Shorthand for --format json.", rich_help_panel=OUTPUT)
-    ] = False,
-    color: Annotated[
-        str, typer.Option("--color", help="auto, always or never.", rich_help_panel=OUTPUT)
-    ] = "auto",
+    xacro: options.Xacro = None,
+    xacro_arg: options.XacroArg = [],  # noqa: B006 - Typer needs a list default
+    xacro_env: options.XacroEnv = [],  # noqa: B006
+    package: options.Package = [],  # noqa: B006
+    package_path: options.PackagePath = [],  # noqa: B006
+    root_joint: options.RootJointOption = None,
+    mimic: options.Mimic = None,
+    untrusted: options.Untrusted = False,
+    override: options.Override = [],  # noqa: B006
+    frame: options.Frames = [],  # noqa: B006
+    reference: options.ReferenceOption = None,
+    samples: options.Samples = None,
+    seed: options.Seed = None,
+    output_format: options.format_option(FORMATS) = "table",  # type: ignore[valid-type]
+    json_flag: options.JsonFlag = False,
+    color: options.ColorOption = "auto",
 ) -> int:
-    """Report joints/links added, removed, renamed or changed, and how far every frame moves."""
+    """Report joints/links added, removed, renamed or changed, and how far every frame moves.
+
+    Frames are compared at the neutral configuration and 20 seeded random ones (--samples).
+    """
     import sys
 
-    from jacobcli.errors import UsageError
     from jacobcli.output.envelope import input_block, make_envelope
     from jacobcli.output.render_diff import diff_json, render_diff, write_findings
 
     fmt = "json" if json_flag else output_format
-    if fmt not in FORMATS:
-        raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{fmt}'")
-    if samples < 0:
-        raise UsageError("--samples must be >= 0")
-    check_samples("--samples", samples)
-    if any(
-        g is not None and g < 0 for g in (max_pose_change, max_rotation_change, max_jacobian_change)
-    ):
-        raise UsageError("gates must be non-negative")
+    samples = DEFAULT_SAMPLES if samples is None else samples
+    seed = seed or 0
     common = CommonArgs(
         xacro=xacro,
-        xacro_args=tuple(xacro_arg or ()),
-        packages=tuple(package or ()),
-        package_paths=tuple(package_path or ()),
+        xacro_args=tuple(xacro_arg),
+        xacro_env=tuple(xacro_env),
+        packages=tuple(package),
+        package_paths=tuple(package_path),
         root_joint=root_joint,
         mimic=mimic,
         untrusted=untrusted,
@@ -177,7 +116,7 @@ def diff_command(
 
         parse_overrides(override)  # refused before any loading (exit 2)
     old_robot = load_revision(old, common)
-    new_robot = load_revision(new, common._replace(overrides=tuple(override or ())))
+    new_robot = load_revision(new, common._replace(overrides=tuple(override)))
     from jacobcli.api.comparing import diff, diff_violations  # after loading: numpy
     from jacobcli.api.robot import Robot
 
@@ -191,7 +130,7 @@ def diff_command(
         samples=samples,
         seed=seed,
         reference=ref,
-        frames=tuple(frame or ()),
+        frames=tuple(frame),
     )
     violations = diff_violations(
         result,
@@ -220,7 +159,7 @@ def diff_command(
     elif fmt in ("concise", "github"):
         write_findings(sys.stdout, fmt, result, violations)
     else:
-        console = runtime.stdout_console(common._replace(overrides=tuple(override or ())))
+        console = runtime.stdout_console(common._replace(overrides=tuple(override)))
         render_diff(console, result, violations)
     return 1 if violations else 0
 

@@ -6,32 +6,30 @@ from typing import Annotated
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import Atol, CommonArgs, Rtol, bounded, shared_options
 
 DEFAULT_SAMPLES = 24
 
 
-@shared_options(frame=True, configuration=True, default_samples=DEFAULT_SAMPLES)
+@shared_options()
 def fd_check_command(
     common: CommonArgs,
     eps: Annotated[
         float | None,
-        typer.Option("--eps", help="Central-difference step (default 1e-5).", show_default=False),
+        bounded(
+            bounds.STEP,
+            "--eps",
+            help="Central-difference step (default 1e-5).",
+            show_default=False,
+        ),
     ] = None,
     eps_sweep: Annotated[
         bool, typer.Option("--eps-sweep", help="Also print the error for steps 1e-1 .. 1e-10.")
     ] = False,
-    atol: Annotated[
-        float | None,
-        typer.Option("--atol", help="Absolute tolerance (default 1e-6).", show_default=False),
-    ] = None,
-    rtol: Annotated[
-        float | None,
-        typer.Option(
-            "--rtol", help="Relative tolerance, times max |J| (default 1e-5).", show_default=False
-        ),
-    ] = None,
+    atol: Atol = None,
+    rtol: Rtol = None,
     cross_parser: Annotated[
         bool,
         typer.Option(
@@ -46,7 +44,10 @@ def fd_check_command(
         ),
     ] = True,
 ) -> int:
-    """Check a frame Jacobian against finite differences; exit 1 when it is wrong."""
+    """Check a frame Jacobian against finite differences; exit 1 when it is wrong.
+
+    Without --q, --joint or --q-file, 24 seeded random configurations are checked (--samples).
+    """
     from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
     step = DEFAULT_EPS if eps is None else eps

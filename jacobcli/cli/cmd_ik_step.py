@@ -3,20 +3,29 @@
 from __future__ import annotations
 
 from functools import partial
-from typing import Annotated
+from typing import Annotated, Literal
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import (
+    CommonArgs,
+    LengthScale,
+    RankTol,
+    Task,
+    bounded,
+    shared_options,
+)
 
 TARGET = "Target"
 SOLVER = "Solver"
 target_option = partial(typer.Option, rich_help_panel=TARGET)
 solver_option = partial(typer.Option, rich_help_panel=SOLVER)
+SOLVER_PANEL = {"rich_help_panel": SOLVER}
 
 
-@shared_options(frame=True, configuration=True)
+@shared_options()
 def ik_step_command(
     common: CommonArgs,
     twist: Annotated[
@@ -43,25 +52,18 @@ def ik_step_command(
             "--target-quat", metavar="X,Y,Z,W", help="Target orientation quaternion x,y,z,w."
         ),
     ] = None,
-    gain: Annotated[float, solver_option("--gain", help="Pose error gain (1/s).")] = 1.0,
-    task: Annotated[
-        str | None,
-        solver_option(
-            "--task",
-            "-t",
-            help="Task rows: all, linear, angular, vx,vy,... (default: linear for a "
-            "position-only target, else all).",
-        ),
-    ] = None,
+    gain: Annotated[
+        float, bounded(bounds.NON_NEGATIVE, "--gain", help="Pose error gain (1/s).", **SOLVER_PANEL)
+    ] = 1.0,
+    task: Task = None,
     task_weights: Annotated[
         str | None,
         solver_option("--task-weights", metavar="W1,W2,...", help="One weight per task row."),
     ] = None,
-    length_scale: Annotated[
-        float | None,
-        solver_option("--length-scale", help="Metres: angular rows times L."),
-    ] = None,
-    damping: Annotated[float, solver_option("--damping", help="DLS damping lambda.")] = 1e-3,
+    length_scale: LengthScale = None,
+    damping: Annotated[
+        float, bounded(bounds.NON_NEGATIVE, "--damping", help="DLS damping lambda.", **SOLVER_PANEL)
+    ] = 1e-3,
     adaptive_damping: Annotated[
         bool,
         solver_option(
@@ -72,23 +74,43 @@ def ik_step_command(
     ] = False,
     damping_epsilon: Annotated[
         float,
-        solver_option("--damping-epsilon", help="Adaptive damping threshold epsilon."),
+        bounded(
+            bounds.POSITIVE,
+            "--damping-epsilon",
+            help="Adaptive damping threshold epsilon.",
+            **SOLVER_PANEL,
+        ),
     ] = 0.05,
     damping_max: Annotated[
         float,
-        solver_option("--damping-max", help="Adaptive damping lambda_max."),
+        bounded(
+            bounds.NON_NEGATIVE,
+            "--damping-max",
+            help="Adaptive damping lambda_max.",
+            **SOLVER_PANEL,
+        ),
     ] = 0.1,
     nullspace: Annotated[
-        str | None,
-        solver_option("--nullspace", help="Secondary task in the null space: mid-range."),
+        Literal["mid-range"] | None,
+        solver_option("--nullspace", help="Secondary task in the null space."),
     ] = None,
     nullspace_gain: Annotated[
         float,
-        solver_option("--nullspace-gain", help="Secondary task gain (1/s)."),
+        bounded(
+            bounds.NON_NEGATIVE,
+            "--nullspace-gain",
+            help="Secondary task gain (1/s).",
+            **SOLVER_PANEL,
+        ),
     ] = 1.0,
     dt: Annotated[
         float,
-        solver_option("--dt", help="Step duration (s): q_next = integrate(q, qdot dt)."),
+        bounded(
+            bounds.POSITIVE,
+            "--dt",
+            help="Step duration (s): q_next = integrate(q, qdot dt).",
+            **SOLVER_PANEL,
+        ),
     ] = 0.01,
     respect_velocity_limits: Annotated[
         bool,
@@ -99,13 +121,23 @@ def ik_step_command(
     ] = False,
     iterations: Annotated[
         int,
-        solver_option("--iterations", help="Resolved-rate loop: at most K steps."),
+        bounded(
+            bounds.ITERATIONS,
+            "--iterations",
+            help="Resolved-rate loop: at most K steps.",
+            **SOLVER_PANEL,
+        ),
     ] = 1,
     tol: Annotated[
         float,
-        solver_option("--tol", help="Stop when the task pose error norm is below this."),
+        bounded(
+            bounds.POSITIVE,
+            "--tol",
+            help="Stop when the task pose error norm is below this.",
+            **SOLVER_PANEL,
+        ),
     ] = 1e-4,
-    rank_tol: Annotated[float, solver_option("--rank-tol", help="Relative rank tolerance.")] = 1e-6,
+    rank_tol: RankTol = 1e-6,
 ) -> int:
     """One velocity IK step toward a twist or pose: qdot, q_next, tracking, gains, limits."""
     import numpy as np
@@ -118,8 +150,6 @@ def ik_step_command(
         raise UsageError(
             "give exactly one target: --twist, or --target-xyz/--target-rpy/--target-quat"
         )
-    if dt <= 0 or damping < 0 or tol <= 0:
-        raise UsageError("--dt and --tol must be positive and --damping non-negative")
     if task is None:
         # A target position alone asks for no orientation: do not hold the current one.
         position_only = target_xyz is not None and target_rpy is None and target_quat is None

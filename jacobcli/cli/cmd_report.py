@@ -6,24 +6,22 @@ from typing import Annotated
 
 import typer
 
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import (
+    CommonArgs,
+    LengthScale,
+    NearSingular,
+    Output,
+    Task,
+    shared_options,
+)
 
 REPORT = "Report"
 
 
-@shared_options(frame=True, multiple_frames=True, configuration=True, output=False)
+@shared_options(output=False)
 def report_command(
     common: CommonArgs,
-    output: Annotated[
-        str,
-        typer.Option(
-            "--output",
-            "-o",
-            metavar="FILE",
-            help="Where to write the page (- for stdout).",
-            rich_help_panel=REPORT,
-        ),
-    ] = "report.html",
+    output: Output = None,
     against: Annotated[
         str | None,
         typer.Option(
@@ -33,22 +31,9 @@ def report_command(
             rich_help_panel=REPORT,
         ),
     ] = None,
-    task: Annotated[
-        str,
-        typer.Option("--task", "-t", help="svd task rows (as jacob svd).", rich_help_panel=REPORT),
-    ] = "all",
-    length_scale: Annotated[
-        float | None,
-        typer.Option(
-            "--length-scale", help="svd: angular rows times L (m).", rich_help_panel=REPORT
-        ),
-    ] = None,
-    near_singular: Annotated[
-        float,
-        typer.Option(
-            "--near-singular", help="Near-singular below this sigma_min.", rich_help_panel=REPORT
-        ),
-    ] = 1e-2,
+    task: Task = None,
+    length_scale: LengthScale = None,
+    near_singular: NearSingular = 1e-2,
     check: Annotated[
         bool,
         typer.Option(
@@ -69,13 +54,14 @@ def report_command(
     from jacobcli.numerics.tasks import make_task
 
     svd = SvdSettings(
-        task=make_task(task, None, length_scale),
+        task=make_task(task or "all", None, length_scale),
         rank_tol=DEFAULT_RANK_TOL,
         rank_atol=DEFAULT_ABS_TOL,
         near_singular=near_singular,
         generic_samples=GENERIC_SAMPLES,
     )
-    return run(common, ReportArgs(output=output, against=against, svd=svd, check=check))
+    page = "report.html" if output is None else str(output)
+    return run(common, ReportArgs(output=page, against=against, svd=svd, check=check))
 
 
 def register(app: typer.Typer) -> None:

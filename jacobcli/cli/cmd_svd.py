@@ -6,62 +6,59 @@ from typing import Annotated
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.common_args import check_samples
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import (
+    CommonArgs,
+    LengthScale,
+    NearSingular,
+    RankTol,
+    ShowAll,
+    Task,
+    bounded,
+    shared_options,
+)
 
-TASK_HELP = "Task rows: all, linear, angular or a list such as vx,vy,wz."
 
-
-@shared_options(frame=True, configuration=True)
+@shared_options()
 def svd_command(
     common: CommonArgs,
-    task: Annotated[str, typer.Option("--task", "-t", help=TASK_HELP)] = "all",
+    task: Task = None,
     weights: Annotated[
         str | None,
         typer.Option(
             "--weights", metavar="W1,W2,...", help="One positive weight per task row: w1,w2,..."
         ),
     ] = None,
-    length_scale: Annotated[
-        float | None,
-        typer.Option("--length-scale", help="Metres: angular rows are multiplied by L."),
-    ] = None,
-    rank_tol: Annotated[
-        float,
-        typer.Option(
-            "--rank-tol", help="Relative rank tolerance: sigma counts if > tol*sigma_max."
-        ),
-    ] = 1e-6,
+    length_scale: LengthScale = None,
+    rank_tol: RankTol = 1e-6,
     rank_atol: Annotated[
-        float, typer.Option("--rank-atol", help="Absolute floor of the rank threshold.")
+        float,
+        bounded(bounds.NON_NEGATIVE, "--rank-atol", help="Absolute floor of the rank threshold."),
     ] = 1e-10,
     generic_samples: Annotated[
         int,
-        typer.Option("--generic-samples", help="Random samples estimating the generic rank."),
+        bounded(
+            bounds.POSITIVE_SAMPLES,
+            "--generic-samples",
+            help="Random samples estimating the generic rank.",
+        ),
     ] = 32,
-    near_singular: Annotated[
-        float,
-        typer.Option("--near-singular", help="Near-singular when sigma_min is below this."),
-    ] = 1e-2,
+    near_singular: NearSingular = 1e-2,
     min_sigma: Annotated[
         float | None,
-        typer.Option("--min-sigma", help="Gate: exit 1 if sigma_min < S at any configuration."),
-    ] = None,
-    show_all: Annotated[
-        bool,
-        typer.Option(
-            "--all", help="List every configuration (default: the ten worst; JSON has all)."
+        bounded(
+            bounds.NON_NEGATIVE,
+            "--min-sigma",
+            help="Gate: exit 1 if sigma_min < S at any configuration.",
         ),
-    ] = False,
+    ] = None,
+    show_all: ShowAll = False,
 ) -> int:
     """Singular values of the task Jacobian, rank against the generic rank, directions."""
-    from jacobcli.errors import UsageError
     from jacobcli.numerics.tasks import MIXED_UNITS_WARNING, make_task, parse_numbers
 
-    if generic_samples < 1:
-        raise UsageError("--generic-samples must be at least 1")
-    check_samples("--generic-samples", generic_samples)
+    task = task or "all"
     spec = make_task(task, parse_numbers(weights, "--weights") if weights else None, length_scale)
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(common)
     # Imported after loading: a refused file costs no Pinocchio import.

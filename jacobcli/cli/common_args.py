@@ -7,21 +7,23 @@
 from __future__ import annotations
 
 import os
+import sys
 from pathlib import Path
 from typing import Any, NamedTuple
 
+from jacobcli import bounds
 from jacobcli.cli import budget
 from jacobcli.errors import UsageError
 
-MAX_SAMPLES = 100_000
-"""The most random configurations a command draws: more is a typo (``-n 100000000``) that
-would run for minutes and hold gigabytes; use ``--q-file`` for large batches (streamed)."""
+MAX_SAMPLES = bounds.MAX_SAMPLES
+DEPRECATED_CONFIG = (
+    "--config (-c) NAME is deprecated: use --at NAME (--config will name a configuration file)"
+)
 
 
 def check_samples(option: str, count: int) -> None:
-    """Refuse a sample count above :data:`MAX_SAMPLES` (a usage error naming ``option``)."""
-    if count > MAX_SAMPLES:
-        raise UsageError(f"{option} must be at most {MAX_SAMPLES}, got {count}")
+    """Refuse a sample count outside :data:`jacobcli.bounds.SAMPLES` (naming ``option``)."""
+    bounds.SAMPLES.check(count, option)
 
 
 class CommonArgs(NamedTuple):
@@ -33,12 +35,14 @@ class CommonArgs(NamedTuple):
     xacro_env: tuple[str, ...] = ()
     packages: tuple[str, ...] = ()
     package_paths: tuple[str, ...] = ()
-    root_joint: str = "fixed"
-    mimic: bool = True
+    root_joint: str | None = None
+    """None: not given (``fixed``, or the configured robot's for ``check``)."""
+    mimic: bool | None = None
     untrusted: bool = False
     overrides: tuple[str, ...] = ()
     frames: tuple[str, ...] = ()
-    reference: str = "local-world-aligned"
+    reference: str | None = None
+    """None: not given (local-world-aligned, or what a compared file declares)."""
     q: str | None = None
     joints: tuple[str, ...] = ()
     q_file: Path | None = None
@@ -76,8 +80,8 @@ class CommonArgs(NamedTuple):
             xacro_env=self.xacro_env,
             packages=self.packages,
             package_paths=self.package_paths,
-            root_joint=self.root_joint,
-            mimic=self.mimic,
+            root_joint=self.root_joint or "fixed",
+            mimic=True if self.mimic is None else self.mimic,
             untrusted=untrusted,
             overrides=parse_overrides(self.overrides),
         )
@@ -113,9 +117,9 @@ class CommonArgs(NamedTuple):
         from jacobcli.kinematics.reference import Reference
 
         try:
-            return Reference.parse(self.reference)
+            return Reference.parse(self.reference or "local-world-aligned")
         except ValueError as error:
-            raise UsageError(str(error)) from error
+            raise UsageError(f"--reference: {error}") from error
 
 
 def or_list(names: tuple[str, ...]) -> str:
@@ -129,30 +133,29 @@ def common_from(
     """The :class:`CommonArgs` of the shared options' values as Typer passed them.
 
     ``path`` is the positional input; ``--urdf`` may repeat it but not contradict it;
-    ``formats`` are the ``--format`` values the command accepts.
+    ``formats`` are the ``--format`` values the command accepts (Typer checked choices and
+    ranges already). The deprecated ``--config NAME`` is ``--at NAME``, with a note on stderr.
 
     Raises:
-        UsageError: Two different inputs, or an out-of-range ``--format``, ``--samples``,
-            ``--seed`` or ``--color``.
+        UsageError: Two different inputs, or ``--at`` and ``--config`` disagreeing.
     """
     urdf = values.get("urdf")
     if urdf and path and urdf != path:
         raise UsageError(f"two inputs given: '{path}' and --urdf '{urdf}'")
-    fmt = "json" if values.get("json_flag") else values.get("format", "table")
+    fmt = "json" if values.get("json_flag") else values.get("format") or formats[0]
     if fmt not in formats:
         raise UsageError(f"--format must be {or_list(formats)}, got '{fmt}'")
-    for name in ("samples", "seed"):  # checked here: bounds on the option would cost pydantic
-        if (values.get(name) or 0) < 0:
-            raise UsageError(f"--{name} must be >= 0, got {values[name]}")
-    check_samples("--samples", values.get("samples") or 0)
-    color = values.get("color", "auto")
-    if color not in ("auto", "always", "never"):
-        raise UsageError(f"--color must be auto, always or never, got '{color}'")
     overrides = tuple(values.get("override", ()))
     if overrides:  # refused before any loading (exit 2)
         from jacobcli.loading.overrides import parse_overrides
 
         parse_overrides(overrides)
+    keyword, deprecated = values.get("at"), values.get("config")
+    if deprecated is not None:
+        sys.stderr.write(f"jacob: warning: {DEPRECATED_CONFIG}\n")
+        if keyword is not None and keyword != deprecated:
+            raise UsageError(f"--at {keyword} and --config {deprecated} disagree")
+        keyword = deprecated
     return CommonArgs(
         location=urdf or path,
         xacro=values.get("xacro"),
@@ -160,20 +163,20 @@ def common_from(
         xacro_env=tuple(values.get("xacro_env", ())),
         packages=tuple(values.get("package", ())),
         package_paths=tuple(values.get("package_path", ())),
-        root_joint=values.get("root_joint", "fixed"),
-        mimic=values.get("mimic", True),
+        root_joint=values.get("root_joint"),
+        mimic=values.get("mimic"),
         untrusted=values.get("untrusted", False),
         overrides=overrides,
         frames=tuple(values.get("frame", ())),
-        reference=values.get("reference", "local-world-aligned"),
+        reference=values.get("reference"),
         q=values.get("q"),
         joints=tuple(values.get("joint", ())),
         q_file=values.get("q_file"),
-        config=values.get("config", "neutral"),
+        config=keyword or "neutral",
         samples=values.get("samples"),
-        seed=values.get("seed", 0),
+        seed=values.get("seed") or 0,
         degrees=values.get("degrees", False),
         strict_limits=values.get("strict_limits", False),
         format=fmt,
-        color=color,
+        color=values.get("color", "auto"),
     )

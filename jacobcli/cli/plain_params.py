@@ -1,5 +1,9 @@
 """Plain value coercion for jacob's simple option types, so running a command skips pydantic.
 
+Numbers are parsed by :mod:`jacobcli.bounds` (``1_0`` and ``5.0`` are not integers) and, for
+an option declared with a bound (:func:`jacobcli.cli.options.bounded`), checked against it in
+the bound's words, so a number is refused the same way from every source.
+
 Typer 0.29 coerces every option value through a pydantic ``TypeAdapter``: the first command
 option parsed imports pydantic (~65 ms, a quarter of a Pinocchio command's start-up). jacob's
 options are ``str``, ``int``, ``float``, ``bool``, ``Path`` and lists of them, with no parser,
@@ -12,20 +16,20 @@ to Typer's own pydantic coercer, so results and error messages are Typer's. Othe
 from __future__ import annotations
 
 import os
-import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, get_args, get_origin
+from typing import Any, Literal, get_args, get_origin
+
+from jacobcli import bounds
 
 try:
+    from typer._click.exceptions import BadParameter
     from typer._coercion import RuntimeParam, TypeDescriptor, build_runtime_param
 except ImportError:  # Typer < 0.29: Click's types, no pydantic
     RuntimeParam = None  # type: ignore[assignment,misc]
 
 _UNHANDLED = object()
-_INT_TEXT = re.compile(r"[+-]?[0-9]{1,18}", re.ASCII)
-_FLOAT_TEXT = re.compile(r"[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]{1,3})?", re.ASCII)
 
 # Typer's defaults for the flags that change coercion: a parameter setting any other value
 # (a parser, bounds, path checks) keeps Typer's coercer.
@@ -52,21 +56,11 @@ def _to_str(value: Any) -> Any:
 
 
 def _to_int(value: Any) -> Any:
-    if isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if isinstance(value, str) and _INT_TEXT.fullmatch(value):
-        return int(value)
-    return _UNHANDLED
+    return bounds.parse_int(value)  # a BadValue is worded by the option's bound
 
 
 def _to_float(value: Any) -> Any:
-    if isinstance(value, float):
-        return value
-    if isinstance(value, int) and not isinstance(value, bool):
-        return float(value)
-    if isinstance(value, str) and _FLOAT_TEXT.fullmatch(value):
-        return float(value)
-    return _UNHANDLED
+    return bounds.parse_float(value)
 
 
 def _to_bool(value: Any) -> Any:
@@ -100,13 +94,37 @@ def _list_of(convert: Callable[[Any], Any]) -> Callable[[Any], Any]:
     return convert_all
 
 
+CHOICE_ALIASES = {"lwa": "local-world-aligned"}
+"""Other spellings a choice accepts (besides any case and ``_`` for ``-``)."""
+
+
+def _choice_of(choices: tuple[str, ...]) -> Callable[[Any], Any]:
+    """A converter to one of ``choices`` (a ``Literal`` option), in jacob's words."""
+
+    def convert(value: Any) -> Any:
+        if value in choices:
+            return value
+        key = str(value).strip().lower().replace("_", "-")
+        key = CHOICE_ALIASES.get(key, key)
+        if key in choices:
+            return key
+        names = ", ".join(choices[:-1]) + " or " + choices[-1] if len(choices) > 1 else choices[0]
+        raise bounds.BadValue(f"expected {names}, got {value!r}")
+
+    return convert
+
+
 def converter_for(annotation: Any, parameter_info: Any) -> Callable[[Any], Any] | None:
     """The plain converter for a parameter, or None when Typer's coercer must stay."""
     if any(getattr(parameter_info, flag, None) != value for flag, value in _DEFAULT_FLAGS.items()):
         return None
     if get_origin(annotation) is list:
         (item,) = get_args(annotation)
+        if get_origin(item) is Literal:
+            return _list_of(_choice_of(get_args(item)))
         return _list_of(_CONVERTERS[item]) if item in _CONVERTERS else None
+    if get_origin(annotation) is Literal and all(isinstance(c, str) for c in get_args(annotation)):
+        return _choice_of(get_args(annotation))
     return _CONVERTERS.get(annotation)
 
 
@@ -120,10 +138,20 @@ if RuntimeParam is not None:
         convert: Callable[[Any], Any]
 
         def _coerce_value(self, value: Any, param: Any, ctx: Any) -> Any:
-            converted = self.convert(value)
+            bound = bound_of(param)
+            try:  # a bounded number is converted and checked by its bound, in its words
+                converted = self.convert(value) if bound is None else bound.convert(value)
+            except bounds.BadValue as error:
+                raise BadParameter(str(error), ctx=ctx, param=param) from None
             if converted is not _UNHANDLED:
                 return converted
             return build_runtime_param(self.descriptor)._coerce_value(value, param=param, ctx=ctx)
+
+
+def bound_of(param: Any) -> bounds.Bound | None:
+    """The :class:`~jacobcli.bounds.Bound` a numeric option declares (see ``options.bounded``)."""
+    info = getattr(getattr(param, "type_descriptor", None), "parameter_info", None)
+    return getattr(getattr(info, "callback", None), "bound", None)
 
 
 def install_parameter(param: Any) -> Any:

@@ -7,6 +7,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 from jacobcli.cli.options import CommonArgs
+from jacobcli.errors import ConfigurationError, UsageError
 
 NO_DEGREES_OF_FREEDOM = (
     "frame '{name}' is moved by no joint (no degrees of freedom): its Jacobian is zero in "
@@ -37,6 +38,17 @@ def load_robot(common: CommonArgs) -> Robot:
     return robot
 
 
+def single_frame(common: CommonArgs) -> str | None:
+    """The one ``--frame`` of a command about one frame (None: not given).
+
+    Raises:
+        UsageError: ``--frame`` was given more than once.
+    """
+    if len(common.frames) > 1:
+        raise UsageError(f"this command takes one --frame, got {len(common.frames)}")
+    return common.frame
+
+
 def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) -> FrameRef | None:
     """The ``--frame`` (or the unique leaf link when omitted and ``required``).
 
@@ -44,8 +56,9 @@ def resolve_frame(robot: Robot, common: CommonArgs, *, required: bool = True) ->
     the JSON ``warnings`` and ``frame.note``): its Jacobian is zero, so a rank of 0, a
     manipulability of 1.0 (the empty product) or a zero IK step say nothing about it.
     """
-    if common.frame is not None:
-        frame = robot.frame(common.frame)
+    name = single_frame(common)
+    if name is not None:
+        frame = robot.frame(name)
     elif required:
         frame = robot.default_frame()
     else:
@@ -67,7 +80,6 @@ def configurations(
     robot: Robot, common: CommonArgs, *, default_samples: int = 0
 ) -> ResolvedConfigurations:
     """The configurations the shared options ask for (errors name the robot file)."""
-    from jacobcli.errors import ConfigurationError
     from jacobcli.kinematics.configuration import resolve_configurations
 
     try:
