@@ -308,7 +308,6 @@ def test_outside_limits_warns_or_fails_when_strict(planar) -> None:
         (["--joint", "nope=1"], "no joint named 'nope'"),
         (["--joint", "joint1"], "--joint expects NAME=VALUE"),
         (["--joint", "joint1=inf"], "not finite"),
-        (["--config", "sideways"], "unknown configuration keyword 'sideways'"),
         (["--joint", "joint1=4", "--strict-limits"], "outside the limits"),
     ],
 )

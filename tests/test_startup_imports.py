@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 from conftest import IMPORT_PROBE, hang_guard, run_import_probe
 
+from jacobcli.bounds import BadValue
 from jacobcli.cli import plain_params
 
 SAMPLES = Path(__file__).resolve().parents[1] / "sample_urdfs"
@@ -87,7 +88,10 @@ def test_plain_coercion_agrees_with_typers_pydantic_coercion(
     adapter = TypeAdapter(annotation)
     handled = 0
     for text in texts:
-        converted = convert(text)
+        try:
+            converted = convert(text)
+        except BadValue:
+            continue  # refused in jacob's words (stricter than pydantic: 1_0 and 5.0 are no ints)
         if converted is plain_params._UNHANDLED:
             continue  # Typer's own coercer decides (and words the error)
         handled += 1
@@ -109,7 +113,7 @@ def test_parameters_with_checks_keep_typers_coercer() -> None:
     assert plain_params.converter_for(list[int], OptionInfo()) is not None
 
 
-def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
+def test_values_plain_coercion_refuses_get_the_bounds_wording() -> None:
     done = subprocess.run(
         [sys.executable, "-m", "jacobcli", "inspect", str(SAMPLES / "arm7.urdf"), "-n", "abc"],
         capture_output=True,
@@ -118,7 +122,7 @@ def test_values_plain_coercion_refuses_get_typers_error_message() -> None:
     )
     assert done.returncode == 2
     assert "Invalid value for '--samples' / '-n'" in done.stderr
-    assert "valid int" in done.stderr  # "valid integer" or "valid int.": Typer's own words
+    assert "expected an integer from 0 to 100000, got 'abc'" in done.stderr  # one wording
 
 
 def test_jacob_owns_its_process_with_one_openblas_thread_unless_told() -> None:

@@ -347,7 +347,7 @@ def test_xacro_timeout_from_the_environment() -> None:
     assert limits.memory_bytes == DEFAULT_XACRO_LIMITS.memory_bytes
     assert xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": "0.2"}).cpu_seconds == 1
     for bad in ("0", "-3", "nan", "inf", "soon"):
-        with pytest.raises(UsageError, match="JACOB_XACRO_TIMEOUT expects a positive number"):
+        with pytest.raises(UsageError, match="JACOB_XACRO_TIMEOUT: expected a finite number > 0"):
             xacro_limits_from_environment({"JACOB_XACRO_TIMEOUT": bad})
 
 

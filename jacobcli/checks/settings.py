@@ -16,10 +16,10 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+from jacobcli import bounds
 from jacobcli.checks.selection import SelectorError, check_selector
 from jacobcli.checks.settings_model import RobotEntry, Settings
 from jacobcli.checks.settings_toml import find_config, load_config
-from jacobcli import bounds
 from jacobcli.checks.settings_values import bounded, parse_severity, parse_size, split_list
 from jacobcli.errors import SettingsError
 from jacobcli.kinematics.reference import Reference

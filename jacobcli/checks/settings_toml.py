@@ -13,9 +13,9 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from jacobcli import bounds
 from jacobcli.checks.model import Severity
 from jacobcli.checks.settings_model import RobotEntry, Settings
-from jacobcli import bounds
 from jacobcli.checks.settings_values import (
     bounded,
     parse_severity,

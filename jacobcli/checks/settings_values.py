@@ -35,7 +35,7 @@ MAX_SIZE = bounds.MAX_MEMORY_MIB * 1024**2
 
 
 def parse_size(text: str | int) -> int:
-    """Bytes from ``4294967296``, ``4G``, ``4GiB``, ``512M``, ``512MB``: positive, at most 16 TiB."""
+    """Bytes from ``4294967296``, ``4G``, ``4GiB``, ``512M``, ``512MB``: positive, <= 16 TiB."""
     expected = "a size like 4G or 512M, at most 16T"
     if isinstance(text, int) and not isinstance(text, bool):
         value: float = text

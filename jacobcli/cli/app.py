@@ -1,77 +1,132 @@
-"""The Typer application: global options and the list of subcommands.
+"""The Typer application: global options and the static table of subcommands.
 
-Each subcommand lives in its own ``cmd_<name>`` module that imports only Typer at import time,
-and is imported and built only when used: ``jacob inspect`` builds one command, not nine.
-``jacob --help`` lists them all from what each module registers (name and help), without
-building any (Typer's introspection of nine signatures is most of the cost of ``--help``).
+Each subcommand lives in its own ``cmd_<name>`` module, imported and built only when used:
+``jacob inspect`` builds one command, not eleven, and ``jacob --help`` lists them all from
+:data:`COMMAND_TABLE` without importing any (Typer's introspection of eleven signatures is
+most of the cost of ``--help``).
 """
 
 from __future__ import annotations
 
 import importlib
 from collections.abc import Iterator, Mapping, MutableMapping
-from typing import Annotated, Any
+from typing import Annotated, Any, NamedTuple
 
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from jacobcli import __version__
+from jacobcli import __version__, bounds
 from jacobcli.cli import plain_params
 
-COMMANDS = {
-    "inspect": "cmd_inspect",
-    "svd": "cmd_svd",
-    "ik-step": "cmd_ik_step",
-    "torque": "cmd_torque",
-    "fd-check": "cmd_fd_check",
-    "compare": "cmd_compare",
-    "diff": "cmd_diff",
-    "report": "cmd_report",
-    "check": "cmd_check",
-    "rule": "cmd_rule",
-    "expand": "cmd_expand",
-}
-"""Subcommand name -> the ``jacobcli.cli`` module whose ``register(app)`` adds it."""
-COMMAND_MODULES = tuple(COMMANDS.values())
+
+class CommandEntry(NamedTuple):
+    """One subcommand: its name, help, and where its function lives (imported when it runs)."""
+
+    name: str
+    module: str
+    """The ``jacobcli.cli`` module holding the command function."""
+    function: str
+    help: str
+    short_help: str | None = None
+
+
+COMMAND_TABLE = (
+    CommandEntry(
+        "inspect",
+        "cmd_inspect",
+        "inspect_command",
+        "Show the model, joints, tree, frames and a frame's Jacobian.",
+    ),
+    CommandEntry(
+        "svd",
+        "cmd_svd",
+        "svd_command",
+        "Where is the robot singular? SVD, rank, conditioning, directions.",
+        "Where is the robot singular? SVD, rank and conditioning.",
+    ),
+    CommandEntry(
+        "ik-step",
+        "cmd_ik_step",
+        "ik_step_command",
+        "One damped least-squares velocity IK step toward a twist or pose.",
+        "One damped least-squares IK step toward a twist or pose.",
+    ),
+    CommandEntry(
+        "torque",
+        "cmd_torque",
+        "torque_command",
+        "Joint torques of a wrench (and gravity) against effort limits.",
+    ),
+    CommandEntry(
+        "fd-check",
+        "cmd_fd_check",
+        "fd_check_command",
+        "Check a frame Jacobian against manifold finite differences.",
+    ),
+    CommandEntry(
+        "compare",
+        "cmd_compare",
+        "compare_command",
+        "Check a Jacobian computed elsewhere; diagnose its convention mistakes.",
+        "Check a Jacobian computed elsewhere; diagnose its mistakes.",
+    ),
+    CommandEntry(
+        "diff",
+        "cmd_diff",
+        "diff_command",
+        "Kinematic regression between two descriptions (files or git:REV:path).",
+        "Kinematic regression between two revisions of a robot.",
+    ),
+    CommandEntry(
+        "report",
+        "cmd_report",
+        "report_command",
+        "Write a self-contained HTML report of a robot's kinematics (tree, 3-D stick figure, "
+        "Jacobian, SVD, FD, check findings) at the reference configuration and --samples "
+        "seeded ones (default 200).",
+        "Write a self-contained HTML report of a robot's kinematics.",
+    ),
+    CommandEntry(
+        "check",
+        "cmd_check",
+        "check_command",
+        "Check robot descriptions and their Jacobians (the CI gate): exit 1 on findings.",
+        "Check robot descriptions and their Jacobians (the CI gate).",
+    ),
+    CommandEntry(
+        "rule", "cmd_rule", "rule_command", "Explain a jacob check rule, or list them all (--all)."
+    ),
+    CommandEntry(
+        "expand",
+        "cmd_expand",
+        "expand_command",
+        "Print the URDF jacob checks (xacro expanded), for debugging.",
+    ),
+)
+"""Every subcommand, in ``--help`` order. ``jacob --help`` lists them from this table alone;
+a command's module is imported only when that command is looked up (to run it or show its
+own ``--help``)."""
+COMMANDS = {entry.name: entry for entry in COMMAND_TABLE}
+COMMAND_MODULES = tuple(entry.module for entry in COMMAND_TABLE)
 
 
 def build_command(name: str) -> Any:
     """Import ``name``'s module and build its click command (simple options coerced plainly)."""
+    entry = COMMANDS[name]
     single = typer.Typer(
         add_completion=False, pretty_exceptions_enable=False, rich_markup_mode=None
     )
-    importlib.import_module(f"jacobcli.cli.{COMMANDS[name]}").register(single)
+    function = getattr(importlib.import_module(f"jacobcli.cli.{entry.module}"), entry.function)
+    single.command(entry.name, help=entry.help, short_help=entry.short_help)(function)
     command = typer.main.get_command(single)
-    if command.name != name:
-        raise RuntimeError(f"{COMMANDS[name]} registers '{command.name}', not '{name}'")
     plain_params.install([command])
     return command
 
 
-class _Registration:
-    """Stands in for the Typer app in ``register(app)``: records the command's name and help."""
-
-    def __init__(self) -> None:
-        self.name: str | None = None
-        self.settings: dict[str, Any] = {}
-
-    def command(self, name: str | None = None, **settings: Any) -> Any:
-        self.name, self.settings = name, settings
-        return lambda function: function
-
-
 def command_summary(name: str) -> TyperCommand:
     """A parameterless stand-in for ``name`` carrying its help, to list it in ``--help``."""
-    registration = _Registration()
-    importlib.import_module(f"jacobcli.cli.{COMMANDS[name]}").register(registration)
-    settings = registration.settings
-    return TyperCommand(
-        registration.name,
-        help=settings.get("help"),
-        short_help=settings.get("short_help"),
-        hidden=bool(settings.get("hidden", False)),
-        deprecated=bool(settings.get("deprecated", False)),
-    )
+    entry = COMMANDS[name]
+    return TyperCommand(entry.name, help=entry.help, short_help=entry.short_help)
 
 
 class LazyCommands(MutableMapping[str, Any]):
@@ -192,7 +247,36 @@ def build_app() -> typer.Typer:
                 help="Show the version and exit.",
             ),
         ] = None,
+        debug: Annotated[
+            bool,
+            typer.Option("--debug", help="Print the traceback of an error (also JACOB_DEBUG=1)."),
+        ] = False,
+        time_limit: Annotated[
+            float | None,
+            typer.Option(
+                "--time-limit",
+                metavar="SECONDS",
+                help="Wall-clock budget of the run (default 300; check: per file, "
+                f"--file-timeout; 0: none; also JACOB_TIME_LIMIT) [{bounds.TIME_LIMIT.describe()}]",
+                show_default=False,
+            ),
+        ] = None,
+        memory_limit: Annotated[
+            int | None,
+            typer.Option(
+                "--memory-limit",
+                metavar="MiB",
+                help="Address-space budget of the run (default 4096; 0: none; also "
+                f"JACOB_MEMORY_LIMIT) [{bounds.MEMORY_LIMIT_MIB.describe()}]",
+                show_default=False,
+            ),
+        ] = None,
     ) -> None:
-        """URDF Jacobian inspector and checker built on Pinocchio."""
+        """URDF Jacobian inspector and checker built on Pinocchio.
+
+        ``--debug``, ``--time-limit`` and ``--memory-limit`` work anywhere on the command line:
+        :func:`jacobcli.cli.main.main` takes them out before Typer parses the rest, so they are
+        declared here for ``jacob --help`` only.
+        """
 
     return app

@@ -22,7 +22,6 @@ call) is not interrupted, but every native call jacob makes is bounded by the in
 from __future__ import annotations
 
 import contextlib
-import math
 import os
 import resource
 import signal
@@ -32,6 +31,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from types import FrameType
 from typing import NamedTuple
 
+from jacobcli import bounds
 from jacobcli.errors import ResourceLimitError, UsageError
 
 MIB = 1024 * 1024
@@ -44,8 +44,7 @@ MEMORY_ENV = "JACOB_MEMORY_LIMIT"
 ALARM_REPEAT_SECONDS = 1.0
 PER_FILE_BUDGET_COMMANDS = ("check",)
 """Batch commands whose default wall clock is per file (``--file-timeout``), not per process."""
-MIN_MEMORY_LIMIT_MIB = 256
-"""Below this, numpy and Pinocchio cannot even be imported (OpenBLAS then fails oddly)."""
+MIN_MEMORY_LIMIT_MIB = bounds.MIN_MEMORY_LIMIT_MIB
 
 
 class Budget(NamedTuple):
@@ -96,14 +95,14 @@ def split_budget_arguments(
     left alone.
 
     Raises:
-        UsageError: A value is missing, not a number, negative or not finite.
+        UsageError: A value is missing or outside :data:`jacobcli.bounds.TIME_LIMIT` /
+            :data:`jacobcli.bounds.MEMORY_LIMIT_MIB` (naming the option or variable).
     """
     environ = os.environ if environ is None else environ
     values: dict[str, str] = {}
-    if environ.get(TIME_ENV, "").strip():
-        values[TIME_OPTION] = environ[TIME_ENV]
-    if environ.get(MEMORY_ENV, "").strip():
-        values[MEMORY_OPTION] = environ[MEMORY_ENV]
+    for variable in (TIME_ENV, MEMORY_ENV):
+        if environ.get(variable, "").strip():
+            values[variable] = environ[variable]
     rest: list[str] = []
     items = iter(args)
     for item in items:
@@ -122,26 +121,22 @@ def split_budget_arguments(
         values[name] = value
     command = next((item for item in rest if not item.startswith("-")), "")
     default_time = 0.0 if command in PER_FILE_BUDGET_COMMANDS else DEFAULT_TIME_LIMIT_SECONDS
-    time_seconds = _number(TIME_OPTION, values.get(TIME_OPTION), default_time)
-    memory = _number(MEMORY_OPTION, values.get(MEMORY_OPTION), DEFAULT_MEMORY_LIMIT_MIB)
-    if memory != int(memory) or 0 < memory < MIN_MEMORY_LIMIT_MIB:
-        raise UsageError(
-            f"{MEMORY_OPTION} expects 0 (unlimited) or a whole number of MiB of at least "
-            f"{MIN_MEMORY_LIMIT_MIB}, got {memory:g}"
-        )
-    return rest, Budget(time_seconds=time_seconds, memory_mib=int(memory))
+    time_seconds = _checked(bounds.TIME_LIMIT, TIME_OPTION, TIME_ENV, values, default_time)
+    memory = _checked(
+        bounds.MEMORY_LIMIT_MIB, MEMORY_OPTION, MEMORY_ENV, values, DEFAULT_MEMORY_LIMIT_MIB
+    )
+    return rest, Budget(time_seconds=float(time_seconds), memory_mib=int(memory))
 
 
-def _number(option: str, text: str | None, default: float) -> float:
-    if text is None:
-        return default
-    try:
-        value = float(text)
-    except ValueError:
-        raise UsageError(f"{option} expects a number, got '{text}'") from None
-    if not math.isfinite(value) or value < 0:
-        raise UsageError(f"{option} expects a non-negative number (0: unlimited), got '{text}'")
-    return value
+def _checked(
+    bound: bounds.Bound, option: str, variable: str, values: Mapping[str, str], default: float
+) -> float:
+    """The value of ``option`` (else ``variable``, else ``default``), checked against ``bound``."""
+    if option in values:
+        return float(bound.check(values[option], option))
+    if variable in values:
+        return float(bound.check(values[variable], variable))
+    return default
 
 
 @contextlib.contextmanager

@@ -179,12 +179,3 @@ def check_command(
             skip_non_robots=skip_non_robots,
         )
     )
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``check`` to the app."""
-    app.command(
-        "check",
-        help="Check robot descriptions and their Jacobians (the CI gate): exit 1 on findings.",
-        short_help="Check robot descriptions and their Jacobians (the CI gate).",
-    )(check_command)

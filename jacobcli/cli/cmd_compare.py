@@ -206,12 +206,3 @@ def _compare(
     else:
         render_compare(runtime.stdout_console(common), result)
     return 0 if result.passed else 1
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``compare`` to the app."""
-    app.command(
-        "compare",
-        help="Check a Jacobian computed elsewhere; diagnose its convention mistakes.",
-        short_help="Check a Jacobian computed elsewhere; diagnose its mistakes.",
-    )(compare_command)

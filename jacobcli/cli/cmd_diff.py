@@ -162,12 +162,3 @@ def diff_command(
         console = runtime.stdout_console(common._replace(overrides=tuple(override)))
         render_diff(console, result, violations)
     return 1 if violations else 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``diff`` to the app."""
-    app.command(
-        "diff",
-        help="Kinematic regression between two descriptions (files or git:REV:path).",
-        short_help="Kinematic regression between two revisions of a robot.",
-    )(diff_command)

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import typer
-
 from jacobcli.cli.options import CommonArgs, shared_options
 
 
@@ -36,10 +34,3 @@ def expand_command(common: CommonArgs) -> int:
     sys.stdout.write(text if text.endswith("\n") else text + "\n")
     sys.stdout.flush()
     return 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``expand`` to the app."""
-    app.command("expand", help="Print the URDF jacob checks (xacro expanded), for debugging.")(
-        expand_command
-    )

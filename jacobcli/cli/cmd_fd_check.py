@@ -109,10 +109,3 @@ def fd_check_command(
         render_fd_check(runtime.stdout_console(common), result)
         passed = result.passed
     return 0 if passed else 1
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``fd-check`` to the app."""
-    app.command("fd-check", help="Check a frame Jacobian against manifold finite differences.")(
-        fd_check_command
-    )

@@ -240,12 +240,3 @@ def ik_step_command(
     else:
         render_ik(runtime.stdout_console(common), runs, spec, columns, reference, frame)
     return 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``ik-step`` to the app."""
-    app.command(
-        "ik-step",
-        help="One damped least-squares velocity IK step toward a twist or pose.",
-        short_help="One damped least-squares IK step toward a twist or pose.",
-    )(ik_step_command)

@@ -164,10 +164,3 @@ def inspect_command(
 
             render_reach(console, reach_result)
     return 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``inspect`` to the app."""
-    app.command("inspect", help="Show the model, joints, tree, frames and a frame's Jacobian.")(
-        inspect_command
-    )

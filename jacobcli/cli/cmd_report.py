@@ -62,14 +62,3 @@ def report_command(
     )
     page = "report.html" if output is None else str(output)
     return run(common, ReportArgs(output=page, against=against, svd=svd, check=check))
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``report`` to the app."""
-    app.command(
-        "report",
-        help="Write a self-contained HTML report of a robot's kinematics (tree, 3-D stick "
-        "figure, Jacobian, SVD, FD, check findings) at the reference configuration and "
-        "--samples seeded ones (default 200).",
-        short_help="Write a self-contained HTML report of a robot's kinematics.",
-    )(report_command)

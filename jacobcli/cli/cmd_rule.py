@@ -57,8 +57,3 @@ def rule_command(
         for name, value in found.options.items():
             sys.stdout.write(f"  {name} = {value!r}\n")
     return 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``rule`` to the app."""
-    app.command("rule", help="Explain a jacob check rule, or list them all (--all).")(rule_command)

@@ -106,12 +106,3 @@ def svd_command(
         if failed:
             console.print(f"[bold red]FAIL[/bold red]: minimum singular value below {min_sigma}")
     return 1 if failed else 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``svd`` to the app."""
-    app.command(
-        "svd",
-        help="Where is the robot singular? SVD, rank, conditioning, directions.",
-        short_help="Where is the robot singular? SVD, rank and conditioning.",
-    )(svd_command)

@@ -145,9 +145,3 @@ def _over_limit_warnings(evaluations: Any, *, summarise: bool) -> list[str]:
         f"(first {over[0].label}): {', '.join(joints)}"
     ]
 
-
-def register(app: typer.Typer) -> None:
-    """Add ``torque`` to the app."""
-    app.command("torque", help="Joint torques of a wrench (and gravity) against effort limits.")(
-        torque_command
-    )

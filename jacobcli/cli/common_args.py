@@ -150,6 +150,21 @@ def common_from(
         from jacobcli.loading.overrides import parse_overrides
 
         parse_overrides(overrides)
+    given = [
+        option
+        for option, value in (
+            ("--q", values.get("q")),
+            ("--joint", values.get("joint")),
+            ("--q-file", values.get("q_file")),
+            ("--at", values.get("at") or values.get("config")),
+        )
+        if value
+    ]
+    if len(given) > 1:
+        raise UsageError(
+            f"{' and '.join(given)} both give the configuration: pass one of --q, --joint "
+            "(repeatable), --q-file or --at (--samples adds random ones to any of them)"
+        )
     keyword, deprecated = values.get("at"), values.get("config")
     if deprecated is not None:
         sys.stderr.write(f"jacob: warning: {DEPRECATED_CONFIG}\n")

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
+from jacobcli import bounds
 from jacobcli.errors import ConfigurationError
 
 if TYPE_CHECKING:
@@ -60,7 +61,7 @@ def parse_q_text(text: str) -> list[float]:
     """Parse ``v1,v2,...`` (commas and/or spaces)."""
     parts = [p for p in text.replace(",", " ").split() if p]
     try:
-        return [float(p) for p in parts]
+        return [bounds.parse_float(p) for p in parts]  # not 1_0 (10) or true
     except ValueError as error:
         raise ConfigurationError(f"--q expects numbers separated by commas: {error}") from error
 
@@ -73,7 +74,7 @@ def parse_joint_assignments(items: Sequence[str]) -> dict[str, float]:
         if not found or not name.strip():
             raise ConfigurationError(f"--joint expects NAME=VALUE, got '{item}'")
         try:
-            values[name.strip()] = float(value)
+            values[name.strip()] = bounds.parse_float(value)
         except ValueError as error:
             raise ConfigurationError(f"--joint {name}: '{value}' is not a number") from error
     return values

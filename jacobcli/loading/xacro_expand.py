@@ -68,6 +68,7 @@ from pathlib import Path
 from typing import Any, NamedTuple, NoReturn
 
 import jacobcli
+from jacobcli import bounds
 from jacobcli.errors import (
     InputError,
     InternalError,
@@ -76,7 +77,6 @@ from jacobcli.errors import (
     PackageNotFoundError,
     RefusedInputError,
     ResourceLimitError,
-    UsageError,
     XacroError,
 )
 from jacobcli.loading.packages import PackageResolver, PackageShadow, display_path
@@ -122,12 +122,7 @@ def xacro_limits_from_environment(environ: Mapping[str, str] | None = None) -> X
     text = (os.environ if environ is None else environ).get(XACRO_TIMEOUT_ENV, "").strip()
     if not text:
         return DEFAULT_XACRO_LIMITS
-    try:
-        seconds = float(text)
-    except ValueError:
-        seconds = float("nan")
-    if not 0 < seconds < float("inf"):
-        raise UsageError(f"{XACRO_TIMEOUT_ENV} expects a positive number of seconds, got {text!r}")
+    seconds = float(bounds.SECONDS.check(text, XACRO_TIMEOUT_ENV))
     return DEFAULT_XACRO_LIMITS._replace(
         cpu_seconds=max(1, math.ceil(seconds)), wall_seconds=seconds
     )

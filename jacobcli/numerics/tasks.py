@@ -15,6 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from jacobcli import bounds
 from jacobcli.errors import UsageError
 
 ROWS: tuple[str, ...] = ("vx", "vy", "vz", "wx", "wy", "wz")
@@ -75,7 +76,7 @@ def parse_numbers(text: str, option: str) -> list[float]:
     """Parse ``a,b,c`` (commas and/or spaces) into finite floats, naming ``option`` on error."""
     parts = [p for p in text.replace(",", " ").split() if p]
     try:
-        values = [float(p) for p in parts]
+        values = [bounds.parse_float(p) for p in parts]
     except ValueError as error:
         raise UsageError(f"{option} expects numbers separated by commas: {error}") from error
     if not all(math.isfinite(v) for v in values):
