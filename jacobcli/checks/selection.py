@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import fnmatch
+import functools
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path, PurePath
@@ -100,8 +101,8 @@ class RuleSelection(NamedTuple):
         """The selectors per-file-ignored for ``path``."""
         candidates = _path_forms(path, self.root)
         ignored: list[str] = []
-        for pattern, keys in self.per_file_ignores:
-            if any(fnmatch.fnmatchcase(form, pattern) for form in candidates):
+        for glob, keys in compiled_globs(self.per_file_ignores):
+            if any(glob.matches(form) for form in candidates):
                 ignored.extend(keys)
         return tuple(ignored)
 
@@ -128,6 +129,54 @@ class RuleSelection(NamedTuple):
         if level is None or level == finding.severity:
             return finding
         return finding._replace(severity=level)
+
+
+class Glob:
+    """One ``fnmatch`` glob, prepared once: literal and ``*``-only globs match without a regex.
+
+    ``*`` matches any text (``/`` included, as :func:`fnmatch.fnmatchcase`); a glob with ``?``
+    or ``[...]`` is compiled to a regex on first use. Matching a ``*``-only glob is linear in
+    the text, so thousands of per-file-ignores cost thousands of string tests per file.
+    """
+
+    def __init__(self, pattern: str) -> None:
+        self.pattern = pattern
+        self._parts = pattern.split("*") if not any(c in pattern for c in "?[") else None
+        self._regex: re.Pattern[str] | None = None
+
+    def matches(self, text: str) -> bool:
+        """True when ``text`` matches the glob (as ``fnmatch.fnmatchcase``)."""
+        parts = self._parts
+        if parts is None:
+            if self._regex is None:
+                self._regex = re.compile(fnmatch.translate(self.pattern))
+            return self._regex.match(text) is not None
+        if len(parts) == 1:
+            return text == parts[0]
+        first, *middle, last = parts
+        if len(text) < len(first) + len(last) or not text.startswith(first):
+            return False
+        if not text.endswith(last):
+            return False
+        position, end = len(first), len(text) - len(last)
+        for part in middle:
+            found = text.find(part, position, end)
+            if found < 0:
+                return False
+            position = found + len(part)
+        return True
+
+
+@functools.lru_cache(maxsize=16)
+def compiled_globs(
+    pairs: tuple[tuple[str, tuple[str, ...]], ...],
+) -> tuple[tuple[Glob, tuple[str, ...]], ...]:
+    """The per-file-ignores ``(glob, selectors)`` pairs with each glob prepared once per run.
+
+    The run calls this before checking (so forked children inherit it), and each child
+    matches its file against the prepared globs.
+    """
+    return tuple((Glob(pattern), keys) for pattern, keys in pairs)
 
 
 def _path_forms(path: str, root: str | None) -> list[str]:

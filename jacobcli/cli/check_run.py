@@ -19,7 +19,7 @@ from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule, 
 from jacobcli.checks.model import Rule
 from jacobcli.checks.registry import all_rules
 from jacobcli.checks.report import CheckReport
-from jacobcli.checks.selection import RuleSelection
+from jacobcli.checks.selection import RuleSelection, compiled_globs
 from jacobcli.checks.settings import (
     RobotEntry,
     Settings,
@@ -183,7 +183,12 @@ def _shown(path: str) -> str:
 
 
 def selection_of(settings: Settings) -> RuleSelection:
-    """The rule selection of one file's settings (per-file ignores relative to its config)."""
+    """The rule selection of one file's settings (per-file ignores relative to its config).
+
+    Its per-file-ignore globs are prepared here, before the files are checked in forked
+    children (which inherit them): once per configuration, not once per file.
+    """
+    compiled_globs(settings.per_file_ignores or ())
     return RuleSelection(
         select=settings.select or (),
         ignore=settings.ignore or (),
