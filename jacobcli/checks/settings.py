@@ -90,6 +90,7 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
     ``origin`` says where the layer came from ("the command line", "the environment"); a file
     layer names its file instead.
     """
+
     def fix(keys: Sequence[str] | None, key: str) -> tuple[str, ...] | None:
         if keys is None:
             return None
