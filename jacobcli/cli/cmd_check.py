@@ -127,7 +127,11 @@ def check_command(
     ] = None,
     file_memory: Annotated[
         str | None,
-        run_option("--file-memory", help="Memory per file, e.g. 4G (default; at most 16T)."),
+        run_option(
+            "--file-memory",
+            metavar="SIZE",
+            help="Memory per file, e.g. 4G (default; at most 16T).",
+        ),
     ] = None,
     config_file: Annotated[
         Path | None,

@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+import sys
 from typing import Annotated
 
 import typer
+
+from jacobcli.cli import options
+from jacobcli.errors import UsageError
+
+RULE_FORMATS = ("text", "json")
 
 
 def rule_command(
@@ -12,27 +18,30 @@ def rule_command(
         str | None,
         typer.Argument(help="Rule id (J201) or name (jacobian-fd-mismatch).", show_default=False),
     ] = None,
-    all_rules: Annotated[bool, typer.Option("--all", help="List every rule.")] = False,
-    output_format: Annotated[str, typer.Option("--format", "-F", help="text or json.")] = "text",
+    show_all: options.ShowAll = False,
+    output_format: options.format_option(RULE_FORMATS, "text") = "text",  # type: ignore[valid-type]
+    json_flag: options.JsonFlag = False,
 ) -> int:
-    """Explain a rule (what, why, a failing and a passing example), or list them all."""
-    import sys
+    """Explain a rule (what, why, a failing and a passing example), or list them all.
 
+    ``--format json`` writes the versioned envelope (command ``rule``); its ``result`` holds
+    ``rules`` (``--all``) or the rule with its ``doc`` and ``options``.
+    """
     from jacobcli.checks.registry import all_rules as registered_rules
     from jacobcli.checks.registry import get_rule
-    from jacobcli.errors import UsageError
+    from jacobcli.output.envelope import make_envelope
     from jacobcli.output.jsonable import write_json
     from jacobcli.output.report_json import rule_json
     from jacobcli.output.text import plain
 
-    if output_format not in ("text", "json"):
-        raise UsageError(f"--format must be text or json, got '{output_format}'")
-    if all_rules == (key is not None):
+    as_json = json_flag or output_format == "json"
+    if show_all == (key is not None):
         raise UsageError("pass a rule id or name, or --all")
-    if all_rules:
+    if show_all:
         rules = registered_rules()
-        if output_format == "json":
-            write_json({"rules": [rule_json(r) for r in rules]}, sys.stdout)
+        if as_json:
+            result = {"rules": [rule_json(r) for r in rules]}
+            write_json(make_envelope("rule", result=result), sys.stdout)
             return 0
         for rule in rules:
             sys.stdout.write(
@@ -43,10 +52,9 @@ def rule_command(
     found = get_rule(key or "")
     if found is None:
         raise UsageError(f"no rule '{key}' (jacob rule --all lists them)")
-    if output_format == "json":
-        write_json(
-            {**rule_json(found), "doc": found.doc, "options": dict(found.options)}, sys.stdout
-        )
+    if as_json:
+        result = {**rule_json(found), "doc": found.doc, "options": dict(found.options)}
+        write_json(make_envelope("rule", result=result), sys.stdout)
         return 0
     sys.stdout.write(
         f"{found.id} {found.name} (default severity {found.severity.value}, "

@@ -280,7 +280,9 @@ TASK_HELP = (
     "Task rows: all, linear, angular or a list such as vx,vy,wz (default: all; ik-step: linear "
     "for a position-only target)."
 )
-Task = Annotated[str | None, typer.Option("--task", "-t", help=TASK_HELP, show_default=False)]
+Task = Annotated[
+    str | None, typer.Option("--task", "-t", metavar="ROWS", help=TASK_HELP, show_default=False)
+]
 LengthScale = Annotated[
     float | None,
     bounded(
