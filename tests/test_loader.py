@@ -277,7 +277,9 @@ def test_root_joints(root, nq, nv, first) -> None:
 
 def test_unknown_root_joint_is_a_usage_error() -> None:
     run = run_jacob(["inspect", SAMPLES / "planar_2r.urdf", "--root-joint", "ball"])
-    assert run.code == 2 and "unknown root joint 'ball'" in run.stderr
+    assert run.code == 2 and "'--root-joint': expected fixed, free-flyer or planar, got 'ball'" in (
+        run.stderr
+    )
 
 
 def test_urdf_floating_joint_is_honoured() -> None:

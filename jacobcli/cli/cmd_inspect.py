@@ -106,8 +106,11 @@ def inspect_command(
     frame = runtime.resolve_frame(robot, common, required=reach)
     reference = common.reference_frame()
     velocity = _joint_velocity(robot, qdot, frame is not None) if qdot is not None else None
-    resolved = runtime.configurations(robot, common) if frame else None
-    configs = resolved.configurations if resolved else ()
+    given = common.q is not None or bool(common.joints) or common.q_file is not None
+    given = given or common.config != "neutral" or bool(common.samples)
+    # Without a frame no configuration is evaluated; one given is still checked, never ignored.
+    resolved = runtime.configurations(robot, common) if frame or given else None
+    configs = resolved.configurations if resolved and frame else ()
     warnings = list(robot.warnings) + (list(resolved.warnings) if resolved else [])
     if frame is not None and frame.note:
         warnings.append(frame.note)
