@@ -375,3 +375,47 @@ def test_underscores_are_not_digit_separators() -> None:
 def test_two_configuration_inputs_are_a_usage_error(extra: list[str]) -> None:
     run = run_jacob(["inspect", str(PLANAR), "-f", "tip", "--q", "0,0", *extra])
     assert run.code == 2 and "both give the configuration" in run.stderr, run.stderr
+
+
+# ---------------------------------------------------------------------------------------------
+# the shape of the configuration: unknown keys, a [tool.jacob] that is not a table, deep nesting
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("[tool]\njacob = 3\n", "tool.jacob must be a table"),
+        ('[tool]\njacob = "strict"\n', "tool.jacob must be a table"),
+        ("[tool]\njacob = [1]\n", "tool.jacob must be a table"),
+        ("[tool]\njacob = { samples = -3 }\n", "tool.jacob.samples: expected an integer"),
+        ("tool.jacob.samples = -3\n", "tool.jacob.samples: expected an integer"),
+        ("[tool.jacob]\nsamples.x = 3\n", "tool.jacob.samples: expected an integer"),
+        ("[tool.jacob]\nsamples = { x = 3 }\n", "tool.jacob.samples: expected an integer"),
+        ("[tool.jacob]\ncolour = 1\n", "unknown key 'tool.jacob.colour'"),
+        ("[tool.jacob.rules.J201]\nfoo = 1\n", "tool.jacob.rules.J201: unknown option 'foo'"),
+        ("[tool.jacob.rules.J999]\neps = 1\n", "tool.jacob.rules.J999: unknown rule 'J999'"),
+        ("[tool.jacob.rules]\nJ201 = 3\n", "tool.jacob.rules: expected tables of rule options"),
+        ("[tool.jacob]\nselect = " + "[" * 5000 + "]" * 5000 + "\n", "nested too deeply"),
+        ("[tool.jacob]\nrules = " + "{a=" * 3000 + "1" + "}" * 3000 + "\n", "nested too deeply"),
+    ],
+    ids=lambda v: v[:24] if isinstance(v, str) else "",
+)
+def test_a_configuration_of_the_wrong_shape_names_the_key(
+    robot_dir: Path, text: str, message: str
+) -> None:
+    (robot_dir / "pyproject.toml").write_text(text, encoding="utf-8")
+    run = check(robot_dir)
+    assert_outcome(run, refuse=True, source="pyproject.toml", bound=None)
+    assert message in run.stderr
+
+
+def test_thousands_of_per_file_ignores_load_and_match_in_linear_time(robot_dir: Path) -> None:
+    lines = [f'"generated_{i}/*.urdf" = ["J201"]' for i in range(30_000)]
+    (robot_dir / "jacob.toml").write_text(
+        "[per-file-ignores]\n" + "\n".join(lines) + '\n"planar_*.urdf" = ["J301"]\n',
+        encoding="utf-8",
+    )
+    run = run_jacob(["check", str(robot_dir), "--select", "J301", "--format", "json"])
+    assert run.code == 0, run.stderr
+    rules = {r["id"]: r["status"] for r in run.json()["result"]["files"][0]["rules"]}
+    assert rules.get("J301") != "ran"  # the last of 30,001 patterns applied

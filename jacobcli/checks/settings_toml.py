@@ -63,7 +63,7 @@ def find_config(start: Path) -> Path | None:
         pyproject = candidate / "pyproject.toml"
         if (
             pyproject.is_file()
-            and "tool.jacob" in _read_text(pyproject)
+            and "jacob" in _read_text(pyproject)  # [tool.jacob], or tool.jacob / jacob = {..}
             and "jacob" in _parse(pyproject).get("tool", {})
         ):
             return pyproject
@@ -101,6 +101,10 @@ def _parse(path: Path) -> dict[str, Any]:
         return tomllib.loads(_read_text(path))
     except tomllib.TOMLDecodeError as error:
         raise SettingsError(f"invalid TOML: {error}", file=str(path)) from None
+    except RecursionError:
+        raise SettingsError(
+            "invalid TOML: arrays or tables nested too deeply to read", file=str(path)
+        ) from None
 
 
 def _normalised(table: Mapping[str, Any]) -> dict[str, Any]:
