@@ -167,7 +167,8 @@ POSITIVE = Bound(float, 0, low_open=True)
 FRACTION = Bound(float, 0, 1)
 STEP = Bound(float, 0, 1, low_open=True)
 """A finite-difference step (rad or m)."""
-ANY_FINITE = Bound(float)
+RATIO = Bound(float, 1)
+"""A factor between a value and its estimate, both ways (``10``: ten times or a tenth)."""
 
 RULE_OPTIONS: dict[str, Bound] = {
     "samples": SAMPLES,
@@ -181,6 +182,7 @@ RULE_OPTIONS: dict[str, Bound] = {
     "threshold": NON_NEGATIVE,
     "margin": NON_NEGATIVE,
     "length_scale": NON_NEGATIVE,
+    "factor": RATIO,
 }
 """The bound of every numeric rule option, by name (``[tool.jacob.rules.J201] eps = 0`` is
 refused here, not a J009 internal error when the rule runs)."""

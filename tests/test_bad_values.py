@@ -205,7 +205,7 @@ def test_a_rule_option_in_a_configuration_file(
 
 
 BASE_ARGS = {
-    "inspect": [str(PLANAR), "-f", "tip"],
+    "inspect": [str(PLANAR), "-f", "tip", "--reach"],
     "svd": [str(PLANAR), "-f", "tip"],
     "ik-step": [str(PLANAR), "-f", "tip", "--target-xyz", "1,0.5,0"],
     "torque": [str(PLANAR), "-f", "tip", "--wrench", "0,0,-1,0,0,0"],
@@ -231,6 +231,15 @@ def _bounded_options() -> list[tuple[str, str, bounds.Bound]]:
 BOUNDED_OPTIONS = _bounded_options()
 
 
+def test_every_number_option_is_declared_with_a_bound() -> None:
+    """An ``int``/``float`` option without a bound would escape the matrix (and --help)."""
+    for entry in COMMAND_TABLE:
+        for param in build_command(entry.name).params:
+            kind = getattr(param.type_descriptor, "annotation", None)
+            if param.param_type_name == "option" and kind in (int, float):
+                assert getattr(param.callback, "bound", None) is not None, (entry.name, param.opts)
+
+
 def test_the_matrix_covers_every_bounded_option() -> None:
     flags = {flag for _, flag, _ in BOUNDED_OPTIONS}
     for entry in COMMAND_TABLE:
@@ -247,7 +256,8 @@ def test_a_command_option_on_the_command_line(
     command: str, flag: str, bound: bounds.Bound, value: str
 ) -> None:
     text = TEXT_VALUES[value]
-    if flag in ("--samples", "--generic-samples") and not refused(bound, text, text=True):
+    counts = ("--samples", "--generic-samples", "--reach-samples")
+    if flag in counts and not refused(bound, text, text=True):
         text = "2"  # an accepted count is run small: the matrix is about refusals
     run = run_jacob([command, *BASE_ARGS[command], f"{flag}={text}"])
     assert_outcome(run, refuse=refused(bound, text, text=True), source=flag, bound=bound)

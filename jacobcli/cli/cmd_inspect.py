@@ -6,8 +6,9 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import CommonArgs, bounded, shared_options
 
 if TYPE_CHECKING:
     import numpy as np
@@ -87,16 +88,15 @@ def inspect_command(
     ] = False,
     reach_samples: Annotated[
         int,
-        typer.Option("--reach-samples", metavar="N", help="Random samples for --reach."),
+        bounded(
+            bounds.POSITIVE_SAMPLES,
+            "--reach-samples",
+            metavar="N",
+            help="Random samples for --reach.",
+        ),
     ] = 2000,
 ) -> int:
     """Show the model, its joints, and a frame's placement and Jacobian at q."""
-    from jacobcli.cli.common_args import check_samples
-    from jacobcli.errors import UsageError
-
-    if reach and reach_samples < 1:
-        raise UsageError(f"--reach-samples must be at least 1, got {reach_samples}")
-    check_samples("--reach-samples", reach_samples)
     # Load first: a refused file is refused by lxml alone, before numpy and Pinocchio import.
     robot = runtime.load_robot(common)
     from jacobcli.commands.inspect import inspect_robot

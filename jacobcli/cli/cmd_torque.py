@@ -6,8 +6,9 @@ from typing import Annotated, Any
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import CommonArgs, bounded, shared_options
 
 WRENCH_HELP = (
     "Wrench fx,fy,fz,tx,ty,tz (N, N m) the robot exerts on the environment at the frame, "
@@ -35,7 +36,7 @@ def torque_command(
     ] = "0,0,0,0,0,0",
     gravity: Annotated[bool, typer.Option("--gravity", help=GRAVITY_HELP)] = False,
     payload: Annotated[
-        float | None, typer.Option("--payload", metavar="KG", help=PAYLOAD_HELP)
+        float | None, bounded(bounds.NON_NEGATIVE, "--payload", metavar="KG", help=PAYLOAD_HELP)
     ] = None,
     payload_com: Annotated[
         str | None, typer.Option("--payload-com", metavar="X,Y,Z", help=PAYLOAD_COM_HELP)
@@ -54,8 +55,6 @@ def torque_command(
     if len(values) != 6:
         raise UsageError("--wrench expects 6 numbers: fx,fy,fz,tx,ty,tz")
     com = _payload_com(payload_com, payload, capacity)
-    if payload is not None and not (payload >= 0 and payload < float("inf")):
-        raise UsageError(f"--payload must be a finite mass >= 0 kg, got {payload}")
     gravity = gravity or payload is not None or capacity
     robot, frame, reference, resolved, warnings = runtime.frame_inputs(
         common, default_samples=CAPACITY_SAMPLES if capacity else 0
@@ -144,4 +143,3 @@ def _over_limit_warnings(evaluations: Any, *, summarise: bool) -> list[str]:
         f"over the effort limit at {len(over)} of {len(evaluations)} configurations "
         f"(first {over[0].label}): {', '.join(joints)}"
     ]
-
