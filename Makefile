@@ -7,7 +7,7 @@ SAMPLE ?= sample_urdfs/arm7.urdf
 LOWEST_VENV ?= .venv-lowest
 LOWEST_BIN := $(LOWEST_VENV)/bin
 
-.PHONY: install browser demo test test-fast test-lowest lint format typecheck bench clean
+.PHONY: install browser demo test test-fast test-blas test-lowest lint format typecheck bench clean
 
 # An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
 # start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
@@ -32,11 +32,21 @@ browser:
 demo:
 	$(BIN)/jacob check $(SAMPLE)
 
+# The suite runs with one BLAS thread and OpenBLAS's own core detection (no OPENBLAS_CORETYPE),
+# as CI does; test-blas re-runs the numerics tests with two threads, so that results depending
+# on the BLAS thread count show up. CI prints the ten slowest tests (--durations).
+SUITE_ENV := env -u OPENBLAS_CORETYPE OPENBLAS_NUM_THREADS=1
+
 test:
-	$(BIN)/python -m pytest -q
+	$(SUITE_ENV) $(BIN)/python -m pytest -q --durations=10
 
 test-fast:
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(SUITE_ENV) $(BIN)/python -m pytest -q -m "not slow"
+
+test-blas:
+	env -u OPENBLAS_CORETYPE OPENBLAS_NUM_THREADS=2 $(BIN)/python -m pytest -q -p no:cacheprovider \
+		tests/test_numerics_linalg.py tests/test_numerics_dls.py tests/test_numerics_tasks.py \
+		tests/test_numerics_statics.py tests/test_rank_directions.py
 
 # The declared dependency floors, tested: a second virtualenv with every runtime dependency at
 # exactly its floor (.ci/lowest_constraints.py; the lowest-direct resolution), jacob installed
@@ -51,7 +61,7 @@ test-lowest:
 	$(LOWEST_BIN)/python -m pip install --quiet -c $(LOWEST_VENV)/constraints.txt ".[test]"
 	$(LOWEST_BIN)/python -m pip check
 	$(LOWEST_BIN)/python -m pip list | grep -iE '^(pin|yourdfpy|xacro|numpy|typer|rich|lxml) '
-	$(LOWEST_BIN)/python -P -m pytest -q -p no:cacheprovider
+	$(SUITE_ENV) $(LOWEST_BIN)/python -P -m pytest -q -p no:cacheprovider
 
 lint:
 	$(BIN)/ruff check jacobcli tests

@@ -19,6 +19,11 @@ SCHEMA_PATH = REPO / "jacobcli" / "schema" / "jacob-output.schema.json"
 
 _ENV_EXACT = ("NO_COLOR", "FORCE_COLOR", "ROS_PACKAGE_PATH", "AMENT_PREFIX_PATH")
 
+# One BLAS thread and OpenBLAS's own core detection, for jacob processes the tests start (the
+# Makefile sets them for this process too; `make test-blas` re-runs numerics with two threads).
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.pop("OPENBLAS_CORETYPE", None)
+
 
 def _find_erd_robots() -> Path | None:
     """example-robot-data's ``robots`` directory, located from the installed distribution."""
