@@ -419,6 +419,37 @@ def test_a_configuration_of_the_wrong_shape_names_the_key(
     assert message in run.stderr
 
 
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ('output-format = "xml"', "output-format: expected one of table, concise, json"),
+        ("output-format = 3", "output-format: expected one of table"),
+        ('[[robots]]\npath = "planar_2r.urdf"\nframes = [1]', "robots[0].frames: expected"),
+        ('[[robots]]\npath = "planar_2r.urdf"\nmimic = 1', "robots[0].mimic: expected true"),
+        ("[[robots]]\npath = 3", "robots[0].path: expected a string"),
+        ("fail-on = true", "fail-on: expected error, warning or info"),
+        ("[severity]\nJ201 = 3", "severity.J201: expected a string"),
+    ],
+    ids=lambda v: v[:24] if isinstance(v, str) else "",
+)
+def test_a_wrong_value_in_jacob_toml_names_its_key(
+    robot_dir: Path, text: str, message: str
+) -> None:
+    (robot_dir / "jacob.toml").write_text(text + "\n", encoding="utf-8")
+    run = check(robot_dir)
+    assert_outcome(run, refuse=True, source="jacob.toml", bound=None)
+    assert message in run.stderr
+
+
+@pytest.mark.parametrize("value", ["xml", "JSON", "1e400"])
+def test_a_wrong_report_format_in_the_environment_names_the_variable(
+    robot_dir: Path, monkeypatch: pytest.MonkeyPatch, value: str
+) -> None:
+    monkeypatch.setenv("JACOB_FORMAT", value)
+    run = check(robot_dir)  # refused though the command line's --format would win
+    assert_outcome(run, refuse=True, source="JACOB_FORMAT: expected one of", bound=None)
+
+
 def test_thousands_of_per_file_ignores_load_and_match_in_linear_time(robot_dir: Path) -> None:
     lines = [f'"generated_{i}/*.urdf" = ["J201"]' for i in range(30_000)]
     (robot_dir / "jacob.toml").write_text(

@@ -66,7 +66,10 @@ def test_find_config_walks_up_and_prefers_jacob_toml(tmp_path: Path) -> None:
         ("samples = -1", "samples: expected an integer from 0 to 100000, got -1"),
         ('[severity]\nJ112 = "loud"', "severity.J112: expected error"),
         ('[[robots]]\nframes = ["tool"]', "robots[0]: a robot needs a path"),
-        ('[[robots]]\npath = "a.urdf"\nroot-joint = "hinge"', "robots[0]: root-joint must be"),
+        (
+            '[[robots]]\npath = "a.urdf"\nroot-joint = "hinge"',
+            "robots[0].root-joint: expected fixed, free-flyer, planar, got 'hinge'",
+        ),
         ('select = ["J777"]', "select: unknown rule id 'J777'"),
         ('exclude = "legacy"', "exclude: expected a list of globs"),
     ],

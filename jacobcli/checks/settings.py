@@ -20,7 +20,13 @@ from jacobcli import bounds
 from jacobcli.checks.selection import SelectorError, check_selector
 from jacobcli.checks.settings_model import RobotEntry, Settings
 from jacobcli.checks.settings_toml import find_config, load_config
-from jacobcli.checks.settings_values import bounded, parse_severity, parse_size, split_list
+from jacobcli.checks.settings_values import (
+    bounded,
+    parse_report_format,
+    parse_severity,
+    parse_size,
+    split_list,
+)
 from jacobcli.errors import SettingsError
 from jacobcli.kinematics.reference import Reference
 
@@ -60,7 +66,7 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
         "JOBS": ("jobs", bounded(bounds.JOBS, text=True)),
         "FILE_TIMEOUT": ("file_timeout", bounded(bounds.SECONDS, text=True)),
         "FILE_MEMORY": ("file_memory", parse_size),
-        "FORMAT": ("output_format", str),
+        "FORMAT": ("output_format", parse_report_format),
     }
     for name, (key, convert) in converters.items():
         text = get(name)

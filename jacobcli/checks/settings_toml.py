@@ -18,6 +18,7 @@ from jacobcli.checks.model import Severity
 from jacobcli.checks.settings_model import RobotEntry, Settings
 from jacobcli.checks.settings_values import (
     bounded,
+    parse_report_format,
     parse_severity,
     parse_size,
     string,
@@ -137,7 +138,7 @@ def _from_table(raw: Any, path: Path, prefix: str) -> Settings:
         "jobs": ("jobs", bounded(bounds.JOBS, text=False)),
         "file-timeout": ("file_timeout", bounded(bounds.SECONDS, text=False)),
         "file-memory": ("file_memory", parse_size),
-        "output-format": ("output_format", string),
+        "output-format": ("output_format", parse_report_format),
         "rules": ("rules", _rule_tables),
         "exclude": ("exclude", lambda value: anchored_patterns(_patterns(value), root)),
         "robots": ("robots", lambda value: _robots(value, root)),
@@ -216,21 +217,33 @@ def _robot(raw: Any, root: Path, index: int) -> RobotEntry:
         )
     if "path" not in item:
         raise _KeyedError(where, "a robot needs a path")
-    try:
-        path = string(item["path"])
-        frames = string_list(item.get("frames", []))
-        xacro_args = {str(k): str(v) for k, v in _mapping(item.get("xacro-args", {})).items()}
-        packages = _packages(item.get("packages", {}), root)
-        root_joint = item.get("root-joint")
-        if root_joint is not None and root_joint not in _ROOT_JOINTS:
-            raise ValueError(f"root-joint must be one of {', '.join(_ROOT_JOINTS)}")
-        mimic = item.get("mimic")
-        if mimic is not None and not isinstance(mimic, bool):
-            raise ValueError("mimic must be true or false")
-    except ValueError as error:
-        raise _KeyedError(where, str(error)) from None
+
+    def field(key: str, convert: Any, default: Any) -> Any:
+        try:
+            return convert(item[key]) if key in item else default
+        except (ValueError, TypeError) as error:
+            raise _KeyedError(f"{where}.{key}", str(error)) from None
+
+    path = field("path", string, None)
+    frames = field("frames", string_list, ())
+    xacro_args = field("xacro-args", lambda v: {str(k): str(x) for k, x in _mapping(v).items()}, {})
+    packages = field("packages", lambda v: _packages(v, root), ())
+    root_joint = field("root-joint", _root_joint, None)
+    mimic = field("mimic", _true_or_false, None)
     absolute = path if os.path.isabs(path) else str(root / path)
     return RobotEntry(absolute, frames, xacro_args, packages, root_joint, mimic)
+
+
+def _root_joint(value: Any) -> str:
+    if value not in _ROOT_JOINTS:
+        raise ValueError(f"expected {', '.join(_ROOT_JOINTS)}, got {value!r}")
+    return str(value)
+
+
+def _true_or_false(value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"expected true or false, got {value!r}")
+    return value
 
 
 def _mapping(value: Any) -> Mapping[str, Any]:

@@ -13,6 +13,8 @@ from jacobcli import bounds
 from jacobcli.checks.model import Severity
 
 GIB = 1024**3
+REPORT_FORMATS = ("table", "concise", "json", "junit", "github", "sarif", "markdown", "gitlab")
+"""The formats ``check`` writes (``--format``, ``JACOB_FORMAT``, ``output-format``)."""
 _SIZE_UNITS = {"": 1, "K": 1024, "M": 1024**2, "G": GIB, "T": 1024**4}
 
 
@@ -28,6 +30,14 @@ def parse_severity(text: str) -> Severity:
         return Severity(str(text).strip().lower())
     except ValueError:
         raise ValueError(f"expected error, warning or info, got '{text}'") from None
+
+
+def parse_report_format(value: Any) -> str:
+    """One of :data:`REPORT_FORMATS`."""
+    if not isinstance(value, str) or value.strip() not in REPORT_FORMATS:
+        shown = repr(value) if isinstance(value, str) else type(value).__name__
+        raise ValueError(f"expected one of {', '.join(REPORT_FORMATS)}, got {shown}")
+    return value.strip()
 
 
 MAX_SIZE = bounds.MAX_MEMORY_MIB * 1024**2

@@ -11,19 +11,12 @@ import sys
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from jacobcli import bounds
 from jacobcli.cli import budget
 from jacobcli.errors import UsageError
 
-MAX_SAMPLES = bounds.MAX_SAMPLES
 DEPRECATED_CONFIG = (
     "--config (-c) NAME is deprecated: use --at NAME (--config will name a configuration file)"
 )
-
-
-def check_samples(option: str, count: int) -> None:
-    """Refuse a sample count outside :data:`jacobcli.bounds.SAMPLES` (naming ``option``)."""
-    bounds.SAMPLES.check(count, option)
 
 
 class CommonArgs(NamedTuple):

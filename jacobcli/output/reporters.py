@@ -13,10 +13,12 @@ import importlib
 from collections.abc import Callable
 from typing import TYPE_CHECKING, NamedTuple, TextIO
 
+from jacobcli.checks.settings_values import REPORT_FORMATS
+
 if TYPE_CHECKING:
     from jacobcli.checks.report import CheckReport, FileResult, NotRun
 
-FORMATS = ("table", "concise", "json", "junit", "github", "sarif", "markdown", "gitlab")
+FORMATS = REPORT_FORMATS
 MACHINE_FORMATS = frozenset({"json", "junit", "sarif", "markdown", "gitlab"})
 """Formats whose output is one document (no summary line is appended to them)."""
 
