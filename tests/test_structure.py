@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import hang_guard
+from conftest import ERD_ROBOTS, erd, hang_guard
 
 from jacobcli.errors import ResourceLimitError, UrdfStructureError
 from jacobcli.loading.limits import DEFAULT_LIMITS, InputLimits
@@ -17,11 +17,12 @@ from jacobcli.loading.xml_strict import parse_strict
 HANG_GUARD_SECONDS = hang_guard()
 """A guard against hangs and quadratic blow-ups, not a speed target (see bench/)."""
 
-ROBOTS = (
-    Path(__file__).resolve().parents[1]
-    / ".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots"
+EXAMPLE_URDFS = (
+    sorted(p for p in (ERD_ROBOTS or Path()).rglob("*.urdf") if p.name != "ur3.urdf")
+    if ERD_ROBOTS
+    else []
 )
-EXAMPLE_URDFS = sorted(p for p in ROBOTS.rglob("*.urdf") if p.name != "ur3.urdf")
+"""example-robot-data's URDFs, found through the one fixture (none: the test below fails)."""
 BIG = InputLimits(max_links=100_000, max_joints=100_000, max_tree_depth=100_000)
 
 
@@ -790,7 +791,11 @@ KNOWN_DEFECTS = {
 }
 
 
-@pytest.mark.skipif(not EXAMPLE_URDFS, reason="example-robot-data not installed")
+def test_the_example_robot_data_corpus_is_found() -> None:
+    """A missing corpus fails (the parametrized tests below would be empty, not red)."""
+    assert erd(".").is_dir() and len(EXAMPLE_URDFS) >= 20
+
+
 @pytest.mark.parametrize("path", EXAMPLE_URDFS, ids=lambda p: p.name)
 def test_example_robot_data_has_only_known_errors(path: Path) -> None:
     report = validate_structure(parse_strict(path.read_bytes(), str(path)), str(path))
@@ -800,11 +805,10 @@ def test_example_robot_data_has_only_known_errors(path: Path) -> None:
     assert all(p.line for p in report.problems)
 
 
-@pytest.mark.skipif(not EXAMPLE_URDFS, reason="example-robot-data not installed")
 @pytest.mark.parametrize("name", ["panda.urdf", "talos_reduced.urdf", "solo12.urdf", "pr2.urdf"])
 def test_tree_summary_agrees_with_pinocchio(name: str) -> None:
     pin = pytest.importorskip("pinocchio")
-    path = next(p for p in EXAMPLE_URDFS if p.name == name)
+    path = next(erd(".").rglob(name))
     root = parse_strict(path.read_bytes(), str(path))
     report = validate_structure(root, str(path))
     model = pin.buildModelFromXML(path.read_text())

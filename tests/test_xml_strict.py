@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import pytest
-from conftest import hang_guard
+from conftest import ERD_ROBOTS, erd, hang_guard
 from lxml import etree
 
 from jacobcli.errors import JacobError, ResourceLimitError, UrdfStructureError, XmlSyntaxError
@@ -21,11 +21,8 @@ from jacobcli.loading.xml_strict import parse_strict
 HANG_GUARD_SECONDS = hang_guard()
 """A guard against hangs and quadratic blow-ups, not a speed target (see bench/)."""
 
-ROBOTS = (
-    Path(__file__).resolve().parents[1]
-    / ".venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots"
-)
-EXAMPLE_URDFS = sorted(ROBOTS.rglob("*.urdf"))
+EXAMPLE_URDFS = sorted(p for p in (ERD_ROBOTS or Path()).rglob("*.urdf")) if ERD_ROBOTS else []
+"""example-robot-data's URDFs, found through the one fixture (none: the test below fails)."""
 SECRET = "TOP-SECRET-CONTENT-4711"
 E = TypeVar("E", bound=JacobError)
 
@@ -82,7 +79,11 @@ def secret_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
 # -- accepted input -------------------------------------------------------------------
 
 
-@pytest.mark.skipif(not EXAMPLE_URDFS, reason="example-robot-data not installed")
+def test_the_example_robot_data_corpus_is_found() -> None:
+    """A missing corpus fails (the parametrized test below would be empty, not red)."""
+    assert erd(".").is_dir() and len(EXAMPLE_URDFS) >= 20
+
+
 @pytest.mark.parametrize("path", EXAMPLE_URDFS, ids=lambda p: p.name)
 def test_example_robot_data_parses_strictly(path: Path) -> None:
     data = path.read_bytes()
