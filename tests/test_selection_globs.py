@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import fnmatch
-import os
 import time
 
 import pytest
+from conftest import hang_guard
 
 from jacobcli.checks.selection import Glob, RuleSelection
-
-TIME_FACTOR = float(os.environ.get("JACOB_TEST_TIME_FACTOR", "1"))
 
 PATTERNS = [
     "*",
@@ -74,4 +72,4 @@ def test_thousands_of_per_file_ignores_stay_linear() -> None:
     for index in range(10):
         assert selection.ignored_for(f"robots/keep/r{index}.urdf") == ("J301",)
         assert selection.ignored_for(f"robots/generated_{index}/r.urdf") == ("J201",)
-    assert time.monotonic() - started < 60 * TIME_FACTOR
+    assert time.monotonic() - started < hang_guard()  # a hang guard: 30,000 x 20 ran for 30 s+
