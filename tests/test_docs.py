@@ -117,6 +117,9 @@ def test_every_command_and_option_is_documented(site: Path) -> None:
         context = command.context_class(command, info_name=name, parent=root)
         help_option = command.get_help_option(context)
         for param in [*command.params, help_option]:
+            if getattr(param, "hidden", False):  # a deprecated spelling: not in --help either
+                assert _named(common, _spellings(param, context)[0]), (name, param.name)
+                continue
             shared = param is help_option or param.param_type_name == "argument"
             shared = shared or getattr(param, "rich_help_panel", None) in SHARED_PANELS
             for spelling in _spellings(param, context):

@@ -13,18 +13,16 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from jacobcli import bounds
 from jacobcli.checks.model import Severity
 from jacobcli.checks.settings_model import RobotEntry, Settings
 from jacobcli.checks.settings_values import (
-    integer,
-    non_negative_int,
+    bounded,
+    parse_report_format,
     parse_severity,
     parse_size,
-    positive_int,
-    seconds,
     string,
     string_list,
-    tolerance,
 )
 from jacobcli.errors import SettingsError
 
@@ -72,7 +70,7 @@ def find_config(start: Path, stop: Callable[[Path], bool] | None = None) -> Path
         pyproject = candidate / "pyproject.toml"
         if (
             pyproject.is_file()
-            and "tool.jacob" in _read_text(pyproject)
+            and "jacob" in _read_text(pyproject)  # [tool.jacob], or tool.jacob / jacob = {..}
             and "jacob" in _parse(pyproject).get("tool", {})
         ):
             return pyproject
@@ -110,6 +108,10 @@ def _parse(path: Path) -> dict[str, Any]:
         return tomllib.loads(_read_text(path))
     except tomllib.TOMLDecodeError as error:
         raise SettingsError(f"invalid TOML: {error}", file=str(path)) from None
+    except RecursionError:
+        raise SettingsError(
+            "invalid TOML: arrays or tables nested too deeply to read", file=str(path)
+        ) from None
 
 
 def _normalised(table: Mapping[str, Any]) -> dict[str, Any]:
@@ -134,15 +136,15 @@ def _from_table(raw: Any, path: Path, prefix: str) -> Settings:
         "severity": ("severity", _severity_table),
         "per-file-ignores": ("per_file_ignores", _per_file_ignores),
         "fail-on": ("fail_on", parse_severity),
-        "samples": ("samples", non_negative_int),
-        "seed": ("seed", integer),
-        "atol": ("atol", tolerance),
-        "rtol": ("rtol", tolerance),
-        "eps": ("eps", tolerance),
-        "jobs": ("jobs", positive_int),
-        "file-timeout": ("file_timeout", seconds),
+        "samples": ("samples", bounded(bounds.SAMPLES, text=False)),
+        "seed": ("seed", bounded(bounds.SEED, text=False)),
+        "atol": ("atol", bounded(bounds.NON_NEGATIVE, text=False)),
+        "rtol": ("rtol", bounded(bounds.NON_NEGATIVE, text=False)),
+        "eps": ("eps", bounded(bounds.STEP, text=False)),
+        "jobs": ("jobs", bounded(bounds.JOBS, text=False)),
+        "file-timeout": ("file_timeout", bounded(bounds.SECONDS, text=False)),
         "file-memory": ("file_memory", parse_size),
-        "output-format": ("output_format", string),
+        "output-format": ("output_format", parse_report_format),
         "rules": ("rules", _rule_tables),
         "exclude": ("exclude", lambda value: anchored_patterns(_patterns(value), root)),
         "robots": ("robots", lambda value: _robots(value, root)),
@@ -221,21 +223,33 @@ def _robot(raw: Any, root: Path, index: int) -> RobotEntry:
         )
     if "path" not in item:
         raise _KeyedError(where, "a robot needs a path")
-    try:
-        path = string(item["path"])
-        frames = string_list(item.get("frames", []))
-        xacro_args = {str(k): str(v) for k, v in _mapping(item.get("xacro-args", {})).items()}
-        packages = _packages(item.get("packages", {}), root)
-        root_joint = item.get("root-joint")
-        if root_joint is not None and root_joint not in _ROOT_JOINTS:
-            raise ValueError(f"root-joint must be one of {', '.join(_ROOT_JOINTS)}")
-        mimic = item.get("mimic")
-        if mimic is not None and not isinstance(mimic, bool):
-            raise ValueError("mimic must be true or false")
-    except ValueError as error:
-        raise _KeyedError(where, str(error)) from None
+
+    def field(key: str, convert: Any, default: Any) -> Any:
+        try:
+            return convert(item[key]) if key in item else default
+        except (ValueError, TypeError) as error:
+            raise _KeyedError(f"{where}.{key}", str(error)) from None
+
+    path = field("path", string, None)
+    frames = field("frames", string_list, ())
+    xacro_args = field("xacro-args", lambda v: {str(k): str(x) for k, x in _mapping(v).items()}, {})
+    packages = field("packages", lambda v: _packages(v, root), ())
+    root_joint = field("root-joint", _root_joint, None)
+    mimic = field("mimic", _true_or_false, None)
     absolute = path if os.path.isabs(path) else str(root / path)
     return RobotEntry(absolute, frames, xacro_args, packages, root_joint, mimic)
+
+
+def _root_joint(value: Any) -> str:
+    if value not in _ROOT_JOINTS:
+        raise ValueError(f"expected {', '.join(_ROOT_JOINTS)}, got {value!r}")
+    return str(value)
+
+
+def _true_or_false(value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"expected true or false, got {value!r}")
+    return value
 
 
 def _mapping(value: Any) -> Mapping[str, Any]:

@@ -6,20 +6,20 @@ Imported by :mod:`jacobcli.cli.cmd_check` inside the command, never at ``jacob -
 from __future__ import annotations
 
 import glob
-import math
 import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import NamedTuple, TextIO
 
+from jacobcli import bounds
 from jacobcli.checks.batch import DEFAULT_FILE_MEMORY, DEFAULT_FILE_TIMEOUT, Budget, check_files
 from jacobcli.checks.discovery import NearestExclusions, discover, expand_glob, fixed_prefix
 from jacobcli.checks.engine import CheckPlan, FileRequest, internal_error_rule, rules_not_run_rule
 from jacobcli.checks.model import Rule
 from jacobcli.checks.registry import all_rules
 from jacobcli.checks.report import CheckReport
-from jacobcli.checks.selection import RuleSelection
+from jacobcli.checks.selection import RuleSelection, compiled_globs
 from jacobcli.checks.settings import (
     RobotEntry,
     Settings,
@@ -36,7 +36,6 @@ from jacobcli.checks.untrusted import (
     trees_holding,
 )
 from jacobcli.cli import collector, extra_outputs
-from jacobcli.cli.common_args import check_samples
 from jacobcli.errors import UsageError
 from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
@@ -95,18 +94,20 @@ def command_line_settings(args: CheckArgs) -> Settings:
             raise UsageError(f"--severity {item}: {error}") from None
     try:
         fail_on = parse_severity(args.fail_on) if args.fail_on else None
+    except ValueError as error:
+        raise UsageError(f"--fail-on: {error}") from None
+    try:
         memory = parse_size(args.file_memory) if args.file_memory else None
     except ValueError as error:
-        raise UsageError(str(error)) from None
-    if args.jobs is not None and args.jobs < 1:
-        raise UsageError("--jobs must be 1 or more")
-    if args.file_timeout is not None and not 0 < args.file_timeout < math.inf:
-        raise UsageError(
-            f"--file-timeout must be a positive number of seconds, got {args.file_timeout}"
-        )
-    if args.samples is not None and args.samples < 0:
-        raise UsageError("--samples must be 0 or more")
-    check_samples("--samples", args.samples or 0)
+        raise UsageError(f"--file-memory: {error}") from None
+    for value, bound, option in (  # checked by the CLI already; the Python API comes here too
+        (args.jobs, bounds.JOBS, "--jobs"),
+        (args.file_timeout, bounds.SECONDS, "--file-timeout"),
+        (args.samples, bounds.SAMPLES, "--samples"),
+        (args.seed, bounds.SEED, "--seed"),
+    ):
+        if value is not None:
+            bound.check(value, option)
     return Settings(
         select=split_list(args.select) or None,
         ignore=split_list(args.ignore) or None,
@@ -200,7 +201,12 @@ def _shown(path: str) -> str:
 
 
 def selection_of(settings: Settings) -> RuleSelection:
-    """The rule selection of one file's settings (per-file ignores relative to its config)."""
+    """The rule selection of one file's settings (per-file ignores relative to its config).
+
+    Its per-file-ignore globs are prepared here, before the files are checked in forked
+    children (which inherit them): once per configuration, not once per file.
+    """
+    compiled_globs(settings.per_file_ignores or ())
     return RuleSelection(
         select=settings.select or (),
         ignore=settings.ignore or (),

@@ -6,8 +6,9 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from jacobcli import bounds
 from jacobcli.cli import runtime
-from jacobcli.cli.options import CommonArgs, shared_options
+from jacobcli.cli.options import CommonArgs, bounded, shared_options
 
 if TYPE_CHECKING:
     import numpy as np
@@ -87,16 +88,15 @@ def inspect_command(
     ] = False,
     reach_samples: Annotated[
         int,
-        typer.Option("--reach-samples", metavar="N", help="Random samples for --reach."),
+        bounded(
+            bounds.POSITIVE_SAMPLES,
+            "--reach-samples",
+            metavar="N",
+            help="Random samples for --reach.",
+        ),
     ] = 2000,
 ) -> int:
     """Show the model, its joints, and a frame's placement and Jacobian at q."""
-    from jacobcli.cli.common_args import check_samples
-    from jacobcli.errors import UsageError
-
-    if reach and reach_samples < 1:
-        raise UsageError(f"--reach-samples must be at least 1, got {reach_samples}")
-    check_samples("--reach-samples", reach_samples)
     # Load first: a refused file is refused by lxml alone, before numpy and Pinocchio import.
     robot = runtime.load_robot(common)
     from jacobcli.commands.inspect import inspect_robot
@@ -106,8 +106,11 @@ def inspect_command(
     frame = runtime.resolve_frame(robot, common, required=reach)
     reference = common.reference_frame()
     velocity = _joint_velocity(robot, qdot, frame is not None) if qdot is not None else None
-    resolved = runtime.configurations(robot, common) if frame else None
-    configs = resolved.configurations if resolved else ()
+    given = common.q is not None or bool(common.joints) or common.q_file is not None
+    given = given or common.config != "neutral" or bool(common.samples)
+    # Without a frame no configuration is evaluated; one given is still checked, never ignored.
+    resolved = runtime.configurations(robot, common) if frame or given else None
+    configs = resolved.configurations if resolved and frame else ()
     warnings = list(robot.warnings) + (list(resolved.warnings) if resolved else [])
     if frame is not None and frame.note:
         warnings.append(frame.note)
@@ -165,10 +168,3 @@ def inspect_command(
 
             render_reach(console, reach_result)
     return 0
-
-
-def register(app: typer.Typer) -> None:
-    """Add ``inspect`` to the app."""
-    app.command("inspect", help="Show the model, joints, tree, frames and a frame's Jacobian.")(
-        inspect_command
-    )
