@@ -477,3 +477,24 @@ def test_a_mimic_chain_is_folded_into_the_joint_at_its_end():
         ("L_thumb_distal_joint", root, 3),
     ]
     assert [f.multiplier for f in found.mimic_folds] == pytest.approx([1.6, 1.6 * 2.4])
+
+
+def test_an_explained_mistake_names_the_column_in_the_table_not_rounding_noise(jacob, tmp_path):
+    import json
+
+    setup = Setup("ur5_tool0")
+    column = setup.moving[1]
+    flipped = _flip(setup, [column])
+    document = {
+        "frame": "tool0",
+        "reference": "local-world-aligned",
+        "samples": [{"q": list(q), "jacobian": flipped(q).tolist()} for q in setup.qs],
+    }
+    path = tmp_path / "flipped.json"
+    path.write_text(json.dumps(document))
+    run = jacob(["compare", setup.path, "--jacobian", path])
+    lines = run.stdout.splitlines()
+    (diagnosis,) = [line for line in lines if "sign flipped" in line]
+    assert setup.labels[column] in diagnosis and "worst entry" not in diagnosis
+    rows = [line for line in lines if "FAIL" in line and "/" in line]
+    assert rows and all(f"/ {setup.labels[column]}" in line for line in rows), rows

@@ -44,7 +44,8 @@ def compare_text(result: CompareResult) -> list[str]:
 
     def explanation(e: Any) -> str:
         text = "; ".join(e.messages) or "your declared convention"
-        worst = f"; worst entry {e.worst[0]} / {e.worst[1]}" if e.worst else ""
+        shown = e.worst if e.worst and not e.passed else None  # else rounding noise
+        worst = f"; worst entry {shown[0]} / {shown[1]}" if shown else ""
         return f"{text} (residual {_number(e.residual)}{worst})"
 
     if result.diagnosis:

@@ -103,7 +103,9 @@ def _samples_table(result: CompareResult) -> Table:
 
 def _explanation_line(e: Explanation) -> str:
     text = "; ".join(safe(m) for m in e.messages) or "your declared convention"
-    worst = f"; worst entry {safe(e.worst[0])} / {safe(e.worst[1])}" if e.worst else ""
+    # a correction that explains the data leaves rounding noise: its "worst entry" means nothing
+    shown = e.worst if e.worst and not e.passed else None
+    worst = f"; worst entry {safe(shown[0])} / {safe(shown[1])}" if shown else ""
     return f"{text} [dim](residual {number(e.residual, 3)}{worst})[/dim]"
 
 
