@@ -22,9 +22,27 @@ def _rule_id(path: Path) -> str:
     return path.name.split("_", 1)[0]
 
 
+WITHOUT_SAMPLES = {
+    "J006": "refused only under a trust policy (--untrusted): test_untrusted_confinement.py",
+    "J007": "Pinocchio refusing a file jacob's validation accepted: each known case became a "
+    "structure rule with samples, so no file is known to reach it",
+    "J009": "a bug in jacob or a caught native crash: test_check_engine.py injects one",
+    "J010": "needs a selection that silences the error stopping the file: test_check_gate.py",
+    "J203": "an identity of Pinocchio's kinematics (LOCAL, WORLD and LWA are one motion): a "
+    "failing file would be a Pinocchio bug",
+    "J205": "an identity of Pinocchio's kinematics (J q-dot is the frame velocity)",
+    "J206": "an identity of Pinocchio's kinematics (dJ/dt; mimic models are folded)",
+}
+"""Rules with no failing/passing sample pair, and why (the test keeps this list exact)."""
+
+
 def test_samples_exist_for_rules() -> None:
     ids = {rule.id for rule in all_rules()}
-    assert {_rule_id(p) for p in FAILING} <= ids
+    failing = {_rule_id(p) for p in FAILING}
+    passing = {_rule_id(p) for p in PASSING}
+    assert failing <= ids and failing == passing
+    assert ids - failing == set(WITHOUT_SAMPLES), "give the rule samples or a reason here"
+    assert all(reason.strip() for reason in WITHOUT_SAMPLES.values())
     assert len(FAILING) == len(PASSING) >= 40
 
 
