@@ -7,7 +7,7 @@ SAMPLE ?= sample_urdfs/arm7.urdf
 LOWEST_VENV ?= .venv-lowest
 LOWEST_BIN := $(LOWEST_VENV)/bin
 
-.PHONY: install browser demo test test-fast test-blas test-lowest lint format typecheck bench docs clean
+.PHONY: install browser demo test test-fast test-blas test-lowest bench-smoke lint format typecheck bench docs clean
 
 # An editable install leaves jacobcli uncompiled; compileall writes the bytecode once, so that
 # start-up stays fast even where PYTHONDONTWRITEBYTECODE keeps Python from caching it.
@@ -82,6 +82,11 @@ typecheck:
 bench:
 	$(BIN)/python -m compileall -q jacobcli
 	$(BIN)/python bench/run.py
+
+# The benchmarks still run (quick mode, no time asserted): the tests marked bench, which
+# make test skips.
+bench-smoke:
+	$(SUITE_ENV) $(BIN)/python -m pytest -q -p no:cacheprovider -m bench
 
 clean:
 	rm -rf $(VENV) $(LOWEST_VENV) site build dist *.egg-info .pytest_cache .mypy_cache .ruff_cache

@@ -25,6 +25,16 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.pop("OPENBLAS_CORETYPE", None)
 
 
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Benchmarks (``@pytest.mark.bench``) run only when ``-m`` selects them (make bench-smoke)."""
+    if "bench" in (config.getoption("markexpr") or ""):
+        return
+    skip = pytest.mark.skip(reason="a benchmark: run with -m bench (make bench-smoke)")
+    for item in items:
+        if item.get_closest_marker("bench") is not None:
+            item.add_marker(skip)
+
+
 def _find_erd_robots() -> Path | None:
     """example-robot-data's ``robots`` directory, located from the installed distribution."""
     try:

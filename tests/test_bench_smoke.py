@@ -9,7 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from conftest import hang_guard
+
+pytestmark = pytest.mark.bench
 
 BENCH = Path(__file__).resolve().parents[1] / "bench" / "run.py"
 
