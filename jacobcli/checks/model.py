@@ -13,24 +13,13 @@ from enum import Enum
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, NamedTuple
 
+from jacobcli.severity import Severity
+
 if TYPE_CHECKING:
     from jacobcli.errors import JacobError
     from jacobcli.kinematics.robot import FrameRef, Robot
     from jacobcli.loading.description import Description
     from jacobcli.loading.loader import LoadOptions
-
-
-class Severity(str, Enum):
-    """How bad a finding is; ``--fail-on`` picks the threshold."""
-
-    INFO = "info"
-    WARNING = "warning"
-    ERROR = "error"
-
-    @property
-    def rank(self) -> int:
-        """0 for info, 1 for warning, 2 for error."""
-        return {"info": 0, "warning": 1, "error": 2}[self.value]
 
 
 class Stage(str, Enum):

@@ -132,7 +132,7 @@ def command_summary(name: str) -> TyperCommand:
 class LazyCommands(MutableMapping[str, Any]):
     """The group's subcommands by name, each built on first access."""
 
-    def __init__(self, names: Mapping[str, str], built: Mapping[str, Any]) -> None:
+    def __init__(self, names: Mapping[str, Any], built: Mapping[str, Any]) -> None:
         self._names = list(names)
         self._built = dict(built)
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import sys
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -40,7 +40,7 @@ def rule_command(
     if show_all:
         rules = registered_rules()
         if as_json:
-            result = {"rules": [rule_json(r) for r in rules]}
+            result: dict[str, Any] = {"rules": [rule_json(r) for r in rules]}
             write_json(make_envelope("rule", result=result), sys.stdout)
             return 0
         for rule in rules:

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 from jacobcli.errors import JacobError
 from jacobcli.loading.packages import PackageResolver, PackageShadow
 from jacobcli.loading.structure_report import RULES, StructureProblem
+from jacobcli.severity import Severity
 
 if TYPE_CHECKING:
     from jacobcli.loading.xacro_expand import EnvironmentRead, XacroExpansion
@@ -42,7 +43,7 @@ def load_notes(
 
 def _shadow_problem(shadow: PackageShadow) -> StructureProblem:
     return StructureProblem(
-        "J128", RULES["J128"], "warning", shadow.message(), None, None, shadow.package
+        "J128", RULES["J128"], Severity.WARNING, shadow.message(), None, None, shadow.package
     )
 
 
@@ -54,7 +55,7 @@ def _environment_problem(reads: tuple[EnvironmentRead, ...]) -> StructureProblem
             "; jacob runs xacro with a scrubbed environment: pass a variable through with "
             "--xacro-env NAME, or set the file's arguments with --xacro-arg NAME:=VALUE"
         )
-    return StructureProblem("J129", RULES["J129"], "info", message, None, None, None)
+    return StructureProblem("J129", RULES["J129"], Severity.INFO, message, None, None, None)
 
 
 def _state(read: EnvironmentRead) -> str:

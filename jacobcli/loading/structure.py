@@ -108,7 +108,7 @@ def _check_nested_robots(state: ValidationPass, root: etree._Element) -> None:
             f"a {what} inside robot '{root.get('name')}': its {links} link(s) and {joints} "
             "joint(s) are not part of the model (parsers read only the top level)"
         )
-        state.add("J145", "error", nested, message, subject=name or "")
+        state.add("J145", Severity.ERROR, nested, message, subject=name or "")
 
 
 def _in_report_order(problems: list[StructureProblem]) -> tuple[StructureProblem, ...]:

@@ -10,6 +10,7 @@ from collections.abc import Mapping
 from lxml import etree
 
 from jacobcli.loading.structure_pass import RELATIVE_TOLERANCE, ValidationPass
+from jacobcli.severity import Severity
 
 INERTIA_ABS_TOLERANCE = 1e-12  # kg m^2: below this a principal moment counts as zero
 
@@ -77,7 +78,7 @@ def check_link(state: ValidationPass, link: etree._Element) -> None:
             state.error("J110", inertial, f"<inertial> of {state.owner} has no <{tag}>")
     mass = state.scalar(mass_element, "value", required=True)
     if mass is not None and mass_element is not None and mass < 0:
-        state.add("J121", "error", mass_element, f"{state.owner} has mass {mass:g} kg")
+        state.add("J121", Severity.ERROR, mass_element, f"{state.owner} has mass {mass:g} kg")
     if inertia is not None:
         values = [state.scalar(inertia, key, required=True) for key in _INERTIA_KEYS]
         if all(value is not None for value in values):
@@ -108,10 +109,10 @@ def check_inertias(state: ValidationPass) -> None:
         shown = f"principal moments {low:.4g}, {mid:.4g}, {high:.4g} kg m^2"
         if low < -tolerance:
             message = f"inertia of link '{name}' has a negative principal moment: {shown}"
-            state.add("J122", "error", element, message, name)
+            state.add("J122", Severity.ERROR, element, message, name)
         elif low + mid < high - tolerance:
             message = (
                 f"inertia of link '{name}' violates the triangle inequality "
                 f"({low:.4g} + {mid:.4g} < {high:.4g}): {shown}"
             )
-            state.add("J123", "warning", element, message, name)
+            state.add("J123", Severity.WARNING, element, message, name)

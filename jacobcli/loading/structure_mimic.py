@@ -7,6 +7,7 @@ from collections.abc import Mapping
 
 from jacobcli.loading.structure_joints import ONE_DOF_TYPES
 from jacobcli.loading.structure_pass import ValidationPass, show_cycle
+from jacobcli.severity import Severity
 
 
 def check_mimics(state: ValidationPass) -> None:
@@ -15,12 +16,12 @@ def check_mimics(state: ValidationPass) -> None:
     for name, target, element in state.mimics:
         if not target:
             message = f"<mimic> of joint '{name}' names no joint"
-            state.add("J116", "error", element, message, name)
+            state.add("J116", Severity.ERROR, element, message, name)
         elif target == name:
-            state.add("J117", "error", element, f"joint '{name}' mimics itself", name)
+            state.add("J117", Severity.ERROR, element, f"joint '{name}' mimics itself", name)
         elif target not in state.joints:
             message = f"joint '{name}' mimics undeclared joint '{target}'"
-            state.add("J116", "error", element, message, name)
+            state.add("J116", Severity.ERROR, element, message, name)
         else:
             kind = state.joints[target].get("type")
             if kind not in ONE_DOF_TYPES:
@@ -28,17 +29,17 @@ def check_mimics(state: ValidationPass) -> None:
                     f"joint '{name}' mimics joint '{target}' of type {kind!r} "
                     "(must be revolute, continuous or prismatic)"
                 )
-                state.add("J118", "error", element, message, name)
+                state.add("J118", Severity.ERROR, element, message, name)
             targets[name] = target
     in_cycle: set[str] = set()
     for cycle in functional_cycles(targets):
         in_cycle.update(cycle)
         element = state.joints[cycle[0]].find("mimic")
-        state.add("J119", "error", element, "mimic cycle: " + show_cycle(cycle), cycle[0])
+        state.add("J119", Severity.ERROR, element, "mimic cycle: " + show_cycle(cycle), cycle[0])
     for name, target in targets.items():
         if target in targets and name not in in_cycle:
             message = f"joint '{name}' mimics joint '{target}', which is itself a mimic"
-            state.add("J120", "warning", state.joints[name].find("mimic"), message, name)
+            state.add("J120", Severity.WARNING, state.joints[name].find("mimic"), message, name)
 
 
 def functional_cycles(successor: Mapping[str, str]) -> list[list[str]]:

@@ -64,11 +64,11 @@ class ValidationPass:
 
     def error(self, rule_id: str, element: etree._Element, message: str) -> None:
         """Record an error about the current subject."""
-        self.add(rule_id, "error", element, message)
+        self.add(rule_id, Severity.ERROR, element, message)
 
     def warn(self, rule_id: str, element: etree._Element, message: str) -> None:
         """Record a warning about the current subject."""
-        self.add(rule_id, "warning", element, message)
+        self.add(rule_id, Severity.WARNING, element, message)
 
     def add(
         self,

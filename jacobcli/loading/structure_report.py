@@ -4,11 +4,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from types import MappingProxyType
-from typing import Literal, NamedTuple
+from typing import NamedTuple
 
 from jacobcli.errors import UrdfStructureError
-
-Severity = Literal["error", "warning", "info"]
+from jacobcli.severity import Severity
 
 RULES: Mapping[str, str] = MappingProxyType(
     {

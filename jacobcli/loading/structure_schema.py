@@ -32,6 +32,7 @@ from typing import NamedTuple
 from lxml import etree
 
 from jacobcli.loading.structure_pass import ValidationPass
+from jacobcli.severity import Severity
 
 
 class ElementSpec(NamedTuple):
@@ -209,7 +210,7 @@ def _unknown_attribute(
     default = spec.attributes[meant]
     used = f', so the default {meant}="{default}" is used' if default else ""
     message += f": did you mean '{meant}'? It is missing{used}"
-    state.add("J127", "error", element, message, subject=_subject(element))
+    state.add("J127", Severity.ERROR, element, message, subject=_subject(element))
 
 
 def _unknown_element(
@@ -231,13 +232,13 @@ def _unknown_element(
         default = ELEMENT_DEFAULTS.get(meant)
         used = f", so the default {default} is used" if default else ""
         message += f": did you mean <{meant}>? It is missing{used}"
-        state.add("J127", "error", element, message, subject=_subject(element))
+        state.add("J127", Severity.ERROR, element, message, subject=_subject(element))
     elif tag in _URDF_TAGS:
         message = (
             f"{where} has a <{tag}> element, which URDF does not read there "
             "(parsers ignore it: it has no effect)"
         )
-        state.add("J127", "warning", element, message, subject=_subject(element))
+        state.add("J127", Severity.WARNING, element, message, subject=_subject(element))
     else:
         _extension(state, element, f"{container.tag}/{tag}", message, extensions)
 
@@ -256,7 +257,7 @@ def _extension(
     seen.add((kind, key))
     state.add(
         "J127",
-        "info",
+        Severity.INFO,
         element,
         f"{message} (an extension parsers ignore; not checked; reported once per file)",
         subject=_subject(element),

@@ -12,6 +12,7 @@ from lxml import etree
 
 from jacobcli.errors import ResourceLimitError
 from jacobcli.loading.structure_pass import ValidationPass, show_cycle
+from jacobcli.severity import Severity
 
 
 def check_tree(state: ValidationPass, link_elements: list[etree._Element]) -> dict[str, list[str]]:
@@ -36,7 +37,7 @@ def check_tree(state: ValidationPass, link_elements: list[etree._Element]) -> di
         if len(joints) > 1:
             names = ", ".join(f"'{j.get('name')}'" for j in joints)
             message = f"link '{child}' is the child of several joints: {names}"
-            state.add("J105", "error", joints[1], message, child)
+            state.add("J105", Severity.ERROR, joints[1], message, child)
     roots = [name for name in state.links if name not in state.named_children]
     if not roots:
         message = "no root link: every link is the child of a joint"
@@ -44,12 +45,12 @@ def check_tree(state: ValidationPass, link_elements: list[etree._Element]) -> di
     elif len(roots) > 1:
         shown = ", ".join(f"'{r}'" for r in roots[:6]) + (", ..." if len(roots) > 6 else "")
         message = f"{len(roots)} root links (links that are no joint's child): {shown}"
-        state.add("J107", "error", state.links[roots[1]], message, roots[1])
+        state.add("J107", Severity.ERROR, state.links[roots[1]], message, roots[1])
     else:
         state.root_link = roots[0]
     for cycle, joint in graph_cycles(state.links, adjacency):
         message = "kinematic cycle: " + show_cycle(cycle)
-        state.add("J106", "error", joint, message, joint.get("name"))
+        state.add("J106", Severity.ERROR, joint, message, joint.get("name"))
     _check_depth(state, roots, children)
     return children
 
