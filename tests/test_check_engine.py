@@ -2,15 +2,18 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
+import subprocess
+import sys
 import time
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import hang_guard, run_import_probe
+from conftest import IMPORT_PROBE, hang_guard
 
 from jacobcli.checks.batch import GIB, Budget, check_files
 from jacobcli.checks.engine import CheckPlan, FileRequest, check_file
@@ -282,14 +285,34 @@ def test_static_links_of_a_fixed_tree(tmp_path: Path) -> None:
     assert static_links(description, "planar") == frozenset()
 
 
+def _modules_of_check(*args: str) -> tuple[int, set[str]]:
+    """``jacob check`` in a fresh interpreter: its exit code and every module it imported."""
+    probe = IMPORT_PROBE.replace("{m.split('.')[0] for m in sys.modules}", "set(sys.modules)")
+    assert probe != IMPORT_PROBE
+    done = subprocess.run(
+        [sys.executable, "-c", probe, "check", *args],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
+    )
+    lines = done.stderr.splitlines()
+    modules = next(line for line in lines if line.startswith("MODULES "))
+    code = next(line for line in lines if line.startswith("CODE "))
+    return int(code.split()[1]), set(json.loads(modules.split(" ", 1)[1]))
+
+
 def test_without_j202_the_second_parser_is_never_imported() -> None:
-    """yourdfpy (with trimesh and scipy, ~0.5 s) is imported only for the rule that uses it."""
+    """yourdfpy's parser is imported only for the rule that uses it, and never trimesh's meshes
+    or scipy (~1 s of CPU that J202 does not use)."""
     files = [str(SAMPLES / "arm7.urdf"), str(SAMPLES / "planar_2r.urdf")]
-    code, modules = run_import_probe("check", *files, "--format", "concise")
-    assert code == 0 and "yourdfpy" in modules  # preloaded for the forked children
-    code, modules = run_import_probe("check", *files, "--ignore", "J202", "--format", "concise")
+    code, modules = _modules_of_check(*files, "--format", "concise")
+    assert code == 0 and "jacobcli.kinematics._yourdfpy_urdf" in modules  # preloaded
+    assert not {"yourdfpy", "trimesh", "scipy"} & {m.split(".")[0] for m in modules}
+    code, modules = _modules_of_check(*files, "--ignore", "J202", "--format", "concise")
     assert code == 0
-    assert "pinocchio" in modules and not {"yourdfpy", "trimesh", "scipy"} & modules
+    top = {m.split(".")[0] for m in modules}
+    assert "pinocchio" in top and not {"yourdfpy", "trimesh", "scipy"} & top
+    assert not any(m.startswith("jacobcli.kinematics._yourdfpy") for m in modules)
 
 
 def test_the_kinematics_rules_find_the_same_without_j202() -> None:

@@ -158,3 +158,51 @@ def test_one_joint_shortcut_equals_the_full_composition() -> None:
         fresh = SecondParserKinematics(robot).relative_placement(chain, q)
         assert fresh is not shortcut
         assert shortcut == pytest.approx(fresh, abs=1e-14)
+
+
+MESHLESS_PROBE = """
+import json, sys
+import numpy as np
+from lxml import etree
+from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
+module = yourdfpy_urdf()
+before = sorted({m.split('.')[0] for m in sys.modules})
+root = etree.fromstring(open(sys.argv[1], 'rb').read())
+ours = module.URDF._parse_robot(xml_element=root)
+import yourdfpy  # the real package, trimesh and all
+theirs = yourdfpy.URDF._parse_robot(xml_element=root)
+same = all(
+    a.name == b.name and np.array_equal(a.origin, b.origin) and np.array_equal(a.axis, b.axis)
+    for a, b in zip(ours.joints, theirs.joints, strict=True)
+)
+print(json.dumps({
+    "file": module.__file__, "real_file": yourdfpy.urdf.__file__,
+    "transformations": module.tra.__file__, "before": before, "same": same,
+    "joints": len(ours.joints), "scene_is_real": module.trimesh.Scene is sys.modules['trimesh'].Scene,
+}))
+"""
+
+
+def test_second_parser_is_yourdfpys_own_module_without_trimeshs_meshes() -> None:
+    """J202's yourdfpy is yourdfpy's ``urdf.py`` as installed (same parse as ``import yourdfpy``),
+    loaded without importing trimesh's package (scipy, networkx); trimesh's other parts come
+    from the real package if ever asked for."""
+    import json
+    import subprocess
+    import sys
+
+    from conftest import hang_guard
+
+    done = subprocess.run(
+        [sys.executable, "-c", MESHLESS_PROBE, str(erd("panda_description/urdf/panda.urdf"))],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
+        check=True,
+    )
+    found = json.loads(done.stdout)
+    assert found["file"] == found["real_file"] and found["file"].endswith("yourdfpy/urdf.py")
+    assert found["transformations"].endswith("trimesh/transformations.py")
+    assert not {"trimesh", "scipy", "networkx", "yourdfpy"} & set(found["before"])
+    assert found["same"] and found["joints"] > 7
+    assert found["scene_is_real"]

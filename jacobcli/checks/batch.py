@@ -3,9 +3,9 @@
 A native crash (a SIGSEGV in Pinocchio), a time-out or an exhausted memory budget becomes an
 ``internal-error`` finding for that file naming what happened and what was running; the other
 files are still checked. For several files, children are forked from the parent after its
-imports (numpy, Pinocchio, yourdfpy) are done, so each file costs only its checks; a single
+imports (numpy, Pinocchio, yourdfpy's parser) are done, so each file costs only its checks; a single
 file's child imports only what its stages reach, so a file refused by the strict parser or
-the structure rules costs no Pinocchio or yourdfpy import (about a second). Results come back
+the structure rules costs no Pinocchio or yourdfpy import. Results come back
 over a pipe and are reported in input order whatever ``jobs`` is.
 """
 
@@ -60,7 +60,9 @@ def preload(plan: CheckPlan, requests: Sequence[FileRequest] = ()) -> None:
         for selection in selections
         for rule in selection.selected(plan.rules)
     ):
-        import yourdfpy  # noqa: F401  (it brings trimesh and scipy: ~0.5 s)
+        from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
+
+        yourdfpy_urdf()  # yourdfpy's parser, without trimesh's meshes (~50 ms)
 
 
 def check_files(

@@ -31,7 +31,7 @@ from jacobcli.kinematics.robot import FrameRef
 from jacobcli.numerics.finite_difference import DEFAULT_ATOL, DEFAULT_EPS, DEFAULT_RTOL
 
 SECOND_PARSER_RULE = "J202"
-"""The one rule that needs the yourdfpy cross-check (and its ~0.5 s import)."""
+"""The one rule that needs the yourdfpy cross-check (yourdfpy's parser, ~50 ms to import)."""
 
 FD_OPTIONS: Mapping[str, Any] = {
     "samples": 8,

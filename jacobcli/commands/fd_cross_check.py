@@ -16,9 +16,9 @@ import pinocchio as pin
 from jacobcli.kinematics.cross_parser import (
     CrossChain,
     CrossParserUnsupported,
-    SecondParserKinematics,
+    second_parser,
 )
-from jacobcli.kinematics.fd_kernel import fd_block_from_placements
+from jacobcli.kinematics.fd_kernel import fd_block_from_batch
 from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
@@ -74,7 +74,7 @@ class CrossParserTracker:
         self.frame = frame
         self.reference = reference
         self.eps, self.atol, self.rtol = eps, atol, rtol
-        self.second = SecondParserKinematics(robot)
+        self.second = second_parser(robot)  # one per robot, for all its frames
         self.unsupported: str | None = None
         self.chain: CrossChain | None
         try:
@@ -86,27 +86,33 @@ class CrossParserTracker:
         self.orientation = ScalarWorstTracker(atol, 0.0)
         self.jacobian = WorstCaseAccumulator(robot.nv)
 
-    def _pin_placement(self, q: np.ndarray, frame_id: int) -> tuple[np.ndarray, np.ndarray]:
-        pin.forwardKinematics(self.robot.model, self.robot.data, q)
-        placement = pin.updateFramePlacement(self.robot.model, self.robot.data, frame_id)
-        require_finite(self.robot, placement, "placement", frame=self.frame.name, q=q)
-        return placement.translation.copy(), placement.rotation.copy()
+    def _pin_placements(
+        self, q: np.ndarray, *frame_ids: int
+    ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Pinocchio's world (position, rotation) of each frame at q (one forward kinematics)."""
+        model, data = self.robot.model, self.robot.data
+        pin.forwardKinematics(model, data, q)
+        placed = []
+        for frame_id in frame_ids:
+            placement = pin.updateFramePlacement(model, data, frame_id)
+            require_finite(self.robot, placement, "placement", frame=self.frame.name, q=q)
+            placed.append((placement.translation.copy(), placement.rotation.copy()))
+        return placed
 
     def add(self, label: str, q: np.ndarray, jacobian: np.ndarray) -> None:
         """Compare at ``q``; ``jacobian`` is the 6 x nv analytic Jacobian under test."""
         chain = self.chain
         if chain is None:
             return
-        anchor = self._pin_placement(q, chain.anchor_frame_id)
-        p_pin, r_pin = self._pin_placement(q, self.frame.frame_id)
+        anchor, (p_pin, r_pin) = self._pin_placements(q, chain.anchor_frame_id, self.frame.frame_id)
         p_second, r_second = self.second.placement(chain, q, anchor)
         self.position.add(label, float(np.linalg.norm(p_second - p_pin)))
         self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ r_second))))
         if not chain.columns.size:
             return
         model = self.robot.model
-        fd = fd_block_from_placements(
-            lambda qq: self.second.placement(chain, qq, anchor),
+        fd = fd_block_from_batch(
+            lambda qs: self.second.placements(chain, qs, anchor),
             lambda qq, v: pin.integrate(model, qq, v),
             q,
             chain.columns,

@@ -1,17 +1,23 @@
 """A second opinion on forward kinematics: yourdfpy's parser and FK, in Pinocchio's joint order.
 
 yourdfpy reads the same validated URDF text (never a file, never meshes, never lxml's recover
-mode). Link placements compose, joint by joint from the anchor down, the transform yourdfpy
-defines for each joint of its parsed model (``URDF._forward_kinematics_joint``: its origin
-matrix, then ``trimesh.transformations`` about or along its axis as written, mimic joints
-``multiplier * target + offset``). yourdfpy's own scene graph is not built: its queries recurse
-once per link (``RecursionError`` on a 1000-deep chain) and cost ~2 ms each. Pinocchio
-configurations are
-mapped onto yourdfpy's actuated joints by name: revolute and prismatic joints take ``q[idx_q]``,
-continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. The mimic joints Pinocchio's
-model honours are followed here too, from yourdfpy's own reading of each ``<mimic>`` (a mimic of
-a mimic composed down its chain); the mimic tags of joints the model keeps independent are
-dropped, so both parsers model the same robot.
+mode). What is used of yourdfpy: its parser and model classes (``URDF._parse_robot``: links,
+joints, origins through ``trimesh.transformations.compose_matrix``, axes, mimics) and its
+``URDF`` built without a scene (the actuated joints), loaded without trimesh's mesh machinery
+(:mod:`jacobcli.kinematics.yourdfpy_parser`). Link placements compose, joint by joint from the
+anchor down, the transform yourdfpy defines for each joint of its parsed model
+(``URDF._forward_kinematics_joint``: its origin matrix, then
+``trimesh.transformations.rotation_matrix`` about the axis or ``translation_matrix`` along it as
+written, mimic joints ``multiplier * target + offset``); the finite differences compose the
+configurations of one check in one numpy pass, element by element the same formulas. yourdfpy's
+own scene graph is not built: its queries recurse once per link (``RecursionError`` on a
+1000-deep chain) and cost ~2 ms each. One second parser serves every frame of a robot
+(:func:`second_parser`). Pinocchio configurations are mapped onto yourdfpy's actuated joints by
+name: revolute and prismatic joints take ``q[idx_q]``, continuous joints ``atan2(sin, cos)`` of
+their (cos, sin) pair. The mimic joints Pinocchio's model honours are followed here too, from
+yourdfpy's own reading of each ``<mimic>`` (a mimic of a mimic composed down its chain); the
+mimic tags of joints the model keeps independent are dropped, so both parsers model the same
+robot.
 
 yourdfpy models ``floating`` and ``planar`` joints as fixed and knows nothing of a root joint
 Pinocchio adds (``--root-joint``). Placements are therefore compared relative to an *anchor*
@@ -24,11 +30,13 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from jacobcli.errors import JacobError
+from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import FrameRef, Robot
@@ -74,12 +82,10 @@ def _kinematic_tree(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
     Cached: ``jacob check`` builds one second parser per frame of the same robot. yourdfpy never
     modifies the parsed tree, so the instances built from it share it safely.
     """
-    import yourdfpy
-
     from jacobcli.loading.xml_strict import parse_strict
 
     root = parse_strict(urdf_text.encode("utf-8"), file)
-    parsed = yourdfpy.URDF._parse_robot(xml_element=root)
+    parsed = yourdfpy_urdf().URDF._parse_robot(xml_element=root)
     for joint in parsed.joints:
         if joint.name not in honoured:
             joint.mimic = None
@@ -92,9 +98,7 @@ def _kinematic_tree(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
 
 
 def _parse_second(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
-    import yourdfpy
-
-    return yourdfpy.URDF(
+    return yourdfpy_urdf().URDF(
         robot=_kinematic_tree(urdf_text, file, honoured),
         build_scene_graph=False,
         build_collision_scene_graph=False,
@@ -121,8 +125,7 @@ def _joint_value(
 
 def _joint_transform(joint: Any, value: float | None) -> np.ndarray:
     """yourdfpy's parent -> child transform of ``joint`` at ``value`` (its own formula)."""
-    import trimesh.transformations as tra
-
+    tra = yourdfpy_urdf().tra  # trimesh.transformations, as yourdfpy imports it
     origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
     if value is None or joint.type not in SECOND_PARSER_MOVES:
         return origin  # fixed, floating and planar joints: yourdfpy's origin only
@@ -131,44 +134,136 @@ def _joint_transform(joint: Any, value: float | None) -> np.ndarray:
     return origin @ tra.rotation_matrix(value, joint.axis)
 
 
+class _ChainJoints:
+    """The same joint transforms for many values at once (one numpy pass per batch).
+
+    Element by element the formulas of :func:`_joint_transform`: ``origin @
+    rotation_matrix(value, axis)`` written out as ``trimesh.transformations.rotation_matrix``
+    computes it (Rodrigues on the unit axis), ``origin @ translation_matrix(value * axis)``
+    with the axis as written for prismatic joints.
+    """
+
+    def __init__(self, joints: tuple[Any, ...]) -> None:
+        tra = yourdfpy_urdf().tra
+        count = len(joints)
+        self.origins = np.empty((count, 4, 4))
+        self.axes = np.zeros((count, 3))  # unit axes (revolute), axes as written (prismatic)
+        self.prismatic = np.zeros(count, dtype=bool)
+        for k, joint in enumerate(joints):
+            self.origins[k] = np.eye(4) if joint.origin is None else joint.origin
+            if joint.type == "prismatic":
+                self.prismatic[k] = True
+                self.axes[k] = np.asarray(joint.axis, dtype=float)
+            elif joint.type in SECOND_PARSER_MOVES:
+                self.axes[k] = tra.unit_vector(np.asarray(joint.axis, dtype=float)[:3])
+
+    def transforms(self, ks: np.ndarray, values: np.ndarray) -> np.ndarray:
+        """(m, 4, 4): joint ``ks[i]`` (a moving joint) at ``values[i]``."""
+        count = ks.size
+        motion = np.zeros((count, 4, 4))
+        axes = self.axes[ks]
+        prismatic = self.prismatic[ks]
+        sines, cosines = np.sin(values), np.cos(values)
+        outer = axes[:, :, None] * axes[:, None, :]
+        rotation = outer * (1.0 - cosines)[:, None, None]
+        for i in range(3):
+            rotation[:, i, i] += cosines
+        scaled = axes * sines[:, None]
+        rotation[:, 0, 1] += -scaled[:, 2]
+        rotation[:, 0, 2] += scaled[:, 1]
+        rotation[:, 1, 0] += scaled[:, 2]
+        rotation[:, 1, 2] += -scaled[:, 0]
+        rotation[:, 2, 0] += -scaled[:, 1]
+        rotation[:, 2, 1] += scaled[:, 0]
+        motion[:, :3, :3] = rotation
+        motion[prismatic, :3, :3] = np.eye(3)
+        motion[prismatic, :3, 3] = values[prismatic, None] * axes[prismatic]
+        motion[:, 3, 3] = 1.0
+        return np.matmul(self.origins[ks], motion)
+
+
 class _ChainComposer:
     """Compose a chain's joint transforms, reusing the last configuration's products.
 
     Finite differences move one joint at a time: when only one joint's value differs from the
     last fully composed configuration, the placement is ``prefix @ M_k @ suffix`` (two
-    products); otherwise the chain is composed again, iteratively, and becomes the new base.
+    products, for all such configurations of a batch at once); otherwise the chain is
+    composed again, iteratively, and becomes the new base.
     """
 
     def __init__(self, joints: tuple[Any, ...]) -> None:
         self.joints = joints
+        self.batched = _ChainJoints(joints)
         self.values: list[float | None] | None = None
-        self.prefix: list[np.ndarray] = []  # prefix[k]: joints[:k] composed
-        self.suffix: list[np.ndarray] = []  # suffix[k]: joints[k:] composed
+        self.prefix = np.empty((0, 4, 4))  # prefix[k]: joints[:k] composed
+        self.suffix = np.empty((0, 4, 4))  # suffix[k]: joints[k:] composed
 
     def transform(self, values: list[float | None]) -> np.ndarray:
         """The 4 x 4 product of the joints' transforms at ``values`` (one per joint)."""
-        base = self.values
-        if base is not None:
-            changed = [k for k, (a, b) in enumerate(zip(base, values, strict=True)) if a != b]
-            if not changed:
-                return self.prefix[-1]
-            if len(changed) == 1:
-                k = changed[0]
-                moved = _joint_transform(self.joints[k], values[k])
-                return self.prefix[k] @ moved @ self.suffix[k + 1]
-        self._compose(values)
-        return self.prefix[-1]
+        return self.transforms([values])[0]
+
+    def transforms(self, rows: list[list[float | None]]) -> np.ndarray:
+        """(n, 4, 4): :meth:`transform` of each row of joint values, in order."""
+        out = np.empty((len(rows), 4, 4))
+        pending: list[tuple[int, int, float]] = []  # (row, the one joint moved, its value)
+        for i, values in enumerate(rows):
+            base = self.values
+            if base is not None:
+                changed = [k for k, (a, b) in enumerate(zip(base, values, strict=True)) if a != b]
+                if not changed:
+                    out[i] = self.prefix[-1]
+                    continue
+                if len(changed) == 1:
+                    k = changed[0]
+                    pending.append((i, k, float(values[k])))  # type: ignore[arg-type]
+                    continue
+            self._flush(out, pending)
+            self._compose(values)
+            out[i] = self.prefix[-1]
+        self._flush(out, pending)
+        return out
+
+    def _flush(self, out: np.ndarray, pending: list[tuple[int, int, float]]) -> None:
+        """Fill the rows that moved one joint from the current base (then forget them)."""
+        if not pending:
+            return
+        rows = np.array([row for row, _, _ in pending], dtype=int)
+        ks = np.array([k for _, k, _ in pending], dtype=int)
+        values = np.array([value for _, _, value in pending], dtype=float)
+        moved = self.batched.transforms(ks, values)
+        out[rows] = np.matmul(np.matmul(self.prefix[ks], moved), self.suffix[ks + 1])
+        pending.clear()
 
     def _compose(self, values: list[float | None]) -> None:
+        count = len(self.joints)
+        prefix = np.empty((count + 1, 4, 4))
+        suffix = np.empty((count + 1, 4, 4))
+        prefix[0] = suffix[count] = np.eye(4)
         matrices = [_joint_transform(j, v) for j, v in zip(self.joints, values, strict=True)]
-        prefix = [np.eye(4)]
-        for matrix in matrices:
-            prefix.append(prefix[-1] @ matrix)
-        suffix = [np.eye(4)]
-        for matrix in reversed(matrices):
-            suffix.append(matrix @ suffix[-1])
-        suffix.reverse()
+        for k, matrix in enumerate(matrices):
+            prefix[k + 1] = prefix[k] @ matrix
+        for k in range(count - 1, -1, -1):
+            suffix[k] = matrices[k] @ suffix[k + 1]
         self.values, self.prefix, self.suffix = list(values), prefix, suffix
+
+
+_RECENT: list[SecondParserKinematics] = []
+"""The second parsers of the last robots asked for (:func:`second_parser`)."""
+
+
+def second_parser(robot: Robot) -> SecondParserKinematics:
+    """The :class:`SecondParserKinematics` of ``robot``, built once for all its frames.
+
+    ``jacob check`` compares every checked frame of a file: yourdfpy's ``URDF`` and the
+    composed chains are built once per robot (the last two robots are kept).
+    """
+    for second in _RECENT:
+        if second.robot is robot:
+            return second
+    second = SecondParserKinematics(robot)
+    _RECENT.insert(0, second)
+    del _RECENT[2:]
+    return second
 
 
 class SecondParserKinematics:
@@ -270,15 +365,23 @@ class SecondParserKinematics:
 
     def relative_placement(self, chain: CrossChain, q: np.ndarray) -> np.ndarray:
         """yourdfpy's 4 x 4 transform anchor -> frame link at q (composed iteratively)."""
-        values = self.joint_values(chain, q)
+        return self.relative_placements(chain, [q])[0]
+
+    def relative_placements(self, chain: CrossChain, qs: Sequence[np.ndarray]) -> np.ndarray:
+        """(n, 4, 4): :meth:`relative_placement` at each configuration of ``qs``."""
         key = f"{chain.anchor_link}\0{chain.frame_link}"
         if key not in self._composers:  # anchor and link fix the joints in between
             self._composers[key] = _ChainComposer(chain.joints)
-        composer = self._composers[key]
-        per_joint = [
-            _joint_value(joint, values, self._actuated, self._joints) for joint in chain.joints
-        ]
-        return composer.transform(per_joint)
+        rows = []
+        for q in qs:
+            values = self.joint_values(chain, q)
+            rows.append(
+                [
+                    _joint_value(joint, values, self._actuated, self._joints)
+                    for joint in chain.joints
+                ]
+            )
+        return self._composers[key].transforms(rows)
 
     def placement(
         self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
@@ -291,6 +394,17 @@ class SecondParserKinematics:
             anchor: world (position, rotation) of the anchor link, from Pinocchio at the base
                 configuration (perturbing the compared columns never moves it).
         """
-        transform = self.relative_placement(chain, q)
+        positions, rotations = self.placements(chain, [q], anchor)
+        return positions[0], rotations[0]
+
+    def placements(
+        self,
+        chain: CrossChain,
+        qs: Sequence[np.ndarray],
+        anchor: tuple[np.ndarray, np.ndarray],
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`placement` at each of ``qs``: positions (n, 3) and rotations (n, 3, 3)."""
+        transforms = self.relative_placements(chain, qs)
         anchor_p, anchor_r = anchor
-        return anchor_p + anchor_r @ transform[:3, 3], anchor_r @ transform[:3, :3]
+        positions = anchor_p + np.matmul(anchor_r, transforms[:, :3, 3:])[:, :, 0]
+        return positions, np.matmul(anchor_r, transforms[:, :3, :3])

@@ -43,6 +43,8 @@ WORLD_COMPARISON = (
 
 PlacementFunction = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
 """``q -> (p, R)``: a frame's world position (3,) and rotation (3, 3) at configuration ``q``."""
+BatchPlacementFunction = Callable[[Sequence[np.ndarray]], tuple[np.ndarray, np.ndarray]]
+"""``[q, ...] -> (P, R)``: the frame's world positions (n, 3) and rotations (n, 3, 3)."""
 
 
 def express_twists(
@@ -232,18 +234,45 @@ def fd_block_from_placements(
         reference: the frame the 6 x len(columns) result is expressed in.
         eps: step along each tangent direction.
     """
-    p0, r0 = placement_of(q)
+
+    def placements_of(configurations: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        placed = [placement_of(configuration) for configuration in configurations]
+        return np.array([p for p, _ in placed]), np.array([r for _, r in placed])
+
+    return fd_block_from_batch(placements_of, integrate, q, columns, nv, reference, eps)
+
+
+def fd_block_from_batch(
+    placements_of: BatchPlacementFunction,
+    integrate: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    q: np.ndarray,
+    columns: np.ndarray,
+    nv: int,
+    reference: Reference,
+    eps: float = DEFAULT_EPS,
+) -> np.ndarray:
+    """:func:`fd_block_from_placements` with the placements asked for in one call.
+
+    ``placements_of`` gets ``[q, q+ of the first column, q- of it, q+ of the second...]``
+    and returns their positions (n, 3) and rotations (n, 3, 3): a forward kinematics that
+    vectorises over configurations (the second parser's) pays its overhead once.
+    """
+    configurations = [q]
+    step = np.zeros(nv)
+    for column in columns:
+        step[column] = eps
+        configurations.append(integrate(q, step))
+        step[column] = -eps
+        configurations.append(integrate(q, step))
+        step[column] = 0.0
+    positions, rotations = placements_of(configurations)
+    p0, r0 = positions[0], rotations[0]
     dv = np.empty((3, columns.size))
     dw = np.empty((3, columns.size))
-    step = np.zeros(nv)
-    for i, column in enumerate(columns):
-        step[column] = eps
-        p_plus, r_plus = placement_of(integrate(q, step))
-        step[column] = -eps
-        p_minus, r_minus = placement_of(integrate(q, step))
-        step[column] = 0.0
-        dv[:, i] = r0.T @ (p_plus - p_minus)
-        dw[:, i] = pin.log3(r0.T @ r_plus) - pin.log3(r0.T @ r_minus)
+    for i in range(columns.size):
+        plus, minus = 2 * i + 1, 2 * i + 2
+        dv[:, i] = r0.T @ (positions[plus] - positions[minus])
+        dw[:, i] = pin.log3(r0.T @ rotations[plus]) - pin.log3(r0.T @ rotations[minus])
     return express_twists(dv * (0.5 / eps), dw * (0.5 / eps), p0, r0, reference)
 
 
