@@ -154,7 +154,9 @@ def main(argv: list[str]) -> int:
     gc.enable()
     requests, plan = _requests(rest)
     cpu, wall = CPU(), WALL()
-    import yourdfpy  # noqa: F401  (preloaded by the parent when J202 runs)
+    from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
+
+    yourdfpy_urdf()  # preloaded by the parent when J202 runs
 
     imports.append(("yourdfpy (preloaded when J202 runs)", CPU() - cpu, WALL() - wall))
     from jacobcli.checks.engine import check_file

@@ -178,7 +178,8 @@ same = all(
 print(json.dumps({
     "file": module.__file__, "real_file": yourdfpy.urdf.__file__,
     "transformations": module.tra.__file__, "before": before, "same": same,
-    "joints": len(ours.joints), "scene_is_real": module.trimesh.Scene is sys.modules['trimesh'].Scene,
+    "joints": len(ours.joints),
+    "scene_is_real": module.trimesh.Scene is sys.modules['trimesh'].Scene,
 }))
 """
 
@@ -206,3 +207,48 @@ def test_second_parser_is_yourdfpys_own_module_without_trimeshs_meshes() -> None
     assert not {"trimesh", "scipy", "networkx", "yourdfpy"} & set(found["before"])
     assert found["same"] and found["joints"] > 7
     assert found["scene_is_real"]
+
+
+@pytest.mark.parametrize(
+    ("path", "frame"),
+    [
+        ("panda_description/urdf/panda.urdf", "panda_hand"),
+        (SAMPLES / "continuous_wheel.urdf", "tool"),
+        ("axis", "l2"),
+    ],
+)
+def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> None:
+    """The chain's transforms, computed for many values at once, are what yourdfpy's
+    ``URDF._forward_kinematics_joint`` gives joint by joint (revolute, continuous, an
+    unnormalised prismatic axis, fixed joints)."""
+    import numpy as np
+
+    from jacobcli.kinematics.cross_parser import _ChainJoints
+
+    if path == "axis":
+        path = tmp_path / "axis.urdf"
+        path.write_text(UNNORMALISED_PRISMATIC)
+    robot = load(erd(path) if isinstance(path, str) else path)
+    second = SecondParserKinematics(robot)
+    joints = second.chain(robot.frame(frame)).joints
+    batched = _ChainJoints(joints)
+    rng = np.random.default_rng(3)
+    values = [
+        float(v) if j.type != "fixed" else None
+        for j, v in zip(joints, rng.uniform(-3, 3, len(joints)), strict=True)
+    ]
+    expected = np.array(
+        [
+            second.urdf._forward_kinematics_joint(j, q=v)[0]
+            for j, v in zip(joints, values, strict=True)
+        ]
+    )
+    assert {j.type for j in joints} - {"fixed"}  # something moves
+    np.testing.assert_allclose(batched.at(values), expected, rtol=0, atol=1e-15)
+    moving = np.array([k for k, v in enumerate(values) if v is not None])
+    many = rng.uniform(-3, 3, moving.size)
+    one_by_one = [
+        second.urdf._forward_kinematics_joint(joints[k], q=float(v))[0]
+        for k, v in zip(moving, many, strict=True)
+    ]
+    np.testing.assert_allclose(batched.transforms(moving, many), one_by_one, rtol=0, atol=1e-15)

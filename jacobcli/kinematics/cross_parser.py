@@ -123,24 +123,14 @@ def _joint_value(
     return None
 
 
-def _joint_transform(joint: Any, value: float | None) -> np.ndarray:
-    """yourdfpy's parent -> child transform of ``joint`` at ``value`` (its own formula)."""
-    tra = yourdfpy_urdf().tra  # trimesh.transformations, as yourdfpy imports it
-    origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
-    if value is None or joint.type not in SECOND_PARSER_MOVES:
-        return origin  # fixed, floating and planar joints: yourdfpy's origin only
-    if joint.type == "prismatic":
-        return origin @ tra.translation_matrix(value * np.asarray(joint.axis, dtype=float))
-    return origin @ tra.rotation_matrix(value, joint.axis)
-
-
 class _ChainJoints:
-    """The same joint transforms for many values at once (one numpy pass per batch).
+    """yourdfpy's parent -> child transforms of a chain's joints, many values in one pass.
 
-    Element by element the formulas of :func:`_joint_transform`: ``origin @
-    rotation_matrix(value, axis)`` written out as ``trimesh.transformations.rotation_matrix``
-    computes it (Rodrigues on the unit axis), ``origin @ translation_matrix(value * axis)``
-    with the axis as written for prismatic joints.
+    Element by element the formulas of yourdfpy's ``URDF._forward_kinematics_joint``: ``origin
+    @ trimesh.transformations.rotation_matrix(value, axis)`` written out as trimesh computes it
+    (Rodrigues on the unit axis) for revolute and continuous joints, ``origin @
+    translation_matrix(value * axis)`` with the axis as written for prismatic joints, the
+    origin alone for fixed, floating and planar joints (yourdfpy moves none of them).
     """
 
     def __init__(self, joints: tuple[Any, ...]) -> None:
@@ -149,8 +139,10 @@ class _ChainJoints:
         self.origins = np.empty((count, 4, 4))
         self.axes = np.zeros((count, 3))  # unit axes (revolute), axes as written (prismatic)
         self.prismatic = np.zeros(count, dtype=bool)
+        self.moves = np.zeros(count, dtype=bool)
         for k, joint in enumerate(joints):
             self.origins[k] = np.eye(4) if joint.origin is None else joint.origin
+            self.moves[k] = joint.type in SECOND_PARSER_MOVES
             if joint.type == "prismatic":
                 self.prismatic[k] = True
                 self.axes[k] = np.asarray(joint.axis, dtype=float)
@@ -180,6 +172,16 @@ class _ChainJoints:
         motion[prismatic, :3, 3] = values[prismatic, None] * axes[prismatic]
         motion[:, 3, 3] = 1.0
         return np.matmul(self.origins[ks], motion)
+
+    def at(self, values: list[float | None]) -> np.ndarray:
+        """(k, 4, 4): each joint's transform at ``values`` (None: a joint yourdfpy never moves)."""
+        matrices = self.origins.copy()
+        moving = [k for k, value in enumerate(values) if value is not None and self.moves[k]]
+        if moving:
+            ks = np.array(moving, dtype=int)
+            moved = np.array([values[k] for k in moving], dtype=float)
+            matrices[ks] = self.transforms(ks, moved)
+        return matrices
 
 
 class _ChainComposer:
@@ -239,7 +241,7 @@ class _ChainComposer:
         prefix = np.empty((count + 1, 4, 4))
         suffix = np.empty((count + 1, 4, 4))
         prefix[0] = suffix[count] = np.eye(4)
-        matrices = [_joint_transform(j, v) for j, v in zip(self.joints, values, strict=True)]
+        matrices = self.batched.at(values)
         for k, matrix in enumerate(matrices):
             prefix[k + 1] = prefix[k] @ matrix
         for k in range(count - 1, -1, -1):
