@@ -1,12 +1,13 @@
 """The one fd-check run per file, frame and options that serves the rules J201-J206.
 
 One :func:`jacobcli.commands.fd_check.fd_check` run (with the yourdfpy cross-check and the
-identity checks) per frame is kept in ``context.cache``, so ``jacob check`` and ``jacob
-fd-check`` can never disagree. The configurations are the neutral one and ``samples`` seeded
-random ones inside the limits. When several frames are checked, their finite differences come
-from one :class:`jacobcli.kinematics.fd_frames.FramesFiniteDifference` (each column perturbed
-once for all of them), equal to fd-check's per-frame kernel to rounding (1e-9 in the tests);
-the comparison, tolerances and verdicts are fd-check's own.
+identity checks) per frame is kept in ``context.cache``, so ``jacob check`` and
+``jacob fd-check`` can never disagree. The configurations are the neutral one and ``samples``
+seeded random ones inside the limits, the rank rules' draws (:mod:`jacobcli.checks.sampled`):
+a frame's Jacobian at a draw is computed once for both. When several frames are checked, their
+finite differences come from one :class:`jacobcli.kinematics.fd_frames.FramesFiniteDifference` (each
+column perturbed once for all of them), equal to fd-check's per-frame kernel to rounding (1e-9
+in the tests); the comparison, tolerances and verdicts are fd-check's own.
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ import numpy as np
 
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import as_list, sample_configurations
+from jacobcli.checks.sampled import REFERENCE as SHARED_REFERENCE
+from jacobcli.checks.sampled import sampled
 from jacobcli.commands.fd_check import (
     FdCheckResult,
     FiniteDifferenceKernel,
@@ -71,14 +74,19 @@ def _run_fd_check(
     assert robot is not None
     samples, seed = int(options["samples"]), int(options["seed"])
     reference = Reference.parse(str(options["reference"]))
-    configurations = tuple(
-        Configuration(label, q) for label, q in sample_configurations(robot, samples, seed)
-    )
+    labelled = sample_configurations(robot, samples, seed)  # neutral, then the draws
+    configurations = tuple(Configuration(label, q) for label, q in labelled)
     magnitude = np.zeros(robot.nv)
     jacobian_of = pinocchio_jacobian(robot, frame, reference)
+    shared = sampled(robot)
+    draw_of = {id(c.q): (index, c.q) for index, c in enumerate(configurations[1:])}
 
     def analytic(q: np.ndarray) -> np.ndarray:  # records the largest |J| per column (J204)
-        jacobian = jacobian_of(q)
+        draw = draw_of.get(id(q))
+        if draw is not None and draw[1] is q and reference is SHARED_REFERENCE:
+            jacobian = shared.jacobian(frame, draw[0], seed)  # the rank rules' too
+        else:
+            jacobian = jacobian_of(q)
         np.maximum(magnitude, np.abs(jacobian).max(axis=0, initial=0.0), out=magnitude)
         return jacobian
 

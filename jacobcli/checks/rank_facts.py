@@ -19,16 +19,14 @@ import numpy as np
 from jacobcli.checks.link_tree import LinkTree
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import owner_joint
+from jacobcli.checks.sampled import REFERENCE, sampled
 from jacobcli.commands.svd import GenericRange, generic_range
 from jacobcli.errors import JacobError
-from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
-from jacobcli.numerics.linalg import analyze
+from jacobcli.numerics.linalg import numerical_ranks
 
 if TYPE_CHECKING:
     from jacobcli.loading.description import Description
-
-REFERENCE = Reference.LOCAL_WORLD_ALIGNED
 
 
 class FrameRank(NamedTuple):
@@ -55,8 +53,17 @@ def frame_rank(
         assert context.robot is not None
         robot = context.robot
         support = robot.supporting_velocity_indices(frame)
+        shared = sampled(robot)  # the draws and Jacobians J201-J206 use too
+        draws = shared.draws(samples, seed)
+        pairs = zip(draws, shared.jacobians(frame, samples, seed), strict=True)
         found = generic_range(
-            robot, frame, REFERENCE, samples=samples, seed=seed, rank_tol=rank_tol
+            robot,
+            frame,
+            REFERENCE,
+            samples=samples,
+            seed=seed,
+            rank_tol=rank_tol,
+            sampled=pairs,
         )
         labels = tuple(robot.velocity_labels()[i] for i in support)
         expected = min(len(support), found.basis.shape[1])
@@ -83,10 +90,8 @@ def losing_joint(
     labels = robot.velocity_labels()
     for count in range(1, len(support) + 1):
         columns = support[:count]
-        generic = max(
-            (analyze(block[:, columns], rank_tol).rank for block in facts.generic.jacobians),
-            default=0,
-        )
+        blocks = [block[:, columns] for block in facts.generic.jacobians]
+        generic = int(numerical_ranks(np.array(blocks), rank_tol).max()) if blocks else 0
         if loses(jacobian[:, columns], generic):
             return owner_joint(robot, labels[int(columns[-1])])
     return owner_joint(robot, labels[int(support[-1])]) if len(support) else ""

@@ -126,13 +126,16 @@ def sample_configurations(
 ) -> list[tuple[str, np.ndarray]]:
     """``neutral`` (optionally) then ``random[i]`` configurations inside the limits.
 
-    The same ``(samples, seed)`` always gives the same list (``np.random.default_rng(seed)``).
+    The same ``(samples, seed)`` always gives the same list (``np.random.default_rng(seed)``):
+    the first ``samples`` draws of the robot's one seeded sequence, drawn once for every rule
+    (:mod:`jacobcli.checks.sampled`).
     """
-    from jacobcli.kinematics.configuration import neutral, random_configuration
+    from jacobcli.checks.sampled import sampled
+    from jacobcli.kinematics.configuration import neutral
 
-    rng = np.random.default_rng(seed)
     labelled = [("neutral", neutral(robot))] if include_neutral else []
-    labelled += [(f"random[{i}]", random_configuration(robot, rng)) for i in range(samples)]
+    draws = sampled(robot).draws(samples, seed)
+    labelled += [(f"random[{i}]", q) for i, q in enumerate(draws)]
     return labelled
 
 

@@ -36,8 +36,8 @@ from jacobcli.checks.rules_common import (
     model_rule,
     owner_joint,
     registered,
-    sample_configurations,
 )
+from jacobcli.checks.sampled import sampled
 from jacobcli.commands.svd import GenericRange, SvdEvaluation, svd_at
 from jacobcli.kinematics.configuration import reference_configuration
 from jacobcli.kinematics.robot import FrameRef, Robot
@@ -45,6 +45,7 @@ from jacobcli.numerics.linalg import (
     analyze,
     condition_number,
     dependent_joints,
+    numerical_ranks,
     range_basis,
     structural_dependencies,
 )
@@ -108,7 +109,7 @@ def structural_rank_deficiency(
     samples, seed, rank_tol = _rank_options(options)
     robot = independent_robot(context)
     mimics = mimic_joint_names(context.description)
-    configurations = sample_configurations(robot, samples, seed, include_neutral=False)
+    shared = sampled(robot)  # the draws (and Jacobians) of the other sampling rules
     parts = part_joints(context.description)
     deficient: dict[str, list[tuple[str, dict[str, Any]]]] = {}
     for checked in context.frames:
@@ -117,10 +118,10 @@ def structural_rank_deficiency(
         moving = {owner_joint(robot, label) for label in _labels(robot, frame)}
         left_out = {"mimic": sorted(mimics & moving), "part": [part] if part else []}
         columns = _judged_columns(robot, frame, mimics | {part} if part else mimics)
-        blocks = [robot.frame_jacobian(q, frame, REFERENCE)[:, columns] for _, q in configurations]
-        if not blocks or columns.size == 0:
+        if samples == 0 or columns.size == 0:
             continue
-        generic = max(analyze(block, rank_tol).rank for block in blocks)
+        blocks = [jacobian[:, columns] for jacobian in shared.jacobians(frame, samples, seed)]
+        generic = int(numerical_ranks(np.array(blocks), rank_tol).max())
         expected = min(columns.size, analyze(np.hstack(blocks), rank_tol).rank)
         if generic >= expected:
             continue

@@ -8,7 +8,8 @@ deficient for a 6-D task". A configuration is singular when its rank is below th
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import itertools
+from collections.abc import Iterable, Iterator, Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -26,6 +27,7 @@ from jacobcli.numerics.linalg import (
     lost_directions,
     manipulability,
     null_space_basis,
+    numerical_ranks,
     range_basis,
     readable_basis,
 )
@@ -136,30 +138,52 @@ def generic_range(
     seed: int = 0,
     rank_tol: float = DEFAULT_RANK_TOL,
     abs_tol: float = DEFAULT_ABS_TOL,
+    sampled: Iterable[tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> GenericRange:
     """Generic rank and range of the task Jacobian over ``samples`` seeded random configurations.
 
     Sampling stops early once a sample reaches the full rank ``min(task rows, nv)`` (its
-    columns then span every task direction).
+    columns then span every task direction). ``sampled`` gives the seeded configurations and
+    their frame Jacobians in ``reference`` already computed (``jacob check`` shares them between
+    rules), in the order they are drawn here; only as many are taken as are used.
     """
     task = task or make_task()
-    rng = np.random.default_rng(seed)
-    plan = sampling_plan(robot)
     full = min(task.size, robot.nv)
+    pairs = iter(sampled) if sampled is not None else _drawn(robot, frame, reference, seed)
     best, best_q = 0, None
     blocks: list[np.ndarray] = []
-    for _ in range(samples):
-        q = random_configuration(robot, rng, plan)
-        jacobian = task_jacobian(robot, frame, reference, q, task)
-        rank = analyze(jacobian, rank_tol, abs_tol).rank
-        if best_q is None or rank > best:
-            best, best_q, blocks = rank, q, []
-        if rank == best:
-            blocks.append(jacobian)
+    remaining = samples
+    chunk = 1  # one sample usually reaches full rank; the rest are decomposed together
+    while remaining > 0:
+        taken = list(itertools.islice(pairs, min(chunk, remaining)))
+        if not taken:
+            break
+        remaining -= len(taken)
+        chunk = remaining
+        jacobians = [task_matrix(jacobian, task) for _, jacobian in taken]
+        ranks = numerical_ranks(np.array(jacobians), rank_tol, abs_tol)
+        for (q, _), jacobian, rank in zip(taken, jacobians, ranks, strict=True):
+            if best_q is None or rank > best:
+                best, best_q, blocks = int(rank), q, []
+            if rank == best:
+                blocks.append(jacobian)
+            if best == full:
+                break
         if best == full:
             break
     stacked = np.hstack(blocks) if blocks else np.zeros((task.size, 0))
     return GenericRange(best, range_basis(stacked, rank_tol, abs_tol), best_q, tuple(blocks))
+
+
+def _drawn(
+    robot: Robot, frame: FrameRef, reference: Reference, seed: int
+) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+    """Seeded random configurations and the frame Jacobian at each, drawn as they are asked for."""
+    rng = np.random.default_rng(seed)
+    plan = sampling_plan(robot)
+    while True:
+        q = random_configuration(robot, rng, plan)
+        yield q, robot.frame_jacobian(q, frame, reference)
 
 
 def generic_rank(

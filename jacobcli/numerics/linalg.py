@@ -70,6 +70,22 @@ def analyze(
     return SvdAnalysis(s, u, vt.T, int(np.count_nonzero(s > threshold)), threshold)
 
 
+def numerical_ranks(
+    matrices: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL, abs_tol: float = DEFAULT_ABS_TOL
+) -> np.ndarray:
+    """:func:`analyze`'s rank of each matrix of a stack (n x rows x columns), in one call.
+
+    LAPACK decomposes each matrix of the stack as it would alone (the same singular values,
+    bit for bit): only the per-call overhead is shared.
+    """
+    stack = np.asarray(matrices, dtype=float)
+    if stack.shape[0] == 0 or stack.shape[1] == 0 or stack.shape[2] == 0:
+        return np.zeros(stack.shape[0], dtype=int)
+    singular_values = np.linalg.svd(stack, full_matrices=False)[1]
+    thresholds = np.maximum(rank_tol * singular_values[:, 0], abs_tol)
+    return np.count_nonzero(singular_values > thresholds[:, None], axis=1)
+
+
 def numerical_rank(
     matrix: np.ndarray, rank_tol: float = DEFAULT_RANK_TOL, abs_tol: float = DEFAULT_ABS_TOL
 ) -> int:
