@@ -38,13 +38,13 @@ class Actuation(NamedTuple):
 def read_actuation(description: Description) -> Actuation:
     """Read :class:`Actuation` from the description's (expanded) URDF text."""
     from jacobcli.loading.transmissions import driven_joints, read_joint_references
-    from jacobcli.loading.xml_strict import parse_strict
+    from jacobcli.loading.validated_tree import validated_tree
 
     if description.source_format == "mjcf":
         from jacobcli.loading.mjcf import actuated_joints
 
         return Actuation(actuated_joints(description), {}, frozenset())
-    root = parse_strict(description.urdf_text.encode(), description.display_name)
+    root = validated_tree(description.urdf_text, description.display_name)
     actuated = set(driven_joints(read_joint_references(root)))
     springs: dict[str, float] = {}
     for joint in root.iterfind("joint"):

@@ -177,14 +177,14 @@ def _links_without_geometry(description: Description) -> frozenset[str]:
     Empty for a description without any geometry (kinematics only): there a bare link says
     nothing about what it is for.
     """
-    from jacobcli.loading.xml_strict import parse_strict
+    from jacobcli.loading.validated_tree import validated_tree
 
     if description.source_format == "mjcf":
         from jacobcli.loading.mjcf import bodies_with_geometry
 
         shaped = bodies_with_geometry(description)
     else:
-        root = parse_strict(description.urdf_text.encode(), description.display_name)
+        root = validated_tree(description.urdf_text, description.display_name)
         shaped = {
             str(link.get("name", "")): link.find("visual") is not None
             or link.find("collision") is not None

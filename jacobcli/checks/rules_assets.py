@@ -21,7 +21,7 @@ from jacobcli.checks.rules_common import registered
 from jacobcli.errors import InputError, PackageNotFoundError, RefusedInputError
 from jacobcli.loading.loader import make_resolver
 from jacobcli.loading.packages import PackageResolver
-from jacobcli.loading.xml_strict import parse_strict
+from jacobcli.loading.validated_tree import validated_tree
 
 NETWORK_SCHEMES = frozenset({"http", "https", "ftp"})
 
@@ -54,8 +54,8 @@ def mesh_not_found(context: CheckContext, options: Mapping[str, Any]) -> Iterato
     description = context.description
     if description is None:
         return
-    text = description.urdf_text.encode("utf-8")
-    root = parse_strict(text, description.display_name, context.load_options.limits)
+    limits = context.load_options.limits
+    root = validated_tree(description.urdf_text, description.display_name, limits)
     meshes = [(m.get("filename") or "", m.sourceline, _owner(m)) for m in root.iter("mesh")]
     if not meshes:
         return

@@ -1,11 +1,13 @@
 """A second opinion on forward kinematics: yourdfpy's parser and FK, in Pinocchio's joint order.
 
-yourdfpy reads the same validated URDF text (never a file, never meshes, never lxml's recover
-mode). What is used of yourdfpy: its parser and model classes (``URDF._parse_robot``: links,
-joints, origins through ``trimesh.transformations.compose_matrix``, axes, mimics) and its
-``URDF`` built without a scene (the actuated joints), loaded without trimesh's mesh machinery
-(:mod:`jacobcli.kinematics.yourdfpy_parser`). Link placements compose, joint by joint from the
-anchor down, the transform yourdfpy defines for each joint of its parsed model
+yourdfpy reads the same validated URDF tree (never a file, never meshes, never lxml's recover
+mode): every ``<joint>`` element as written and each ``<link>``'s name (visuals, collisions,
+inertials and materials play no part in the comparison and are not given to it). What is used
+of yourdfpy: its parser and model classes (``URDF._parse_robot``: joint types, parents and
+children, origins through ``trimesh.transformations.compose_matrix``, axes, limits, mimics) and
+its ``URDF`` built without a scene (the actuated joints), loaded without trimesh's mesh
+machinery (:mod:`jacobcli.kinematics.yourdfpy_parser`). Link placements compose, joint by
+joint from the anchor down, the transform yourdfpy defines for each joint of its parsed model
 (``URDF._forward_kinematics_joint``: its origin matrix, then
 ``trimesh.transformations.rotation_matrix`` about the axis or ``translation_matrix`` along it as
 written, mimic joints ``multiplier * target + offset``); the finite differences compose the
@@ -28,6 +30,7 @@ the frame are compared; the others are reported as skipped.
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
 from collections.abc import Sequence
@@ -77,23 +80,26 @@ class CrossChain(NamedTuple):
 
 @functools.lru_cache(maxsize=2)
 def _kinematic_tree(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
-    """yourdfpy's parse of the validated text, visuals and collisions dropped.
+    """yourdfpy's parse of the validated text's links (names) and joints (all they hold).
 
-    Cached: ``jacob check`` builds one second parser per frame of the same robot. yourdfpy never
-    modifies the parsed tree, so the instances built from it share it safely.
+    Visuals, collisions, inertials and materials are not given to yourdfpy: the comparison
+    uses none of them (they were most of its parsing time). Cached: ``jacob check`` asks once
+    per frame of the same robot; yourdfpy never modifies the parsed model.
     """
-    from jacobcli.loading.xml_strict import parse_strict
+    from lxml import etree
 
-    root = parse_strict(urdf_text.encode("utf-8"), file)
-    parsed = yourdfpy_urdf().URDF._parse_robot(xml_element=root)
+    from jacobcli.loading.validated_tree import validated_tree
+
+    root = validated_tree(urdf_text, file)
+    kinematic = etree.Element("robot", dict(root.attrib))
+    for link in root.iterfind("link"):
+        etree.SubElement(kinematic, "link", dict(link.attrib))
+    for joint in root.iterfind("joint"):
+        kinematic.append(copy.deepcopy(joint))
+    parsed = yourdfpy_urdf().URDF._parse_robot(xml_element=kinematic)
     for joint in parsed.joints:
         if joint.name not in honoured:
             joint.mimic = None
-    # Only the kinematic tree is used: without visuals the scene graph builds no primitive
-    # meshes (most of yourdfpy's construction time).
-    for link in parsed.links:
-        link.visuals = []
-        link.collisions = []
     return parsed
 
 

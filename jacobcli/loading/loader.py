@@ -152,6 +152,7 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     from jacobcli.loading.load_notes import load_notes
     from jacobcli.loading.source_map import SourceMap, build_source_map
     from jacobcli.loading.structure import validate_structure
+    from jacobcli.loading.validated_tree import remember
     from jacobcli.loading.xml_strict import parse_strict
 
     if options.untrusted:
@@ -192,7 +193,7 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
     links = read_links(root)
     joints = read_joints(root)
     roots, leaves = tree_roots_and_leaves(links, joints)
-    return Description(
+    description = Description(
         display_name=name,
         sha256=source.sha256,
         urdf_text=data.decode("utf-8"),
@@ -208,6 +209,8 @@ def load_description(options: LoadOptions, *, raise_on_error: bool = True) -> De
         source_map=source_map,
         overrides=tuple(o.spec for o in options.overrides),
     )
+    remember(description.urdf_text, name, root)  # the rules read this tree, never parse again
+    return description
 
 
 def source_location(
