@@ -1,7 +1,7 @@
 """What the rank rules (J301-J303) compute about a checked frame, once per file.
 
-* :func:`frame_rank`: the joints moving a frame, its generic rank and range over seeded
-  samples, and the rank it should have.
+* :func:`frame_rank`: the joints moving a frame, its generic rank over seeded samples and the
+  sampled Jacobians of that rank.
 * :func:`losing_joint`: along a frame's chain (its moving joints, root first), the joint at
   which a configuration first loses rank (or conditioning): frames that lose it at the same
   joint are one kinematic chain for J302 and J303, and get one finding.
@@ -20,7 +20,7 @@ from jacobcli.checks.link_tree import LinkTree
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import owner_joint
 from jacobcli.checks.sampled import REFERENCE, sampled
-from jacobcli.commands.svd import GenericRange, generic_range
+from jacobcli.commands.svd import GenericSamples, generic_samples
 from jacobcli.errors import JacobError
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import numerical_ranks
@@ -33,15 +33,14 @@ class FrameRank(NamedTuple):
     """What J301-J303 share for one frame.
 
     ``support`` are the velocity indices of the joints moving the frame (root first),
-    ``labels`` their labels, ``generic`` the frame's :class:`GenericRange` (rank, range, the
-    sampled Jacobians of that rank), ``expected`` ``min(len(support), dim range)``: the rank
-    the frame should have (6 for a spatial arm, 3 for a planar one).
+    ``labels`` their labels, ``generic`` the frame's generic rank and the sampled Jacobians of
+    that rank (:class:`GenericSamples`; its range, an SVD of all of them, is decomposed only
+    where a lost direction is reported).
     """
 
     support: np.ndarray
     labels: tuple[str, ...]
-    generic: GenericRange
-    expected: int
+    generic: GenericSamples
 
 
 def frame_rank(
@@ -56,7 +55,7 @@ def frame_rank(
         shared = sampled(robot)  # the draws and Jacobians J201-J206 use too
         draws = shared.draws(samples, seed)
         pairs = zip(draws, shared.jacobians(frame, samples, seed), strict=True)
-        found = generic_range(
+        found = generic_samples(
             robot,
             frame,
             REFERENCE,
@@ -66,8 +65,7 @@ def frame_rank(
             sampled=pairs,
         )
         labels = tuple(robot.velocity_labels()[i] for i in support)
-        expected = min(len(support), found.basis.shape[1])
-        context.cache[key] = FrameRank(support, labels, found, expected)
+        context.cache[key] = FrameRank(support, labels, found)
     result: FrameRank = context.cache[key]
     return result
 

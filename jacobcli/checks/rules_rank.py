@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator, Mapping
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -38,7 +38,7 @@ from jacobcli.checks.rules_common import (
     registered,
 )
 from jacobcli.checks.sampled import sampled
-from jacobcli.commands.svd import GenericRange, SvdEvaluation, svd_at
+from jacobcli.commands.svd import SvdEvaluation, svd_at
 from jacobcli.kinematics.configuration import reference_configuration
 from jacobcli.kinematics.robot import FrameRef, Robot
 from jacobcli.numerics.linalg import (
@@ -46,10 +46,9 @@ from jacobcli.numerics.linalg import (
     condition_number,
     dependent_joints,
     numerical_ranks,
-    range_basis,
     structural_dependencies,
 )
-from jacobcli.numerics.tasks import ROWS, TaskSpec, make_task, task_matrix
+from jacobcli.numerics.tasks import ROWS, make_task, task_matrix
 
 RANK_OPTIONS = {"samples": 32, "seed": 0, "rank_tol": 1e-6}
 MIN_LENGTH_SCALE = 0.01
@@ -212,10 +211,11 @@ def singular_at_neutral(context: CheckContext, options: Mapping[str, Any]) -> It
     keys = []
     for frame in context.frames:
         facts = frame_rank(context, frame, samples, seed, rank_tol)
-        at_ref = svd_at(robot, frame, REFERENCE, q_ref, rank_tol=rank_tol, generic=facts.generic)
-        if not at_ref.singular:
-            continue
         jacobian = robot.frame_jacobian(q_ref, frame, REFERENCE)
+        if analyze(jacobian, rank_tol).rank >= facts.generic.rank:
+            continue  # not singular: svd_at's verdict, without decomposing the generic range
+        generic = facts.generic.range(rank_tol)
+        at_ref = svd_at(robot, frame, REFERENCE, q_ref, rank_tol=rank_tol, generic=generic)
         joint = losing_joint(
             robot, facts, jacobian, lambda cols, g: analyze(cols, rank_tol).rank < g, rank_tol
         )
@@ -307,7 +307,7 @@ def ill_conditioned_at_neutral(
     samples, seed, rank_tol = _rank_options(options)
     threshold = float(options["threshold"])
     q_ref = reference_configuration(robot)
-    evaluated: dict[str, tuple[SvdEvaluation, float]] = {}
+    evaluated: dict[str, tuple[Conditioning, float]] = {}
     keys = []
     for frame in context.frames:
         facts = frame_rank(context, frame, samples, seed, rank_tol)
@@ -315,12 +315,10 @@ def ill_conditioned_at_neutral(
             continue
         length = float(options["length_scale"]) or reach(robot, frame, q_ref)
         task = make_task(length_scale=length)
-        at_ref = svd_at(
-            robot, frame, REFERENCE, q_ref, task, rank_tol=rank_tol, generic=_weighted(facts, task)
-        )
+        weighted = task_matrix(robot.frame_jacobian(q_ref, frame, REFERENCE), task)
+        at_ref = conditioning(weighted, facts.generic.rank, rank_tol)
         if at_ref.singular or not at_ref.condition_number > threshold:
             continue
-        weighted = task_matrix(robot.frame_jacobian(q_ref, frame, REFERENCE), task)
 
         def loses(columns: np.ndarray, generic: int) -> bool:
             s = analyze(columns, rank_tol).singular_values
@@ -354,11 +352,30 @@ def ill_conditioned_at_neutral(
         )
 
 
-def _weighted(facts: FrameRank, task: TaskSpec) -> GenericRange:
-    """The frame's generic range seen through a weighted task (same rank, weighted rows)."""
-    jacobians = tuple(task_matrix(block, task) for block in facts.generic.jacobians)
-    stacked = np.hstack(jacobians) if jacobians else np.zeros((task.size, 0))
-    return GenericRange(facts.generic.rank, range_basis(stacked), facts.generic.sample, jacobians)
+class Conditioning(NamedTuple):
+    """The weighted Jacobian at the reference configuration, as J303 judges it.
+
+    What :func:`~jacobcli.commands.svd.svd_at` reports of it: ``singular`` when its rank is
+    below the generic rank, the condition number over the generic rank (raised to the rank
+    reached here when that is higher), the singular values.
+    """
+
+    singular: bool
+    condition_number: float
+    singular_values: np.ndarray
+    generic_rank: int
+
+
+def conditioning(weighted: np.ndarray, generic_rank: int, rank_tol: float) -> Conditioning:
+    """:class:`Conditioning` of the weighted Jacobian against the frame's generic rank."""
+    svd = analyze(weighted, rank_tol)
+    rank = max(generic_rank, svd.rank)
+    return Conditioning(
+        singular=svd.rank < rank,
+        condition_number=condition_number(svd.singular_values, rank),
+        singular_values=svd.singular_values,
+        generic_rank=rank,
+    )
 
 
 def reach(robot: Robot, frame: FrameRef, q: np.ndarray) -> float:

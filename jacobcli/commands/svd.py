@@ -128,6 +128,29 @@ class GenericRange(NamedTuple):
     jacobians: tuple[np.ndarray, ...] = ()
 
 
+class GenericSamples(NamedTuple):
+    """The samples :func:`generic_range` keeps, before the range is decomposed.
+
+    ``rank`` is the highest numerical rank over the samples, ``sample`` the first configuration
+    of that rank (None without samples), ``jacobians`` the task Jacobians (``rows`` x nv) at
+    the samples of that rank. :meth:`range` decomposes them (one SVD of every column together):
+    only needed for directions, never for the rank.
+    """
+
+    rank: int
+    sample: np.ndarray | None
+    jacobians: tuple[np.ndarray, ...]
+    rows: int
+
+    def range(
+        self, rank_tol: float = DEFAULT_RANK_TOL, abs_tol: float = DEFAULT_ABS_TOL
+    ) -> GenericRange:
+        """The :class:`GenericRange` of these samples."""
+        stacked = np.hstack(self.jacobians) if self.jacobians else np.zeros((self.rows, 0))
+        basis = range_basis(stacked, rank_tol, abs_tol)
+        return GenericRange(self.rank, basis, self.sample, self.jacobians)
+
+
 def generic_range(
     robot: Robot,
     frame: FrameRef,
@@ -143,9 +166,40 @@ def generic_range(
     """Generic rank and range of the task Jacobian over ``samples`` seeded random configurations.
 
     Sampling stops early once a sample reaches the full rank ``min(task rows, nv)`` (its
-    columns then span every task direction). ``sampled`` gives the seeded configurations and
-    their frame Jacobians in ``reference`` already computed (``jacob check`` shares them between
-    rules), in the order they are drawn here; only as many are taken as are used.
+    columns then span every task direction). ``sampled`` as in :func:`generic_samples`.
+    """
+    found = generic_samples(
+        robot,
+        frame,
+        reference,
+        task,
+        samples=samples,
+        seed=seed,
+        rank_tol=rank_tol,
+        abs_tol=abs_tol,
+        sampled=sampled,
+    )
+    return found.range(rank_tol, abs_tol)
+
+
+def generic_samples(
+    robot: Robot,
+    frame: FrameRef,
+    reference: Reference = Reference.LOCAL_WORLD_ALIGNED,
+    task: TaskSpec | None = None,
+    *,
+    samples: int = GENERIC_SAMPLES,
+    seed: int = 0,
+    rank_tol: float = DEFAULT_RANK_TOL,
+    abs_tol: float = DEFAULT_ABS_TOL,
+    sampled: Iterable[tuple[np.ndarray, np.ndarray]] | None = None,
+) -> GenericSamples:
+    """The generic rank over ``samples`` seeded random configurations and the samples of it.
+
+    Sampling stops early once a sample reaches the full rank ``min(task rows, nv)``.
+    ``sampled`` gives the seeded configurations and their frame Jacobians in ``reference``
+    already computed (``jacob check`` shares them between rules), in the order they are drawn
+    here; only as many are taken as are used.
     """
     task = task or make_task()
     full = min(task.size, robot.nv)
@@ -171,8 +225,7 @@ def generic_range(
                 break
         if best == full:
             break
-    stacked = np.hstack(blocks) if blocks else np.zeros((task.size, 0))
-    return GenericRange(best, range_basis(stacked, rank_tol, abs_tol), best_q, tuple(blocks))
+    return GenericSamples(best, best_q, tuple(blocks), task.size)
 
 
 def _drawn(
