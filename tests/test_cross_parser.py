@@ -223,7 +223,7 @@ def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> No
     unnormalised prismatic axis, fixed joints)."""
     import numpy as np
 
-    from jacobcli.kinematics.cross_parser import _ChainJoints
+    from jacobcli.kinematics.cross_chain import ChainJoints
 
     if path == "axis":
         path = tmp_path / "axis.urdf"
@@ -231,7 +231,7 @@ def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> No
     robot = load(erd(path) if isinstance(path, str) else path)
     second = SecondParserKinematics(robot)
     joints = second.chain(robot.frame(frame)).joints
-    batched = _ChainJoints(joints)
+    batched = ChainJoints(joints)
     rng = np.random.default_rng(3)
     values = [
         float(v) if j.type != "fixed" else None
@@ -244,7 +244,8 @@ def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> No
         ]
     )
     assert {j.type for j in joints} - {"fixed"}  # something moves
-    np.testing.assert_allclose(batched.at(values), expected, rtol=0, atol=1e-15)
+    moving_values = [v for v in values if v is not None]
+    np.testing.assert_allclose(batched.at(moving_values), expected, rtol=0, atol=1e-15)
     moving = np.array([k for k, v in enumerate(values) if v is not None])
     many = rng.uniform(-3, 3, moving.size)
     one_by_one = [
@@ -252,3 +253,15 @@ def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> No
         for k, v in zip(moving, many, strict=True)
     ]
     np.testing.assert_allclose(batched.transforms(moving, many), one_by_one, rtol=0, atol=1e-15)
+
+
+def test_a_frame_no_yourdfpy_joint_moves_is_placed_and_skipped_by_columns() -> None:
+    """The URDF root under a free-flyer: nothing between the anchor and the frame moves."""
+    robot = load(erd("ur_description/urdf/ur5_robot.urdf"), root_joint="free-flyer")
+    frame = robot.frame(robot.description.root_link)
+    result = fd_check(
+        robot, frame, Reference.LOCAL_WORLD_ALIGNED, configs(robot), cross_parser=True
+    )
+    cross = result.cross_parser
+    assert cross is not None and cross.passed and cross.compared_columns == ()
+    assert cross.position.max_error < 1e-12 and cross.orientation.max_error < 1e-12

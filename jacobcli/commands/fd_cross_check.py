@@ -8,6 +8,7 @@ analytic Jacobian (``atol + rtol max|J|``), on the columns yourdfpy models.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -105,21 +106,30 @@ class CrossParserTracker:
         if chain is None:
             return
         anchor, (p_pin, r_pin) = self._pin_placements(q, chain.anchor_frame_id, self.frame.frame_id)
-        p_second, r_second = self.second.placement(chain, q, anchor)
+        placed: list[tuple[np.ndarray, np.ndarray]] = []
+
+        def placements(configurations: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+            placed.append(self.second.placements(chain, configurations, anchor))
+            return placed[-1]  # the first configuration is q itself
+
+        fd = None
+        if chain.columns.size:
+            model = self.robot.model
+            fd = fd_block_from_batch(
+                placements,
+                lambda qq, v: pin.integrate(model, qq, v),
+                q,
+                chain.columns,
+                self.robot.nv,
+                self.reference,
+                self.eps,
+            )
+        positions, rotations = placed[0] if placed else placements([q])
+        p_second, r_second = positions[0], rotations[0]
         self.position.add(label, float(np.linalg.norm(p_second - p_pin)))
         self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ r_second))))
-        if not chain.columns.size:
+        if fd is None:
             return
-        model = self.robot.model
-        fd = fd_block_from_batch(
-            lambda qs: self.second.placements(chain, qs, anchor),
-            lambda qq, v: pin.integrate(model, qq, v),
-            q,
-            chain.columns,
-            self.robot.nv,
-            self.reference,
-            self.eps,
-        )
         block = jacobian[:, chain.columns]
         stats = error_stats(block, fd)
         allowed = allowed_error(self.atol, self.rtol, float(np.abs(block).max(initial=0.0)))

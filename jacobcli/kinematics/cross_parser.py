@@ -39,25 +39,20 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from jacobcli.errors import JacobError
+from jacobcli.kinematics.cross_chain import (
+    SECOND_PARSER_MOVES,
+    ChainComposer,
+    ChainValues,
+    JointValueMap,
+)
 from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import FrameRef, Robot
 
-SECOND_PARSER_MOVES = frozenset({"revolute", "continuous", "prismatic"})
-"""URDF joint types yourdfpy moves; it treats ``floating`` and ``planar`` as fixed."""
-
 
 class CrossParserUnsupported(JacobError):
     """The frame cannot be located in yourdfpy's model (e.g. an operational frame)."""
-
-
-class JointValueMap(NamedTuple):
-    """How one yourdfpy actuated joint reads its value from a Pinocchio configuration."""
-
-    name: str
-    idx_q: int
-    continuous: bool
 
 
 class CrossChain(NamedTuple):
@@ -113,148 +108,6 @@ def _parse_second(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
     )
 
 
-def _joint_value(
-    joint: Any, values: dict[str, float], actuated: frozenset[str], joints: dict[str, Any]
-) -> float | None:
-    """The value yourdfpy gives ``joint`` (None for joints it does not move)."""
-    if joint.mimic is not None:
-        inner = joints.get(joint.mimic.joint)
-        if inner is not None and inner.mimic is not None:  # a mimic of a mimic
-            target = _joint_value(inner, values, actuated, joints) or 0.0
-        else:  # yourdfpy: a mimic of an unactuated joint sits at 0 + offset.
-            target = values[joint.mimic.joint] if joint.mimic.joint in actuated else 0.0
-        return float(target * joint.mimic.multiplier + joint.mimic.offset)
-    if joint.type in SECOND_PARSER_MOVES:
-        return values[joint.name]
-    return None
-
-
-class _ChainJoints:
-    """yourdfpy's parent -> child transforms of a chain's joints, many values in one pass.
-
-    Element by element the formulas of yourdfpy's ``URDF._forward_kinematics_joint``: ``origin
-    @ trimesh.transformations.rotation_matrix(value, axis)`` written out as trimesh computes it
-    (Rodrigues on the unit axis) for revolute and continuous joints, ``origin @
-    translation_matrix(value * axis)`` with the axis as written for prismatic joints, the
-    origin alone for fixed, floating and planar joints (yourdfpy moves none of them).
-    """
-
-    def __init__(self, joints: tuple[Any, ...]) -> None:
-        tra = yourdfpy_urdf().tra
-        count = len(joints)
-        self.origins = np.empty((count, 4, 4))
-        self.axes = np.zeros((count, 3))  # unit axes (revolute), axes as written (prismatic)
-        self.prismatic = np.zeros(count, dtype=bool)
-        self.moves = np.zeros(count, dtype=bool)
-        for k, joint in enumerate(joints):
-            self.origins[k] = np.eye(4) if joint.origin is None else joint.origin
-            self.moves[k] = joint.type in SECOND_PARSER_MOVES
-            if joint.type == "prismatic":
-                self.prismatic[k] = True
-                self.axes[k] = np.asarray(joint.axis, dtype=float)
-            elif joint.type in SECOND_PARSER_MOVES:
-                self.axes[k] = tra.unit_vector(np.asarray(joint.axis, dtype=float)[:3])
-
-    def transforms(self, ks: np.ndarray, values: np.ndarray) -> np.ndarray:
-        """(m, 4, 4): joint ``ks[i]`` (a moving joint) at ``values[i]``."""
-        count = ks.size
-        motion = np.zeros((count, 4, 4))
-        axes = self.axes[ks]
-        prismatic = self.prismatic[ks]
-        sines, cosines = np.sin(values), np.cos(values)
-        outer = axes[:, :, None] * axes[:, None, :]
-        rotation = outer * (1.0 - cosines)[:, None, None]
-        for i in range(3):
-            rotation[:, i, i] += cosines
-        scaled = axes * sines[:, None]
-        rotation[:, 0, 1] += -scaled[:, 2]
-        rotation[:, 0, 2] += scaled[:, 1]
-        rotation[:, 1, 0] += scaled[:, 2]
-        rotation[:, 1, 2] += -scaled[:, 0]
-        rotation[:, 2, 0] += -scaled[:, 1]
-        rotation[:, 2, 1] += scaled[:, 0]
-        motion[:, :3, :3] = rotation
-        motion[prismatic, :3, :3] = np.eye(3)
-        motion[prismatic, :3, 3] = values[prismatic, None] * axes[prismatic]
-        motion[:, 3, 3] = 1.0
-        return np.matmul(self.origins[ks], motion)
-
-    def at(self, values: list[float | None]) -> np.ndarray:
-        """(k, 4, 4): each joint's transform at ``values`` (None: a joint yourdfpy never moves)."""
-        matrices = self.origins.copy()
-        moving = [k for k, value in enumerate(values) if value is not None and self.moves[k]]
-        if moving:
-            ks = np.array(moving, dtype=int)
-            moved = np.array([values[k] for k in moving], dtype=float)
-            matrices[ks] = self.transforms(ks, moved)
-        return matrices
-
-
-class _ChainComposer:
-    """Compose a chain's joint transforms, reusing the last configuration's products.
-
-    Finite differences move one joint at a time: when only one joint's value differs from the
-    last fully composed configuration, the placement is ``prefix @ M_k @ suffix`` (two
-    products, for all such configurations of a batch at once); otherwise the chain is
-    composed again, iteratively, and becomes the new base.
-    """
-
-    def __init__(self, joints: tuple[Any, ...]) -> None:
-        self.joints = joints
-        self.batched = _ChainJoints(joints)
-        self.values: list[float | None] | None = None
-        self.prefix = np.empty((0, 4, 4))  # prefix[k]: joints[:k] composed
-        self.suffix = np.empty((0, 4, 4))  # suffix[k]: joints[k:] composed
-
-    def transform(self, values: list[float | None]) -> np.ndarray:
-        """The 4 x 4 product of the joints' transforms at ``values`` (one per joint)."""
-        return self.transforms([values])[0]
-
-    def transforms(self, rows: list[list[float | None]]) -> np.ndarray:
-        """(n, 4, 4): :meth:`transform` of each row of joint values, in order."""
-        out = np.empty((len(rows), 4, 4))
-        pending: list[tuple[int, int, float]] = []  # (row, the one joint moved, its value)
-        for i, values in enumerate(rows):
-            base = self.values
-            if base is not None:
-                changed = [k for k, (a, b) in enumerate(zip(base, values, strict=True)) if a != b]
-                if not changed:
-                    out[i] = self.prefix[-1]
-                    continue
-                if len(changed) == 1:
-                    k = changed[0]
-                    pending.append((i, k, float(values[k])))  # type: ignore[arg-type]
-                    continue
-            self._flush(out, pending)
-            self._compose(values)
-            out[i] = self.prefix[-1]
-        self._flush(out, pending)
-        return out
-
-    def _flush(self, out: np.ndarray, pending: list[tuple[int, int, float]]) -> None:
-        """Fill the rows that moved one joint from the current base (then forget them)."""
-        if not pending:
-            return
-        rows = np.array([row for row, _, _ in pending], dtype=int)
-        ks = np.array([k for _, k, _ in pending], dtype=int)
-        values = np.array([value for _, _, value in pending], dtype=float)
-        moved = self.batched.transforms(ks, values)
-        out[rows] = np.matmul(np.matmul(self.prefix[ks], moved), self.suffix[ks + 1])
-        pending.clear()
-
-    def _compose(self, values: list[float | None]) -> None:
-        count = len(self.joints)
-        prefix = np.empty((count + 1, 4, 4))
-        suffix = np.empty((count + 1, 4, 4))
-        prefix[0] = suffix[count] = np.eye(4)
-        matrices = self.batched.at(values)
-        for k, matrix in enumerate(matrices):
-            prefix[k + 1] = prefix[k] @ matrix
-        for k in range(count - 1, -1, -1):
-            suffix[k] = matrices[k] @ suffix[k + 1]
-        self.values, self.prefix, self.suffix = list(values), prefix, suffix
-
-
 _RECENT: list[SecondParserKinematics] = []
 """The second parsers of the last robots asked for (:func:`second_parser`)."""
 
@@ -287,7 +140,7 @@ class SecondParserKinematics:
         self._parent_joint = {joint.child: joint for joint in self.urdf.robot.joints}
         self._joints = {joint.name: joint for joint in self.urdf.robot.joints}
         self._actuated = frozenset(str(name) for name in self.urdf.actuated_joint_names)
-        self._composers: dict[str, _ChainComposer] = {}
+        self._composers: dict[str, tuple[ChainValues, ChainComposer]] = {}
 
     def frame_link(self, frame: FrameRef) -> str:
         """The URDF link whose placement equals ``frame`` (links and joint frames only)."""
@@ -379,17 +232,11 @@ class SecondParserKinematics:
         """(n, 4, 4): :meth:`relative_placement` at each configuration of ``qs``."""
         key = f"{chain.anchor_link}\0{chain.frame_link}"
         if key not in self._composers:  # anchor and link fix the joints in between
-            self._composers[key] = _ChainComposer(chain.joints)
-        rows = []
-        for q in qs:
-            values = self.joint_values(chain, q)
-            rows.append(
-                [
-                    _joint_value(joint, values, self._actuated, self._joints)
-                    for joint in chain.joints
-                ]
-            )
-        return self._composers[key].transforms(rows)
+            maps = {m.name: m for m in chain.values}
+            values = ChainValues(chain.joints, maps, self._actuated, self._joints)
+            self._composers[key] = (values, ChainComposer(chain.joints))
+        values, composer = self._composers[key]
+        return composer.transforms(values.rows(qs))
 
     def placement(
         self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
