@@ -265,3 +265,62 @@ def test_a_frame_no_yourdfpy_joint_moves_is_placed_and_skipped_by_columns() -> N
     cross = result.cross_parser
     assert cross is not None and cross.passed and cross.compared_columns == ()
     assert cross.position.max_error < 1e-12 and cross.orientation.max_error < 1e-12
+
+
+def test_a_batch_of_several_bases_composes_each_row_as_alone() -> None:
+    """Rows that change several joints (new bases), one joint, or none, in one call: each is
+    the transform composed for that row by a fresh composer."""
+    import numpy as np
+
+    from jacobcli.kinematics.cross_chain import ChainComposer
+
+    robot = load(erd("panda_description/urdf/panda.urdf"))
+    second = SecondParserKinematics(robot)
+    joints = second.chain(robot.frame("panda_hand")).joints
+    moving = sum(j.type != "fixed" for j in joints)
+    rng = np.random.default_rng(5)
+    first, second_base = rng.uniform(-2, 2, (2, moving))
+    rows = [first, first.copy(), second_base, second_base.copy(), first.copy()]
+    rows[1][2] += 0.3  # one joint from the first base
+    rows[3][0] -= 0.2  # one joint from the second base
+    composer = ChainComposer(joints)
+    composer.transforms(rng.uniform(-2, 2, (1, moving)))  # a base left from an earlier call
+    batched = composer.transforms(np.array(rows))
+    for row, transform in zip(rows, batched, strict=True):
+        alone = ChainComposer(joints).transforms(np.array([row]))[0]
+        np.testing.assert_allclose(transform, alone, rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("path", ["axis", SAMPLES / "continuous_wheel.urdf"])
+def test_perturbed_configurations_are_pinocchios_where_the_second_parser_reads(
+    tmp_path, path
+) -> None:
+    """The cross-check steps one-coordinate joints in place; the values yourdfpy reads are the
+    ones ``pin.integrate(q, ±eps e_c)`` gives, to the bit (continuous joints: integrated)."""
+    import numpy as np
+    import pinocchio as pin
+
+    from jacobcli.commands.fd_cross_check import CrossParserTracker
+
+    if path == "axis":
+        path = tmp_path / "axis.urdf"
+        path.write_text(UNNORMALISED_PRISMATIC)
+    robot = load(path, root_joint="free-flyer")
+    frame = robot.frame("l2" if "axis" in str(path) else "tool")
+    tracker = CrossParserTracker(robot, frame, Reference.WORLD, 1e-6, 1e-6, 1e-6)
+    chain = tracker.chain
+    assert chain is not None and chain.columns.size
+    continuous = any(value.continuous for value in chain.values)
+    assert bool(tracker._euclidean) != continuous  # the shortcut is taken where it may be
+    read = [value.idx_q for value in chain.values]
+    read += [value.idx_q + 1 for value in chain.values if value.continuous]
+    for configuration in configs(robot):
+        q = configuration.q
+        expected = [q]
+        for column in chain.columns:
+            for sign in (1.0, -1.0):
+                step = np.zeros(robot.nv)
+                step[column] = sign * 1e-6
+                expected.append(pin.integrate(robot.model, q, step))
+        rows = tracker._perturbed(q)
+        assert np.array_equal(rows[:, read], np.array(expected)[:, read])

@@ -81,6 +81,9 @@ def _run_fd_check(
     shared = sampled(robot)
     draw_of = {id(c.q): (index, c.q) for index, c in enumerate(configurations[1:])}
 
+    owned = {id(c.q): c.q for c in configurations}
+    computed: dict[int, np.ndarray] = {}  # id(c.q) -> its J, for the cross-check
+
     def analytic(q: np.ndarray) -> np.ndarray:  # records the largest |J| per column (J204)
         draw = draw_of.get(id(q))
         if draw is not None and draw[1] is q and reference is SHARED_REFERENCE:
@@ -88,22 +91,36 @@ def _run_fd_check(
         else:
             jacobian = jacobian_of(q)
         np.maximum(magnitude, np.abs(jacobian).max(axis=0, initial=0.0), out=magnitude)
+        if owned.get(id(q)) is q:
+            computed.setdefault(id(q), jacobian)
         return jacobian
 
+    eps, atol, rtol = float(options["eps"]), float(options["atol"]), float(options["rtol"])
     result = fd_check(
         robot,
         frame,
         reference,
         configurations,
-        eps=float(options["eps"]),
-        atol=float(options["atol"]),
-        rtol=float(options["rtol"]),
+        eps=eps,
+        atol=atol,
+        rtol=rtol,
         seed=seed,
-        cross_parser=context.rule_ids is None or SECOND_PARSER_RULE in context.rule_ids,
         extra_checks=True,
         analytic=analytic,
         kernel=_shared_kernel(context, frame, len(configurations)),
     )
+    if context.rule_ids is None or SECOND_PARSER_RULE in context.rule_ids:
+        # fd-check's cross-check (``cross_parser=True``), every configuration in one batch
+        from jacobcli.commands.fd_cross_check import CrossParserTracker
+
+        cross = CrossParserTracker(robot, frame, reference, eps, atol, rtol)
+        cross.add_all(
+            [
+                (c.label, c.q, computed[id(c.q)] if id(c.q) in computed else analytic(c.q))
+                for c in configurations
+            ]
+        )
+        result = result._replace(cross_parser=cross.result())
     return FrameKinematics(result, configurations, magnitude, samples)
 
 

@@ -19,7 +19,7 @@ from jacobcli.kinematics.cross_parser import (
     CrossParserUnsupported,
     second_parser,
 )
-from jacobcli.kinematics.fd_kernel import fd_block_from_batch
+from jacobcli.kinematics.fd_kernel import fd_block_from_placed
 from jacobcli.kinematics.finite import require_finite
 from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
@@ -83,9 +83,42 @@ class CrossParserTracker:
         except CrossParserUnsupported as error:
             self.unsupported = error.message
             self.chain = None
+        self._euclidean = self._euclidean_columns()
         self.position = ScalarWorstTracker(atol, 0.0)
         self.orientation = ScalarWorstTracker(atol, 0.0)
         self.jacobian = WorstCaseAccumulator(robot.nv)
+
+    def _euclidean_columns(self) -> dict[int, int]:
+        """``column -> q index`` of the compared columns that can be stepped in place.
+
+        The second parser reads only its chain's joint values; when none is a continuous
+        joint's (cos, sin) pair (``pin.integrate`` renormalises those), the configuration
+        ``pin.integrate(q, ±eps e_c)`` of a one-coordinate joint (revolute, prismatic) reads
+        ``q[idx] ± eps`` there and ``q`` elsewhere: checked here against ``pin.integrate``.
+        """
+        chain = self.chain
+        if chain is None or any(value.continuous for value in chain.values):
+            return {}
+        read = np.array([value.idx_q for value in chain.values], dtype=int)
+        model, nv = self.robot.model, self.robot.nv
+        neutral = pin.neutral(model)
+        tests = (neutral, pin.integrate(model, neutral, np.full(nv, 0.3)))
+        found = {}
+        for joint in self.robot.joints:
+            if not (joint.nq == 1 and joint.nv == 1 and joint.idx_v in chain.columns):
+                continue
+            exact = True
+            for q in tests:
+                for sign in (1.0, -1.0):
+                    step = np.zeros(nv)
+                    step[joint.idx_v] = sign * self.eps
+                    expected = q.copy()
+                    expected[joint.idx_q] = q[joint.idx_q] + sign * self.eps
+                    stepped = np.asarray(pin.integrate(model, q, step))
+                    exact = exact and np.array_equal(stepped[read], expected[read])
+            if exact:
+                found[joint.idx_v] = joint.idx_q
+        return found
 
     def _pin_placements(
         self, q: np.ndarray, *frame_ids: int
@@ -102,34 +135,66 @@ class CrossParserTracker:
 
     def add(self, label: str, q: np.ndarray, jacobian: np.ndarray) -> None:
         """Compare at ``q``; ``jacobian`` is the 6 x nv analytic Jacobian under test."""
+        self.add_all([(label, q, jacobian)])
+
+    def add_all(self, checks: Sequence[tuple[str, np.ndarray, np.ndarray]]) -> None:
+        """:meth:`add` each ``(label, q, jacobian)`` in order, yourdfpy's placements (and the
+        configurations of their finite differences) computed together."""
         chain = self.chain
-        if chain is None:
+        if chain is None or not checks:
             return
-        anchor, (p_pin, r_pin) = self._pin_placements(q, chain.anchor_frame_id, self.frame.frame_id)
-        placed: list[tuple[np.ndarray, np.ndarray]] = []
+        pinned = [
+            self._pin_placements(q, chain.anchor_frame_id, self.frame.frame_id)
+            for _, q, _ in checks
+        ]
+        per_check = 1 + 2 * chain.columns.size
+        configurations = np.concatenate([self._perturbed(q) for _, q, _ in checks])
+        anchors_p = np.repeat([anchor[0] for anchor, _ in pinned], per_check, axis=0)
+        anchors_r = np.repeat([anchor[1] for anchor, _ in pinned], per_check, axis=0)
+        transforms = self.second.relative_placements(chain, configurations)
+        positions = anchors_p + np.matmul(anchors_r, transforms[:, :3, 3:])[:, :, 0]
+        rotations = np.matmul(anchors_r, transforms[:, :3, :3])
+        for index, ((label, _, jacobian), (_, (p_pin, r_pin))) in enumerate(
+            zip(checks, pinned, strict=True)
+        ):
+            rows = slice(index * per_check, (index + 1) * per_check)
+            self._judge(label, jacobian, p_pin, r_pin, positions[rows], rotations[rows])
 
-        def placements(configurations: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-            placed.append(self.second.placements(chain, configurations, anchor))
-            return placed[-1]  # the first configuration is q itself
+    def _perturbed(self, q: np.ndarray) -> np.ndarray:
+        """``q``, then ``pin.integrate(q, +eps e_c)`` and ``pin.integrate(q, -eps e_c)`` for each
+        compared column ``c`` (as :func:`fd_block_from_placed` takes them), as the second parser
+        reads them: stepped in place where :meth:`_euclidean_columns` allows it."""
+        columns = self.chain.columns if self.chain is not None else np.zeros(0, dtype=int)
+        rows = np.repeat(np.asarray(q, dtype=float)[None], 1 + 2 * columns.size, axis=0)
+        model, step = self.robot.model, np.zeros(self.robot.nv)
+        for i, column in enumerate(columns):
+            index = self._euclidean.get(int(column))
+            for row, sign in ((1 + 2 * i, 1.0), (2 + 2 * i, -1.0)):
+                if index is not None:
+                    rows[row, index] = q[index] + sign * self.eps
+                else:
+                    step[column] = sign * self.eps
+                    rows[row] = pin.integrate(model, q, step)
+                    step[column] = 0.0
+        return rows
 
-        fd = None
-        if chain.columns.size:
-            model = self.robot.model
-            fd = fd_block_from_batch(
-                placements,
-                lambda qq, v: pin.integrate(model, qq, v),
-                q,
-                chain.columns,
-                self.robot.nv,
-                self.reference,
-                self.eps,
-            )
-        positions, rotations = placed[0] if placed else placements([q])
-        p_second, r_second = positions[0], rotations[0]
-        self.position.add(label, float(np.linalg.norm(p_second - p_pin)))
-        self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ r_second))))
-        if fd is None:
+    def _judge(
+        self,
+        label: str,
+        jacobian: np.ndarray,
+        p_pin: np.ndarray,
+        r_pin: np.ndarray,
+        positions: np.ndarray,
+        rotations: np.ndarray,
+    ) -> None:
+        """Record one configuration: placements, then the finite-difference block."""
+        chain = self.chain
+        assert chain is not None
+        self.position.add(label, float(np.linalg.norm(positions[0] - p_pin)))
+        self.orientation.add(label, float(np.linalg.norm(pin.log3(r_pin.T @ rotations[0]))))
+        if not chain.columns.size:
             return
+        fd = fd_block_from_placed(positions, rotations, self.reference, self.eps)
         block = jacobian[:, chain.columns]
         stats = error_stats(block, fd)
         allowed = allowed_error(self.atol, self.rtol, float(np.abs(block).max(initial=0.0)))

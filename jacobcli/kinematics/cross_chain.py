@@ -154,79 +154,96 @@ class ChainJoints:
 
     def at(self, values: np.ndarray) -> np.ndarray:
         """(k, 4, 4): every joint's transform, the moving ones at ``values`` (one each)."""
-        matrices = self.origins.copy()
-        if self.moving.size:
-            matrices[self.moving] = self.transforms(self.moving, np.asarray(values, dtype=float))
+        return self.at_many(np.asarray(values, dtype=float)[None])[0]
+
+    def at_many(self, rows: np.ndarray) -> np.ndarray:
+        """(n, k, 4, 4): :meth:`at` for each row of moving-joint values."""
+        matrices = np.repeat(self.origins[None], len(rows), axis=0)
+        if self.moving.size and len(rows):
+            ks = np.tile(self.moving, len(rows))
+            moved = self.transforms(ks, np.asarray(rows, dtype=float).reshape(-1))
+            matrices[:, self.moving] = moved.reshape(len(rows), self.moving.size, 4, 4)
         return matrices
 
 
 class ChainComposer:
-    """The product of a chain's joint transforms, reusing the last composed configuration.
+    """The product of a chain's joint transforms, for many rows of joint values at once.
 
-    A configuration whose values differ from the last composed one at one joint ``k`` only
-    is ``prefix[k] @ M_k @ suffix[k + 1]`` (for all such configurations of a call at once);
-    any other is composed again, iteratively, and becomes the new base.
+    A row that differs from the last composed row (its *base*) at one joint ``k`` only is
+    ``prefix[k] @ M_k @ suffix[k + 1]``; any other row is composed in full (the products of
+    every such row of a call are formed together, joint by joint) and becomes the base of the
+    rows after it. The last base is kept for the next call.
     """
 
     def __init__(self, joints: Sequence[Any]) -> None:
         self.joints = ChainJoints(joints)
-        self.values: np.ndarray | None = None
-        self.prefix = np.empty((0, 4, 4))  # prefix[k]: joints[:k] composed
-        self.suffix = np.empty((0, 4, 4))  # suffix[k]: joints[k:] composed
+        self.values: np.ndarray | None = None  # the last base
+        self.prefix = np.empty((0, 4, 4))  # prefix[k]: its joints[:k] composed
+        self.suffix = np.empty((0, 4, 4))  # suffix[k]: its joints[k:] composed
 
     def transforms(self, rows: np.ndarray) -> np.ndarray:
         """(n, 4, 4): the chain's transform at each row of moving-joint values."""
-        out = np.empty((len(rows), 4, 4))
-        pending_rows: list[int] = []
-        pending_joints: list[int] = []  # positions among the moving joints
+        rows = np.asarray(rows, dtype=float)
+        base_of, moved = self._classify(rows)
+        bases = np.flatnonzero(base_of == np.arange(len(rows)))
+        prefixes, suffixes = self._products(rows[bases])
+        if self.values is not None:  # rows before the first new base refer to the last one
+            prefixes = np.concatenate([self.prefix[None], prefixes])
+            suffixes = np.concatenate([self.suffix[None], suffixes])
+        slot = np.searchsorted(bases, base_of, side="right") - (self.values is None)
+        slot[base_of < 0] = 0
+        out = prefixes[slot, -1].copy()
+        single = np.flatnonzero(moved >= 0)
+        if single.size:
+            position = moved[single]
+            ks = self.joints.moving[position]
+            matrices = self.joints.transforms(ks, rows[single, position])
+            left = prefixes[slot[single], ks]
+            right = suffixes[slot[single], ks + 1]
+            out[single] = np.matmul(np.matmul(left, matrices), right)
+        if bases.size:
+            self.values = rows[bases[-1]].copy()
+            self.prefix, self.suffix = prefixes[-1], suffixes[-1]
+        return out
+
+    def _classify(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each row's base (a row index; -1: the last call's base) and the position of the one
+        moving joint it changes (-1: none, or the row is a base itself)."""
+        count = len(rows)
+        base_of = np.full(count, -1)
+        moved = np.full(count, -1)
+        base = self.values
         start = 0
-        while start < len(rows):
-            if self.values is None:
-                differing = np.full(len(rows) - start, 2)
-                which = np.zeros(len(rows) - start, dtype=int)
+        while start < count:
+            if base is None:
+                differing = np.full(count - start, 2)
+                which = np.zeros(count - start, dtype=int)
             else:
-                different = rows[start:] != self.values
+                different = rows[start:] != base
                 differing = np.count_nonzero(different, axis=1)
                 which = np.argmax(different, axis=1) if different.shape[1] else differing
             recompose = np.flatnonzero(differing > 1)
-            stop = start + int(recompose[0]) if recompose.size else len(rows)
-            for offset in range(stop - start):
-                if differing[offset] == 0:
-                    out[start + offset] = self.prefix[-1]
-                else:
-                    pending_rows.append(start + offset)
-                    pending_joints.append(int(which[offset]))
-            if stop == len(rows):
+            stop = start + int(recompose[0]) if recompose.size else count
+            base_index = base_of[start - 1] if start > 0 else -1
+            base_of[start:stop] = base_index
+            ones = np.flatnonzero(differing[: stop - start] == 1)
+            moved[start + ones] = which[ones]
+            if stop == count:
                 break
-            self._flush(out, rows, pending_rows, pending_joints)
-            self._compose(rows[stop])
-            out[stop] = self.prefix[-1]
+            base_of[stop] = stop
+            base = rows[stop]
             start = stop + 1
-        self._flush(out, rows, pending_rows, pending_joints)
-        return out
+        return base_of, moved
 
-    def _flush(
-        self, out: np.ndarray, rows: np.ndarray, pending: list[int], positions: list[int]
-    ) -> None:
-        """Fill the rows that moved one joint from the current base (then forget them)."""
-        if not pending:
-            return
-        at = np.array(pending, dtype=int)
-        position = np.array(positions, dtype=int)
-        ks = self.joints.moving[position]
-        moved = self.joints.transforms(ks, rows[at, position])
-        out[at] = np.matmul(np.matmul(self.prefix[ks], moved), self.suffix[ks + 1])
-        pending.clear()
-        positions.clear()
-
-    def _compose(self, values: np.ndarray) -> None:
-        matrices = self.joints.at(values)
-        count = len(matrices)
-        prefix = np.empty((count + 1, 4, 4))
-        suffix = np.empty((count + 1, 4, 4))
-        prefix[0] = suffix[count] = np.eye(4)
-        for k, matrix in enumerate(matrices):
-            prefix[k + 1] = prefix[k] @ matrix
+    def _products(self, bases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(b, k + 1, 4, 4) prefixes and suffixes of the chain at each base row."""
+        count = len(self.joints.origins)
+        matrices = self.joints.at_many(bases)  # (b, k, 4, 4)
+        prefix = np.empty((len(bases), count + 1, 4, 4))
+        suffix = np.empty((len(bases), count + 1, 4, 4))
+        prefix[:, 0] = suffix[:, count] = np.eye(4)
+        for k in range(count):
+            prefix[:, k + 1] = np.matmul(prefix[:, k], matrices[:, k])
         for k in range(count - 1, -1, -1):
-            suffix[k] = matrices[k] @ suffix[k + 1]
-        self.values, self.prefix, self.suffix = np.array(values, dtype=float), prefix, suffix
+            suffix[:, k] = np.matmul(matrices[:, k], suffix[:, k + 1])
+        return prefix, suffix

@@ -237,29 +237,3 @@ class SecondParserKinematics:
             self._composers[key] = (values, ChainComposer(chain.joints))
         values, composer = self._composers[key]
         return composer.transforms(values.rows(qs))
-
-    def placement(
-        self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """World position and rotation of the frame: Pinocchio's anchor, yourdfpy's chain.
-
-        Args:
-            chain: from :meth:`chain`.
-            q: Pinocchio configuration.
-            anchor: world (position, rotation) of the anchor link, from Pinocchio at the base
-                configuration (perturbing the compared columns never moves it).
-        """
-        positions, rotations = self.placements(chain, [q], anchor)
-        return positions[0], rotations[0]
-
-    def placements(
-        self,
-        chain: CrossChain,
-        qs: Sequence[np.ndarray],
-        anchor: tuple[np.ndarray, np.ndarray],
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`placement` at each of ``qs``: positions (n, 3) and rotations (n, 3, 3)."""
-        transforms = self.relative_placements(chain, qs)
-        anchor_p, anchor_r = anchor
-        positions = anchor_p + np.matmul(anchor_r, transforms[:, :3, 3:])[:, :, 0]
-        return positions, np.matmul(anchor_r, transforms[:, :3, :3])

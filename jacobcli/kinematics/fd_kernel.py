@@ -22,7 +22,7 @@ move the frame, over the model reduced to them (:func:`supporting_chain`).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
@@ -40,11 +40,6 @@ WORLD_COMPARISON = (
     "the world origin: v_world = v_p + p × ω (p: frame origin in world, ω: world-axes angular "
     "velocity)"
 )
-
-PlacementFunction = Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]]
-"""``q -> (p, R)``: a frame's world position (3,) and rotation (3, 3) at configuration ``q``."""
-BatchPlacementFunction = Callable[[Sequence[np.ndarray]], tuple[np.ndarray, np.ndarray]]
-"""``[q, ...] -> (P, R)``: the frame's world positions (n, 3) and rotations (n, 3, 3)."""
 
 
 def express_twists(
@@ -214,62 +209,20 @@ class FrameFiniteDifference:
         return full
 
 
-def fd_block_from_placements(
-    placement_of: PlacementFunction,
-    integrate: Callable[[np.ndarray, np.ndarray], np.ndarray],
-    q: np.ndarray,
-    columns: np.ndarray,
-    nv: int,
-    reference: Reference,
-    eps: float = DEFAULT_EPS,
+def fd_block_from_placed(
+    positions: np.ndarray, rotations: np.ndarray, reference: Reference, eps: float = DEFAULT_EPS
 ) -> np.ndarray:
-    """The same central differences with any forward kinematics (e.g. a second parser's).
+    """Central differences from any forward kinematics (e.g. a second parser's placements).
 
-    Args:
-        placement_of: ``q -> (p, R)`` world placement of the frame.
-        integrate: ``(q, v) -> q'`` on the configuration manifold (``pin.integrate``).
-        q: base configuration (length nq).
-        columns: velocity indices to perturb.
-        nv: size of the tangent space.
-        reference: the frame the 6 x len(columns) result is expressed in.
-        eps: step along each tangent direction.
+    ``positions`` (1 + 2k, 3) and ``rotations`` (1 + 2k, 3, 3): the frame's world placement at
+    ``q``, then at ``pin.integrate(q, +eps e_c)`` and ``pin.integrate(q, -eps e_c)`` for each of
+    the k perturbed columns ``c``; the 6 x k block is expressed in ``reference``.
     """
-
-    def placements_of(configurations: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-        placed = [placement_of(configuration) for configuration in configurations]
-        return np.array([p for p, _ in placed]), np.array([r for _, r in placed])
-
-    return fd_block_from_batch(placements_of, integrate, q, columns, nv, reference, eps)
-
-
-def fd_block_from_batch(
-    placements_of: BatchPlacementFunction,
-    integrate: Callable[[np.ndarray, np.ndarray], np.ndarray],
-    q: np.ndarray,
-    columns: np.ndarray,
-    nv: int,
-    reference: Reference,
-    eps: float = DEFAULT_EPS,
-) -> np.ndarray:
-    """:func:`fd_block_from_placements` with the placements asked for in one call.
-
-    ``placements_of`` gets ``[q, q+ of the first column, q- of it, q+ of the second...]``
-    and returns their positions (n, 3) and rotations (n, 3, 3): a forward kinematics that
-    vectorises over configurations (the second parser's) pays its overhead once.
-    """
-    configurations = [q]
-    step = np.zeros(nv)
-    for column in columns:
-        step[column] = eps
-        configurations.append(integrate(q, step))
-        step[column] = -eps
-        configurations.append(integrate(q, step))
-        step[column] = 0.0
-    positions, rotations = placements_of(configurations)
+    count = (len(positions) - 1) // 2
     p0, r0 = positions[0], rotations[0]
-    dv = np.empty((3, columns.size))
-    dw = np.empty((3, columns.size))
-    for i in range(columns.size):
+    dv = np.empty((3, count))
+    dw = np.empty((3, count))
+    for i in range(count):
         plus, minus = 2 * i + 1, 2 * i + 2
         dv[:, i] = r0.T @ (positions[plus] - positions[minus])
         dw[:, i] = pin.log3(r0.T @ rotations[plus]) - pin.log3(r0.T @ rotations[minus])
