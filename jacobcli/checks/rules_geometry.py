@@ -16,7 +16,7 @@ import numpy as np
 from jacobcli.checks.model import CheckContext, Finding, Severity, Stage
 from jacobcli.checks.registry import rule
 from jacobcli.checks.rules_common import as_list, link_location, registered
-from jacobcli.loading.xml_strict import parse_strict
+from jacobcli.loading.validated_tree import validated_tree
 from jacobcli.numerics import solid_inertia
 from jacobcli.numerics.solid_inertia import Solid
 
@@ -218,8 +218,9 @@ def inertia_implausible_for_geometry(
     if description is None:
         return
     factor = float(options["factor"])
-    text = description.urdf_text.encode("utf-8")
-    root = parse_strict(text, description.display_name, context.load_options.limits)
+    root = validated_tree(
+        description.urdf_text, description.display_name, context.load_options.limits
+    )
     found = registered("J140")
     for element in root.findall("link"):
         link = link_solid(element)

@@ -80,10 +80,9 @@ def read_joint_references(root: Any) -> tuple[JointReference, ...]:
 
 def joint_references(description: Description) -> tuple[JointReference, ...]:
     """The joint references of a validated description (its expanded URDF text)."""
-    from jacobcli.loading.xml_strict import parse_strict
+    from jacobcli.loading.validated_tree import validated_tree
 
-    root = parse_strict(description.urdf_text.encode("utf-8"), description.display_name)
-    return read_joint_references(root)
+    return read_joint_references(validated_tree(description.urdf_text, description.display_name))
 
 
 def driven_joints(references: tuple[JointReference, ...]) -> frozenset[str]:
