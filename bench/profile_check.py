@@ -1,7 +1,7 @@
 """Where ``jacob check`` spends its time: per phase and per rule, over files checked in-process.
 
-Usage: ``.venv/bin/python bench/profile_check.py [--repeat N] [--cprofile OUT] [-- check args] FILE...``
-(``FILE`` may be ``@list.txt``, one path a line). Every file is checked by
+Usage: ``.venv/bin/python bench/profile_check.py [--repeat N] [--cprofile OUT] FILE... [--
+check args]`` (``FILE`` may be ``@list.txt``, one path a line). Every file is checked by
 :func:`jacobcli.checks.engine.check_file` in this process, as a ``jacob check`` worker does after
 the fork; the engine's progress messages split each file's time into disjoint steps (classify,
 load, model build and frames, each rule), and the loader's own steps (xacro, strict parse,

@@ -16,7 +16,7 @@ import time
 
 from common import print_table
 
-SECTIONS = ("startup", "kernel", "api", "batch", "corpus")
+SECTIONS = ("startup", "kernel", "api", "batch", "corpus", "gate", "scale")
 
 
 def _arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -77,8 +77,17 @@ def main(argv: list[str] | None = None) -> int:
         limit = 1 if args.quick else None
         print_table(
             "jacob check over example-robot-data",
-            corpus.run(repetitions if args.quick else 1, limit),
+            corpus.run(repetitions if args.quick else min(repetitions, 3), limit),
         )
+    if "gate" in sections:
+        import gate
+
+        print_table("jacob check on one file", gate.run(min(repetitions, 5), args.quick))
+    if "scale" in sections:
+        import scale
+
+        count = 8 if args.quick else 1000
+        print_table("A generated repository", scale.run(1, count))
     took = time.perf_counter() - started
     print(f"\nload average at the end {os.getloadavg()[0]:.1f}; the bench took {took:.0f} s")
     return 0

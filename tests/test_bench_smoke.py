@@ -31,9 +31,13 @@ def test_bench_runs_in_quick_mode() -> None:
         "Python API Jacobians, per configuration",
         "Batch --q-file",
         "jacob check over example-robot-data",
+        "jacob check on one file",
+        "A generated repository",
     ):
         assert title in done.stdout
     assert "import pinocchio" in done.stdout
     assert "jacob fd-check tiago dual" in done.stdout
     assert "--samples 0" in done.stdout and "FramesFiniteDifference" in done.stdout
     assert "peak RSS growth (json)" in done.stdout and "MiB" in done.stdout
+    assert "--jobs 1" in done.stdout and "pre-commit hook" in done.stdout
+    assert "UR5e" in done.stdout and "generated files" in done.stdout
