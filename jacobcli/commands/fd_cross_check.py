@@ -59,6 +59,46 @@ class CrossParserSummary(NamedTuple):
         return ok and (self.jacobian is None or self.jacobian.failures == 0)
 
 
+_IN_PLACE: list[tuple[Robot, float, frozenset[int], dict[int, int]]] = []
+
+
+def in_place_steps(robot: Robot, eps: float) -> tuple[frozenset[int], dict[int, int]]:
+    """The one-coordinate joints ``pin.integrate`` steps in place, once per robot and step.
+
+    Returns the q indices compared (every joint with one coordinate) and ``column -> q index``
+    of each one-coordinate joint (revolute, prismatic) whose ``pin.integrate(q, ±eps e_c)`` is
+    ``q[idx] ± eps`` there and ``q`` at every other compared index, checked against
+    ``pin.integrate`` at the neutral configuration and at one away from it. The last two
+    robots are kept (``jacob check`` asks for every frame of a file).
+    """
+    for known, step, checked, found in _IN_PLACE:
+        if known is robot and step == eps:
+            return checked, found
+    read = np.array(sorted(joint.idx_q for joint in robot.joints if joint.nq == 1), dtype=int)
+    model, nv = robot.model, robot.nv
+    neutral = pin.neutral(model)
+    tests = (neutral, pin.integrate(model, neutral, np.full(nv, 0.3)))
+    found = {}
+    for joint in robot.joints:
+        if not (joint.nq == 1 and joint.nv == 1):
+            continue
+        exact = True
+        for q in tests:
+            for sign in (1.0, -1.0):
+                step = np.zeros(nv)
+                step[joint.idx_v] = sign * eps
+                expected = q.copy()
+                expected[joint.idx_q] = q[joint.idx_q] + sign * eps
+                stepped = np.asarray(pin.integrate(model, q, step))
+                exact = exact and np.array_equal(stepped[read], expected[read])
+        if exact:
+            found[joint.idx_v] = joint.idx_q
+    checked = frozenset(int(index) for index in read)
+    _IN_PLACE.insert(0, (robot, eps, checked, found))
+    del _IN_PLACE[2:]
+    return checked, found
+
+
 class CrossParserTracker:
     """Accumulate the cross-check over configurations (worst cases only)."""
 
@@ -92,33 +132,16 @@ class CrossParserTracker:
         """``column -> q index`` of the compared columns that can be stepped in place.
 
         The second parser reads only its chain's joint values; when none is a continuous
-        joint's (cos, sin) pair (``pin.integrate`` renormalises those), the configuration
-        ``pin.integrate(q, ±eps e_c)`` of a one-coordinate joint (revolute, prismatic) reads
-        ``q[idx] ± eps`` there and ``q`` elsewhere: checked here against ``pin.integrate``.
+        joint's (cos, sin) pair (``pin.integrate`` renormalises those) and each is one that
+        :func:`in_place_steps` checked, a column it lists reads ``q[idx] ± eps`` there.
         """
         chain = self.chain
         if chain is None or any(value.continuous for value in chain.values):
             return {}
-        read = np.array([value.idx_q for value in chain.values], dtype=int)
-        model, nv = self.robot.model, self.robot.nv
-        neutral = pin.neutral(model)
-        tests = (neutral, pin.integrate(model, neutral, np.full(nv, 0.3)))
-        found = {}
-        for joint in self.robot.joints:
-            if not (joint.nq == 1 and joint.nv == 1 and joint.idx_v in chain.columns):
-                continue
-            exact = True
-            for q in tests:
-                for sign in (1.0, -1.0):
-                    step = np.zeros(nv)
-                    step[joint.idx_v] = sign * self.eps
-                    expected = q.copy()
-                    expected[joint.idx_q] = q[joint.idx_q] + sign * self.eps
-                    stepped = np.asarray(pin.integrate(model, q, step))
-                    exact = exact and np.array_equal(stepped[read], expected[read])
-            if exact:
-                found[joint.idx_v] = joint.idx_q
-        return found
+        checked, found = in_place_steps(self.robot, self.eps)
+        if not all(value.idx_q in checked for value in chain.values):
+            return {}
+        return {column: index for column, index in found.items() if column in chain.columns}
 
     def _pin_placements(
         self, q: np.ndarray, *frame_ids: int
