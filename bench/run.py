@@ -25,6 +25,9 @@ def _arguments(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--repetitions", type=int, help="rounds per measurement (default 7)")
     parser.add_argument("--only", choices=SECTIONS, action="append", help="sections to run")
     parser.add_argument(
+        "--scale-files", type=int, help="files of the generated repository (default 1000)"
+    )
+    parser.add_argument(
         "--unset-openblas-hints",
         action="store_true",
         help="run the child processes without OPENBLAS_CORETYPE and OPENBLAS_L2_SIZE",
@@ -86,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     if "scale" in sections:
         import scale
 
-        count = 8 if args.quick else 1000
+        count = args.scale_files or (8 if args.quick else 1000)
         print_table("A generated repository", scale.run(1, count))
     took = time.perf_counter() - started
     print(f"\nload average at the end {os.getloadavg()[0]:.1f}; the bench took {took:.0f} s")
