@@ -16,7 +16,7 @@ import time
 
 from common import print_table
 
-SECTIONS = ("startup", "kernel", "api", "batch", "corpus")
+SECTIONS = ("startup", "kernel", "api", "batch", "corpus", "gate", "scale")
 
 
 def _arguments(argv: list[str] | None) -> argparse.Namespace:
@@ -24,6 +24,9 @@ def _arguments(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--quick", action="store_true", help="1 repetition, few configurations")
     parser.add_argument("--repetitions", type=int, help="rounds per measurement (default 7)")
     parser.add_argument("--only", choices=SECTIONS, action="append", help="sections to run")
+    parser.add_argument(
+        "--scale-files", type=int, help="files of the generated repository (default 1000)"
+    )
     parser.add_argument(
         "--unset-openblas-hints",
         action="store_true",
@@ -77,8 +80,17 @@ def main(argv: list[str] | None = None) -> int:
         limit = 1 if args.quick else None
         print_table(
             "jacob check over example-robot-data",
-            corpus.run(repetitions if args.quick else 1, limit),
+            corpus.run(repetitions if args.quick else min(repetitions, 3), limit),
         )
+    if "gate" in sections:
+        import gate
+
+        print_table("jacob check on one file", gate.run(min(repetitions, 5), args.quick))
+    if "scale" in sections:
+        import scale
+
+        count = args.scale_files or (8 if args.quick else 1000)
+        print_table("A generated repository", scale.run(1, count))
     took = time.perf_counter() - started
     print(f"\nload average at the end {os.getloadavg()[0]:.1f}; the bench took {took:.0f} s")
     return 0

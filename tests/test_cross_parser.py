@@ -158,3 +158,169 @@ def test_one_joint_shortcut_equals_the_full_composition() -> None:
         fresh = SecondParserKinematics(robot).relative_placement(chain, q)
         assert fresh is not shortcut
         assert shortcut == pytest.approx(fresh, abs=1e-14)
+
+
+MESHLESS_PROBE = """
+import json, sys
+import numpy as np
+from lxml import etree
+from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
+module = yourdfpy_urdf()
+before = sorted({m.split('.')[0] for m in sys.modules})
+root = etree.fromstring(open(sys.argv[1], 'rb').read())
+ours = module.URDF._parse_robot(xml_element=root)
+import yourdfpy  # the real package, trimesh and all
+theirs = yourdfpy.URDF._parse_robot(xml_element=root)
+same = all(
+    a.name == b.name and np.array_equal(a.origin, b.origin) and np.array_equal(a.axis, b.axis)
+    for a, b in zip(ours.joints, theirs.joints, strict=True)
+)
+print(json.dumps({
+    "file": module.__file__, "real_file": yourdfpy.urdf.__file__,
+    "transformations": module.tra.__file__, "before": before, "same": same,
+    "joints": len(ours.joints),
+    "scene_is_real": module.trimesh.Scene is sys.modules['trimesh'].Scene,
+}))
+"""
+
+
+def test_second_parser_is_yourdfpys_own_module_without_trimeshs_meshes() -> None:
+    """J202's yourdfpy is yourdfpy's ``urdf.py`` as installed (same parse as ``import yourdfpy``),
+    loaded without importing trimesh's package (scipy, networkx); trimesh's other parts come
+    from the real package if ever asked for."""
+    import json
+    import subprocess
+    import sys
+
+    from conftest import hang_guard
+
+    done = subprocess.run(
+        [sys.executable, "-c", MESHLESS_PROBE, str(erd("panda_description/urdf/panda.urdf"))],
+        capture_output=True,
+        text=True,
+        timeout=hang_guard(120),
+        check=True,
+    )
+    found = json.loads(done.stdout)
+    assert found["file"] == found["real_file"] and found["file"].endswith("yourdfpy/urdf.py")
+    assert found["transformations"].endswith("trimesh/transformations.py")
+    assert not {"trimesh", "scipy", "networkx", "yourdfpy"} & set(found["before"])
+    assert found["same"] and found["joints"] > 7
+    assert found["scene_is_real"]
+
+
+@pytest.mark.parametrize(
+    ("path", "frame"),
+    [
+        ("panda_description/urdf/panda.urdf", "panda_hand"),
+        (SAMPLES / "continuous_wheel.urdf", "tool"),
+        ("axis", "l2"),
+    ],
+)
+def test_batched_joint_transforms_are_yourdfpys_own(tmp_path, path, frame) -> None:
+    """The chain's transforms, computed for many values at once, are what yourdfpy's
+    ``URDF._forward_kinematics_joint`` gives joint by joint (revolute, continuous, an
+    unnormalised prismatic axis, fixed joints)."""
+    import numpy as np
+
+    from jacobcli.kinematics.cross_chain import ChainJoints
+
+    if path == "axis":
+        path = tmp_path / "axis.urdf"
+        path.write_text(UNNORMALISED_PRISMATIC)
+    robot = load(erd(path) if isinstance(path, str) else path)
+    second = SecondParserKinematics(robot)
+    joints = second.chain(robot.frame(frame)).joints
+    batched = ChainJoints(joints)
+    rng = np.random.default_rng(3)
+    values = [
+        float(v) if j.type != "fixed" else None
+        for j, v in zip(joints, rng.uniform(-3, 3, len(joints)), strict=True)
+    ]
+    expected = np.array(
+        [
+            second.urdf._forward_kinematics_joint(j, q=v)[0]
+            for j, v in zip(joints, values, strict=True)
+        ]
+    )
+    assert {j.type for j in joints} - {"fixed"}  # something moves
+    moving_values = [v for v in values if v is not None]
+    np.testing.assert_allclose(batched.at(moving_values), expected, rtol=0, atol=1e-15)
+    moving = np.array([k for k, v in enumerate(values) if v is not None])
+    many = rng.uniform(-3, 3, moving.size)
+    one_by_one = [
+        second.urdf._forward_kinematics_joint(joints[k], q=float(v))[0]
+        for k, v in zip(moving, many, strict=True)
+    ]
+    np.testing.assert_allclose(batched.transforms(moving, many), one_by_one, rtol=0, atol=1e-15)
+
+
+def test_a_frame_no_yourdfpy_joint_moves_is_placed_and_skipped_by_columns() -> None:
+    """The URDF root under a free-flyer: nothing between the anchor and the frame moves."""
+    robot = load(erd("ur_description/urdf/ur5_robot.urdf"), root_joint="free-flyer")
+    frame = robot.frame(robot.description.root_link)
+    result = fd_check(
+        robot, frame, Reference.LOCAL_WORLD_ALIGNED, configs(robot), cross_parser=True
+    )
+    cross = result.cross_parser
+    assert cross is not None and cross.passed and cross.compared_columns == ()
+    assert cross.position.max_error < 1e-12 and cross.orientation.max_error < 1e-12
+
+
+def test_a_batch_of_several_bases_composes_each_row_as_alone() -> None:
+    """Rows that change several joints (new bases), one joint, or none, in one call: each is
+    the transform composed for that row by a fresh composer."""
+    import numpy as np
+
+    from jacobcli.kinematics.cross_chain import ChainComposer
+
+    robot = load(erd("panda_description/urdf/panda.urdf"))
+    second = SecondParserKinematics(robot)
+    joints = second.chain(robot.frame("panda_hand")).joints
+    moving = sum(j.type != "fixed" for j in joints)
+    rng = np.random.default_rng(5)
+    first, second_base = rng.uniform(-2, 2, (2, moving))
+    rows = [first, first.copy(), second_base, second_base.copy(), first.copy()]
+    rows[1][2] += 0.3  # one joint from the first base
+    rows[3][0] -= 0.2  # one joint from the second base
+    composer = ChainComposer(joints)
+    composer.transforms(rng.uniform(-2, 2, (1, moving)))  # a base left from an earlier call
+    batched = composer.transforms(np.array(rows))
+    for row, transform in zip(rows, batched, strict=True):
+        alone = ChainComposer(joints).transforms(np.array([row]))[0]
+        np.testing.assert_allclose(transform, alone, rtol=0, atol=1e-14)
+
+
+@pytest.mark.parametrize("path", ["axis", SAMPLES / "continuous_wheel.urdf"])
+def test_perturbed_configurations_are_pinocchios_where_the_second_parser_reads(
+    tmp_path, path
+) -> None:
+    """The cross-check steps one-coordinate joints in place; the values yourdfpy reads are the
+    ones ``pin.integrate(q, ±eps e_c)`` gives, to the bit (continuous joints: integrated)."""
+    import numpy as np
+    import pinocchio as pin
+
+    from jacobcli.commands.fd_cross_check import CrossParserTracker
+
+    if path == "axis":
+        path = tmp_path / "axis.urdf"
+        path.write_text(UNNORMALISED_PRISMATIC)
+    robot = load(path, root_joint="free-flyer")
+    frame = robot.frame("l2" if "axis" in str(path) else "tool")
+    tracker = CrossParserTracker(robot, frame, Reference.WORLD, 1e-6, 1e-6, 1e-6)
+    chain = tracker.chain
+    assert chain is not None and chain.columns.size
+    continuous = any(value.continuous for value in chain.values)
+    assert bool(tracker._euclidean) != continuous  # the shortcut is taken where it may be
+    read = [value.idx_q for value in chain.values]
+    read += [value.idx_q + 1 for value in chain.values if value.continuous]
+    for configuration in configs(robot):
+        q = configuration.q
+        expected = [q]
+        for column in chain.columns:
+            for sign in (1.0, -1.0):
+                step = np.zeros(robot.nv)
+                step[column] = sign * 1e-6
+                expected.append(pin.integrate(robot.model, q, step))
+        rows = tracker._perturbed(q)
+        assert np.array_equal(rows[:, read], np.array(expected)[:, read])

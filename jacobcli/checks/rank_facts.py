@@ -1,7 +1,7 @@
 """What the rank rules (J301-J303) compute about a checked frame, once per file.
 
-* :func:`frame_rank`: the joints moving a frame, its generic rank and range over seeded
-  samples, and the rank it should have.
+* :func:`frame_rank`: the joints moving a frame, its generic rank over seeded samples and the
+  sampled Jacobians of that rank.
 * :func:`losing_joint`: along a frame's chain (its moving joints, root first), the joint at
   which a configuration first loses rank (or conditioning): frames that lose it at the same
   joint are one kinematic chain for J302 and J303, and get one finding.
@@ -19,31 +19,28 @@ import numpy as np
 from jacobcli.checks.link_tree import LinkTree
 from jacobcli.checks.model import CheckContext
 from jacobcli.checks.rules_common import owner_joint
-from jacobcli.commands.svd import GenericRange, generic_range
+from jacobcli.checks.sampled import REFERENCE, sampled
+from jacobcli.commands.svd import GenericSamples, generic_samples
 from jacobcli.errors import JacobError
-from jacobcli.kinematics.reference import Reference
 from jacobcli.kinematics.robot import FrameRef, Robot
-from jacobcli.numerics.linalg import analyze
+from jacobcli.numerics.linalg import numerical_ranks
 
 if TYPE_CHECKING:
     from jacobcli.loading.description import Description
-
-REFERENCE = Reference.LOCAL_WORLD_ALIGNED
 
 
 class FrameRank(NamedTuple):
     """What J301-J303 share for one frame.
 
     ``support`` are the velocity indices of the joints moving the frame (root first),
-    ``labels`` their labels, ``generic`` the frame's :class:`GenericRange` (rank, range, the
-    sampled Jacobians of that rank), ``expected`` ``min(len(support), dim range)``: the rank
-    the frame should have (6 for a spatial arm, 3 for a planar one).
+    ``labels`` their labels, ``generic`` the frame's generic rank and the sampled Jacobians of
+    that rank (:class:`GenericSamples`; its range, an SVD of all of them, is decomposed only
+    where a lost direction is reported).
     """
 
     support: np.ndarray
     labels: tuple[str, ...]
-    generic: GenericRange
-    expected: int
+    generic: GenericSamples
 
 
 def frame_rank(
@@ -55,12 +52,20 @@ def frame_rank(
         assert context.robot is not None
         robot = context.robot
         support = robot.supporting_velocity_indices(frame)
-        found = generic_range(
-            robot, frame, REFERENCE, samples=samples, seed=seed, rank_tol=rank_tol
+        shared = sampled(robot)  # the draws and Jacobians J201-J206 use too
+        draws = shared.draws(samples, seed)
+        pairs = zip(draws, shared.jacobians(frame, samples, seed), strict=True)
+        found = generic_samples(
+            robot,
+            frame,
+            REFERENCE,
+            samples=samples,
+            seed=seed,
+            rank_tol=rank_tol,
+            sampled=pairs,
         )
         labels = tuple(robot.velocity_labels()[i] for i in support)
-        expected = min(len(support), found.basis.shape[1])
-        context.cache[key] = FrameRank(support, labels, found, expected)
+        context.cache[key] = FrameRank(support, labels, found)
     result: FrameRank = context.cache[key]
     return result
 
@@ -83,10 +88,8 @@ def losing_joint(
     labels = robot.velocity_labels()
     for count in range(1, len(support) + 1):
         columns = support[:count]
-        generic = max(
-            (analyze(block[:, columns], rank_tol).rank for block in facts.generic.jacobians),
-            default=0,
-        )
+        blocks = [block[:, columns] for block in facts.generic.jacobians]
+        generic = int(numerical_ranks(np.array(blocks), rank_tol).max()) if blocks else 0
         if loses(jacobian[:, columns], generic):
             return owner_joint(robot, labels[int(columns[-1])])
     return owner_joint(robot, labels[int(support[-1])]) if len(support) else ""
@@ -172,14 +175,14 @@ def _links_without_geometry(description: Description) -> frozenset[str]:
     Empty for a description without any geometry (kinematics only): there a bare link says
     nothing about what it is for.
     """
-    from jacobcli.loading.xml_strict import parse_strict
+    from jacobcli.loading.validated_tree import validated_tree
 
     if description.source_format == "mjcf":
         from jacobcli.loading.mjcf import bodies_with_geometry
 
         shaped = bodies_with_geometry(description)
     else:
-        root = parse_strict(description.urdf_text.encode(), description.display_name)
+        root = validated_tree(description.urdf_text, description.display_name)
         shaped = {
             str(link.get("name", "")): link.find("visual") is not None
             or link.find("collision") is not None

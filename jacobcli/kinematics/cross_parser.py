@@ -1,17 +1,25 @@
 """A second opinion on forward kinematics: yourdfpy's parser and FK, in Pinocchio's joint order.
 
-yourdfpy reads the same validated URDF text (never a file, never meshes, never lxml's recover
-mode). Link placements compose, joint by joint from the anchor down, the transform yourdfpy
-defines for each joint of its parsed model (``URDF._forward_kinematics_joint``: its origin
-matrix, then ``trimesh.transformations`` about or along its axis as written, mimic joints
-``multiplier * target + offset``). yourdfpy's own scene graph is not built: its queries recurse
-once per link (``RecursionError`` on a 1000-deep chain) and cost ~2 ms each. Pinocchio
-configurations are
-mapped onto yourdfpy's actuated joints by name: revolute and prismatic joints take ``q[idx_q]``,
-continuous joints ``atan2(sin, cos)`` of their (cos, sin) pair. The mimic joints Pinocchio's
-model honours are followed here too, from yourdfpy's own reading of each ``<mimic>`` (a mimic of
-a mimic composed down its chain); the mimic tags of joints the model keeps independent are
-dropped, so both parsers model the same robot.
+yourdfpy reads the same validated URDF tree (never a file, never meshes, never lxml's recover
+mode): every ``<joint>`` element as written and each ``<link>``'s name (visuals, collisions,
+inertials and materials play no part in the comparison and are not given to it). What is used
+of yourdfpy: its parser and model classes (``URDF._parse_robot``: joint types, parents and
+children, origins through ``trimesh.transformations.compose_matrix``, axes, limits, mimics) and
+its ``URDF`` built without a scene (the actuated joints), loaded without trimesh's mesh
+machinery (:mod:`jacobcli.kinematics.yourdfpy_parser`). Link placements compose, joint by
+joint from the anchor down, the transform yourdfpy defines for each joint of its parsed model
+(``URDF._forward_kinematics_joint``: its origin matrix, then
+``trimesh.transformations.rotation_matrix`` about the axis or ``translation_matrix`` along it as
+written, mimic joints ``multiplier * target + offset``); the finite differences compose the
+configurations of one check in one numpy pass, element by element the same formulas. yourdfpy's
+own scene graph is not built: its queries recurse once per link (``RecursionError`` on a
+1000-deep chain) and cost ~2 ms each. One second parser serves every frame of a robot
+(:func:`second_parser`). Pinocchio configurations are mapped onto yourdfpy's actuated joints by
+name: revolute and prismatic joints take ``q[idx_q]``, continuous joints ``atan2(sin, cos)`` of
+their (cos, sin) pair. The mimic joints Pinocchio's model honours are followed here too, from
+yourdfpy's own reading of each ``<mimic>`` (a mimic of a mimic composed down its chain); the
+mimic tags of joints the model keeps independent are dropped, so both parsers model the same
+robot.
 
 yourdfpy models ``floating`` and ``planar`` joints as fixed and knows nothing of a root joint
 Pinocchio adds (``--root-joint``). Placements are therefore compared relative to an *anchor*
@@ -22,31 +30,29 @@ the frame are compared; the others are reported as skipped.
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
 from jacobcli.errors import JacobError
+from jacobcli.kinematics.cross_chain import (
+    SECOND_PARSER_MOVES,
+    ChainComposer,
+    ChainValues,
+    JointValueMap,
+)
+from jacobcli.kinematics.yourdfpy_parser import yourdfpy_urdf
 
 if TYPE_CHECKING:
     from jacobcli.kinematics.robot import FrameRef, Robot
 
-SECOND_PARSER_MOVES = frozenset({"revolute", "continuous", "prismatic"})
-"""URDF joint types yourdfpy moves; it treats ``floating`` and ``planar`` as fixed."""
-
 
 class CrossParserUnsupported(JacobError):
     """The frame cannot be located in yourdfpy's model (e.g. an operational frame)."""
-
-
-class JointValueMap(NamedTuple):
-    """How one yourdfpy actuated joint reads its value from a Pinocchio configuration."""
-
-    name: str
-    idx_q: int
-    continuous: bool
 
 
 class CrossChain(NamedTuple):
@@ -69,32 +75,31 @@ class CrossChain(NamedTuple):
 
 @functools.lru_cache(maxsize=2)
 def _kinematic_tree(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
-    """yourdfpy's parse of the validated text, visuals and collisions dropped.
+    """yourdfpy's parse of the validated text's links (names) and joints (all they hold).
 
-    Cached: ``jacob check`` builds one second parser per frame of the same robot. yourdfpy never
-    modifies the parsed tree, so the instances built from it share it safely.
+    Visuals, collisions, inertials and materials are not given to yourdfpy: the comparison
+    uses none of them (they were most of its parsing time). Cached: ``jacob check`` asks once
+    per frame of the same robot; yourdfpy never modifies the parsed model.
     """
-    import yourdfpy
+    from lxml import etree
 
-    from jacobcli.loading.xml_strict import parse_strict
+    from jacobcli.loading.validated_tree import validated_tree
 
-    root = parse_strict(urdf_text.encode("utf-8"), file)
-    parsed = yourdfpy.URDF._parse_robot(xml_element=root)
+    root = validated_tree(urdf_text, file)
+    kinematic = etree.Element("robot", dict(root.attrib))
+    for link in root.iterfind("link"):
+        etree.SubElement(kinematic, "link", dict(link.attrib))
+    for joint in root.iterfind("joint"):
+        kinematic.append(copy.deepcopy(joint))
+    parsed = yourdfpy_urdf().URDF._parse_robot(xml_element=kinematic)
     for joint in parsed.joints:
         if joint.name not in honoured:
             joint.mimic = None
-    # Only the kinematic tree is used: without visuals the scene graph builds no primitive
-    # meshes (most of yourdfpy's construction time).
-    for link in parsed.links:
-        link.visuals = []
-        link.collisions = []
     return parsed
 
 
 def _parse_second(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
-    import yourdfpy
-
-    return yourdfpy.URDF(
+    return yourdfpy_urdf().URDF(
         robot=_kinematic_tree(urdf_text, file, honoured),
         build_scene_graph=False,
         build_collision_scene_graph=False,
@@ -103,72 +108,23 @@ def _parse_second(urdf_text: str, file: str, honoured: frozenset[str]) -> Any:
     )
 
 
-def _joint_value(
-    joint: Any, values: dict[str, float], actuated: frozenset[str], joints: dict[str, Any]
-) -> float | None:
-    """The value yourdfpy gives ``joint`` (None for joints it does not move)."""
-    if joint.mimic is not None:
-        inner = joints.get(joint.mimic.joint)
-        if inner is not None and inner.mimic is not None:  # a mimic of a mimic
-            target = _joint_value(inner, values, actuated, joints) or 0.0
-        else:  # yourdfpy: a mimic of an unactuated joint sits at 0 + offset.
-            target = values[joint.mimic.joint] if joint.mimic.joint in actuated else 0.0
-        return float(target * joint.mimic.multiplier + joint.mimic.offset)
-    if joint.type in SECOND_PARSER_MOVES:
-        return values[joint.name]
-    return None
+_RECENT: list[SecondParserKinematics] = []
+"""The second parsers of the last robots asked for (:func:`second_parser`)."""
 
 
-def _joint_transform(joint: Any, value: float | None) -> np.ndarray:
-    """yourdfpy's parent -> child transform of ``joint`` at ``value`` (its own formula)."""
-    import trimesh.transformations as tra
+def second_parser(robot: Robot) -> SecondParserKinematics:
+    """The :class:`SecondParserKinematics` of ``robot``, built once for all its frames.
 
-    origin = np.eye(4) if joint.origin is None else np.asarray(joint.origin, dtype=float)
-    if value is None or joint.type not in SECOND_PARSER_MOVES:
-        return origin  # fixed, floating and planar joints: yourdfpy's origin only
-    if joint.type == "prismatic":
-        return origin @ tra.translation_matrix(value * np.asarray(joint.axis, dtype=float))
-    return origin @ tra.rotation_matrix(value, joint.axis)
-
-
-class _ChainComposer:
-    """Compose a chain's joint transforms, reusing the last configuration's products.
-
-    Finite differences move one joint at a time: when only one joint's value differs from the
-    last fully composed configuration, the placement is ``prefix @ M_k @ suffix`` (two
-    products); otherwise the chain is composed again, iteratively, and becomes the new base.
+    ``jacob check`` compares every checked frame of a file: yourdfpy's ``URDF`` and the
+    composed chains are built once per robot (the last two robots are kept).
     """
-
-    def __init__(self, joints: tuple[Any, ...]) -> None:
-        self.joints = joints
-        self.values: list[float | None] | None = None
-        self.prefix: list[np.ndarray] = []  # prefix[k]: joints[:k] composed
-        self.suffix: list[np.ndarray] = []  # suffix[k]: joints[k:] composed
-
-    def transform(self, values: list[float | None]) -> np.ndarray:
-        """The 4 x 4 product of the joints' transforms at ``values`` (one per joint)."""
-        base = self.values
-        if base is not None:
-            changed = [k for k, (a, b) in enumerate(zip(base, values, strict=True)) if a != b]
-            if not changed:
-                return self.prefix[-1]
-            if len(changed) == 1:
-                k = changed[0]
-                moved = _joint_transform(self.joints[k], values[k])
-                return self.prefix[k] @ moved @ self.suffix[k + 1]
-        self._compose(values)
-        return self.prefix[-1]
-
-    def _compose(self, values: list[float | None]) -> None:
-        matrices = [_joint_transform(j, v) for j, v in zip(self.joints, values, strict=True)]
-        prefix = [np.eye(4)]
-        for matrix in matrices:
-            prefix.append(prefix[-1] @ matrix)
-        suffix = [np.eye(4)]
-        for matrix in reversed(matrices):
-            suffix.append(matrix @ suffix[-1])
-        suffix.reverse()
-        self.values, self.prefix, self.suffix = list(values), prefix, suffix
+    for second in _RECENT:
+        if second.robot is robot:
+            return second
+    second = SecondParserKinematics(robot)
+    _RECENT.insert(0, second)
+    del _RECENT[2:]
+    return second
 
 
 class SecondParserKinematics:
@@ -184,7 +140,7 @@ class SecondParserKinematics:
         self._parent_joint = {joint.child: joint for joint in self.urdf.robot.joints}
         self._joints = {joint.name: joint for joint in self.urdf.robot.joints}
         self._actuated = frozenset(str(name) for name in self.urdf.actuated_joint_names)
-        self._composers: dict[str, _ChainComposer] = {}
+        self._composers: dict[str, tuple[ChainValues, ChainComposer]] = {}
 
     def frame_link(self, frame: FrameRef) -> str:
         """The URDF link whose placement equals ``frame`` (links and joint frames only)."""
@@ -270,27 +226,14 @@ class SecondParserKinematics:
 
     def relative_placement(self, chain: CrossChain, q: np.ndarray) -> np.ndarray:
         """yourdfpy's 4 x 4 transform anchor -> frame link at q (composed iteratively)."""
-        values = self.joint_values(chain, q)
+        return self.relative_placements(chain, [q])[0]
+
+    def relative_placements(self, chain: CrossChain, qs: Sequence[np.ndarray]) -> np.ndarray:
+        """(n, 4, 4): :meth:`relative_placement` at each configuration of ``qs``."""
         key = f"{chain.anchor_link}\0{chain.frame_link}"
         if key not in self._composers:  # anchor and link fix the joints in between
-            self._composers[key] = _ChainComposer(chain.joints)
-        composer = self._composers[key]
-        per_joint = [
-            _joint_value(joint, values, self._actuated, self._joints) for joint in chain.joints
-        ]
-        return composer.transform(per_joint)
-
-    def placement(
-        self, chain: CrossChain, q: np.ndarray, anchor: tuple[np.ndarray, np.ndarray]
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """World position and rotation of the frame: Pinocchio's anchor, yourdfpy's chain.
-
-        Args:
-            chain: from :meth:`chain`.
-            q: Pinocchio configuration.
-            anchor: world (position, rotation) of the anchor link, from Pinocchio at the base
-                configuration (perturbing the compared columns never moves it).
-        """
-        transform = self.relative_placement(chain, q)
-        anchor_p, anchor_r = anchor
-        return anchor_p + anchor_r @ transform[:3, 3], anchor_r @ transform[:3, :3]
+            maps = {m.name: m for m in chain.values}
+            values = ChainValues(chain.joints, maps, self._actuated, self._joints)
+            self._composers[key] = (values, ChainComposer(chain.joints))
+        values, composer = self._composers[key]
+        return composer.transforms(values.rows(qs))
