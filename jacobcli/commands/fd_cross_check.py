@@ -9,7 +9,7 @@ analytic Jacobian (``atol + rtol max|J|``), on the columns yourdfpy models.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import NamedTuple
+from typing import Any, NamedTuple, cast
 
 import numpy as np
 import pinocchio as pin
@@ -85,11 +85,11 @@ def in_place_steps(robot: Robot, eps: float) -> tuple[frozenset[int], dict[int, 
         exact = True
         for q in tests:
             for sign in (1.0, -1.0):
-                step = np.zeros(nv)
-                step[joint.idx_v] = sign * eps
+                delta = np.zeros(nv)
+                delta[joint.idx_v] = sign * eps
                 expected = q.copy()
                 expected[joint.idx_q] = q[joint.idx_q] + sign * eps
-                stepped = np.asarray(pin.integrate(model, q, step))
+                stepped = np.asarray(pin.integrate(model, q, delta))
                 exact = exact and np.array_equal(stepped[read], expected[read])
         if exact:
             found[joint.idx_v] = joint.idx_q
@@ -174,7 +174,8 @@ class CrossParserTracker:
         configurations = np.concatenate([self._perturbed(q) for _, q, _ in checks])
         anchors_p = np.repeat([anchor[0] for anchor, _ in pinned], per_check, axis=0)
         anchors_r = np.repeat([anchor[1] for anchor, _ in pinned], per_check, axis=0)
-        transforms = self.second.relative_placements(chain, configurations)
+        # an (n, nq) array is the sequence of its rows
+        transforms = self.second.relative_placements(chain, cast(Any, configurations))
         positions = anchors_p + np.matmul(anchors_r, transforms[:, :3, 3:])[:, :, 0]
         rotations = np.matmul(anchors_r, transforms[:, :3, :3])
         for index, ((label, _, jacobian), (_, (p_pin, r_pin))) in enumerate(
