@@ -294,14 +294,17 @@ def _wait_for(condition: object, what: str) -> None:
 def test_a_signal_ends_check_jobs_and_every_worker(number: int, code: int, tmp_path: Path) -> None:
     _slow_chains(tmp_path, 8)
     process = subprocess.Popen(
-        [str(JACOB), "check", "-j", "4", str(tmp_path)],
+        [str(JACOB), "check", "--jobs", "4", str(tmp_path)],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         start_new_session=True,
         restore_signals=True,
     )
     try:
-        _wait_for(lambda: len(_children(process.pid)) == 4, "four workers")
+        _wait_for(
+            lambda: process.poll() is not None or len(_children(process.pid)) == 4, "four workers"
+        )
+        assert process.poll() is None, "jacob ended before it started its four workers"
         workers = _children(process.pid)
         process.send_signal(number)
         _, stderr = process.communicate(timeout=GUARD)
@@ -317,13 +320,16 @@ def test_workers_die_with_a_killed_parent(tmp_path: Path) -> None:
     """SIGKILL cannot be handled: the kernel ends the workers (PR_SET_PDEATHSIG)."""
     _slow_chains(tmp_path, 8)
     process = subprocess.Popen(
-        [str(JACOB), "check", "-j", "4", str(tmp_path)],
+        [str(JACOB), "check", "--jobs", "4", str(tmp_path)],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
     try:
-        _wait_for(lambda: len(_children(process.pid)) == 4, "four workers")
+        _wait_for(
+            lambda: process.poll() is not None or len(_children(process.pid)) == 4, "four workers"
+        )
+        assert process.poll() is None, "jacob ended before it started its four workers"
         workers = _children(process.pid)
         process.kill()
         process.wait(timeout=GUARD)
