@@ -1,8 +1,8 @@
 """The Typer application: global options and the static table of subcommands.
 
 Each subcommand lives in its own ``cmd_<name>`` module, imported and built only when used:
-``jacob inspect`` builds one command, not eleven, and ``jacob --help`` lists them all from
-:data:`COMMAND_TABLE` without importing any (Typer's introspection of eleven signatures is
+``jacob inspect`` builds one command, not twelve, and ``jacob --help`` lists them all from
+:data:`COMMAND_TABLE` without importing any (Typer's introspection of twelve signatures is
 most of the cost of ``--help``).
 """
 
@@ -95,6 +95,12 @@ COMMAND_TABLE = (
     ),
     CommandEntry(
         "rule", "cmd_rule", "rule_command", "Explain a jacob check rule, or list them all (--all)."
+    ),
+    CommandEntry(
+        "schema",
+        "cmd_schema",
+        "schema_command",
+        "Print the JSON Schema of a command's JSON output or of the configuration.",
     ),
     CommandEntry(
         "expand",
