@@ -2,7 +2,8 @@
 writes JSON, several option combinations each, on the bundled samples.
 
 ``{q2}`` is a two-column ``--q-file``, ``{jac}`` a Jacobian file exported by ``compare``,
-``{moved}`` a copy of arm7 with a moved joint (see tests/test_schema.py).
+``{jac_wrong}`` the same with its columns swapped, ``{moved}`` arm7 with its joints moved,
+``{renamed}`` arm7 with a joint renamed (see tests/test_schema.py).
 """
 
 from __future__ import annotations
@@ -59,10 +60,13 @@ CASES: dict[str, list[list[str]]] = {
     ],
     "compare": [
         [PLANAR, "-f", "tip", "--jacobian", "{jac}"],
+        [PLANAR, "-f", "tip", "--jacobian", "{jac_wrong}"],
+        [PLANAR, "-f", "tip", "--jacobian", "{jac}", "--rows", "wv", "--atol", "1e-3"],
     ],
     "diff": [
         [ARM7, ARM7, "--samples", "2"],
         [ARM7, "{moved}", "--samples", "3", "--max-pose-change", "0.005"],
+        [ARM7, "{renamed}", "--samples", "1"],
     ],
     "check": [
         [PLANAR],
