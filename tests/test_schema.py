@@ -46,7 +46,7 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
         sample["jacobian"] = [row[::-1] for row in sample["jacobian"]]  # columns swapped
     (root / "jac_wrong.json").write_text(json.dumps(document))
     arm7 = (SAMPLES / "arm7.urdf").read_text()
-    moved = arm7.replace('<origin xyz="0 0 0.075"', '<origin xyz="0 0 0.175"')
+    moved = arm7.replace('<origin xyz="0 0 0.15" rpy="0 0 0"/>', '<origin xyz="0 0 0.25"/>', 1)
     assert moved != arm7
     (root / "moved.urdf").write_text(moved)
     (root / "renamed.urdf").write_text(arm7.replace('"joint3"', '"elbow"'))
@@ -120,7 +120,9 @@ def test_the_cases_reach_the_optional_parts(documents) -> None:
 
 
 def _wrong(value):
-    """A value of another JSON type than ``value``."""
+    """A value of another JSON type than ``value`` (for null: an object no record matches)."""
+    if value is None:
+        return {"unexpected": [1]}
     if isinstance(value, str):
         return 12345
     if isinstance(value, list):
