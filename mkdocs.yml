@@ -79,6 +79,7 @@ nav:
       - jacob report: commands/report.md
       - jacob check: commands/check.md
       - jacob rule: commands/rule.md
+      - jacob schema: commands/schema.md
       - jacob expand: commands/expand.md
   - Rules:
       - rules/index.md

@@ -39,7 +39,17 @@ CASES: dict[str, list[list[str]]] = {
     "ik-step": [
         [PLANAR, "-f", "tip", "--twist", "0.1,0,0,0,0,0"],
         [PLANAR, "-f", "tip", "--target-xyz", "1.0,0.8,0", "--iterations", "20"],
-        [ARM7, "-f", "tcp", "--twist", "0.1,0,0,0,0,0", "--samples", "2", "--nullspace", "mid-range"],
+        [
+            ARM7,
+            "-f",
+            "tcp",
+            "--twist",
+            "0.1,0,0,0,0,0",
+            "--samples",
+            "2",
+            "--nullspace",
+            "mid-range",
+        ],
         [MIMIC, "-f", "tcp", "--twist", "0,0,0.01,0,0,0"],
         [PLANAR, "-f", "tip", "--task", "vx,vy", "--twist", "0.1,0,0,0,0,0", "--q-file", "{q2}"],
     ],

@@ -38,8 +38,8 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     root = tmp_path_factory.mktemp("schema_inputs")
     (root / "q2.json").write_text("[[0.1, 0.2], [0.3, -0.4]]")
     exported = root / "jac.json"
-    run = run_jacob(["compare", SAMPLES / "planar_2r.urdf", "-f", "tip", "--samples", "2"]
-                    + ["--export", exported])
+    planar = SAMPLES / "planar_2r.urdf"
+    run = run_jacob(["compare", planar, "-f", "tip", "--samples", "2", "--export", exported])
     assert run.code == 0, run.stderr
     document = json.loads(exported.read_text())
     for sample in document["samples"]:
@@ -55,8 +55,10 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
 
 
 def _document(command: str, index: int, inputs: dict[str, str]) -> dict:
-    args = [inputs.get(a, str(REPO / a) if a.startswith("sample_urdfs") else a)
-            for a in CASES[command][index]]
+    args = [
+        inputs.get(a, str(REPO / a) if a.startswith("sample_urdfs") else a)
+        for a in CASES[command][index]
+    ]
     run = run_jacob([command, *args, "--json"])
     assert run.code in (0, 1), run.stderr
     return run.json()
@@ -141,7 +143,10 @@ def test_each_command_schema_refuses_a_wrong_type_in_a_required_field(documents,
     required = schema["required"]
     assert required
     for key in required:
-        broken = {**document, "result": {**document["result"], key: _wrong(document["result"][key])}}
+        broken = {
+            **document,
+            "result": {**document["result"], key: _wrong(document["result"][key])},
+        }
         with pytest.raises(jsonschema.ValidationError):
             validator.validate(broken)
         missing = {**document, "result": dict(document["result"])}
@@ -217,8 +222,16 @@ def test_schema_refuses_an_unknown_name(jacob) -> None:
 # ----- the configuration schema -----------------------------------------------------------
 
 EXAMPLES = {
-    "robots": [{"path": "arm.urdf", "frames": ["tool0"], "xacro-args": {"arm": "left"},
-                "packages": {"pkg": "."}, "root-joint": "free-flyer", "mimic": False}],
+    "robots": [
+        {
+            "path": "arm.urdf",
+            "frames": ["tool0"],
+            "xacro-args": {"arm": "left"},
+            "packages": {"pkg": "."},
+            "root-joint": "free-flyer",
+            "mimic": False,
+        }
+    ],
     "select": ["J1", "J201"],
     "ignore": "J302 J303",
     "severity": {"J112": "warning"},
@@ -237,16 +250,31 @@ EXAMPLES = {
     "exclude": ["legacy/*"],
 }
 WRONG = {
-    "robots": {"path": "x"}, "select": 3, "ignore": [1], "severity": {"J112": "fatal"},
-    "per-file-ignores": ["J112"], "fail-on": "never", "samples": -1, "seed": 1.5, "atol": -1.0,
-    "rtol": "0", "eps": 0.0, "jobs": 0, "file-timeout": 0.0, "file-memory": 0,
-    "output-format": "xml", "rules": {"J999": {}}, "exclude": [""],
+    "robots": {"path": "x"},
+    "select": 3,
+    "ignore": [1],
+    "severity": {"J112": "fatal"},
+    "per-file-ignores": ["J112"],
+    "fail-on": "never",
+    "samples": -1,
+    "seed": 1.5,
+    "atol": -1.0,
+    "rtol": "0",
+    "eps": 0.0,
+    "jobs": 0,
+    "file-timeout": 0.0,
+    "file-memory": 0,
+    "output-format": "xml",
+    "rules": {"J999": {}},
+    "exclude": [""],
 }
 
 
 def _toml(value) -> str:
-    return json.dumps(value) if not isinstance(value, dict) else (
-        "{" + ", ".join(f'"{k}" = {_toml(v)}' for k, v in value.items()) + "}"
+    return (
+        json.dumps(value)
+        if not isinstance(value, dict)
+        else ("{" + ", ".join(f'"{k}" = {_toml(v)}' for k, v in value.items()) + "}")
     )
 
 

@@ -15,7 +15,17 @@ from typing import Any
 
 OUTPUT_FILE = "jacob-output.schema.json"
 CONFIG_FILE = "jacob-config.schema.json"
-JSON_COMMANDS = ("inspect", "svd", "ik-step", "torque", "fd-check", "compare", "diff", "check", "rule")
+JSON_COMMANDS = (
+    "inspect",
+    "svd",
+    "ik-step",
+    "torque",
+    "fd-check",
+    "compare",
+    "diff",
+    "check",
+    "rule",
+)
 """The commands that write the JSON envelope (``--format json``), in ``--help`` order."""
 SCHEMA_NAMES = (*JSON_COMMANDS, "output", "config")
 """What ``jacob schema NAME`` accepts: a command, ``output`` (every command's document, the
@@ -28,7 +38,7 @@ def shipped_text(file: str) -> str:
 
 
 def result_def(command: str) -> str:
-    """The ``$defs`` key of ``command``'s ``result`` schema (``fd-check`` -> ``fd_check_result``)."""
+    """The ``$defs`` key of ``command``'s ``result`` schema (``fd-check``: ``fd_check_result``)."""
     return command.replace("-", "_") + "_result"
 
 
