@@ -57,6 +57,7 @@ CASES: dict[str, list[list[str]]] = {
         [VERTICAL, "-f", "tip", "--gravity"],
         [VERTICAL, "-f", "tip", "--wrench", "0,0,-10,0,0,0", "--capacity"],
         [VERTICAL, "-f", "tip", "--payload", "2", "--q-file", "{q2}"],
+        [VERTICAL, "-f", "tip", "--payload", "100", "--capacity"],
         [ARM7, "-f", "tcp", "--gravity", "--samples", "2"],
         [MIMIC, "-f", "tcp", "--wrench", "0,0,-1,0,0,0"],
     ],

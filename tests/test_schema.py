@@ -116,6 +116,7 @@ def test_the_cases_reach_the_optional_parts(documents) -> None:
     assert any(run["step"]["nullspace"] for r in ik for run in r["runs"])
     torque = [r for (c, _), r in results.items() if c == "torque"]
     assert any(r["capacity"] for r in torque) and any(r["payload"] for r in torque)
+    assert any(r["capacity"] and r["capacity"]["remedies"] for r in torque)
     check = [r for (c, _), r in results.items() if c == "check"]
     assert any(f["findings"] for r in check for f in r["files"])
     assert any(r.get("not_run") for r in check)
