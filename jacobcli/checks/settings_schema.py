@@ -9,7 +9,6 @@ compares them); regenerate it with ``python -m jacobcli.checks.settings_schema``
 
 from __future__ import annotations
 
-import json
 import sys
 from typing import Any
 
@@ -170,7 +169,9 @@ def config_schema() -> dict[str, Any]:
 
 def config_schema_text() -> str:
     """:func:`config_schema` as the shipped file's text."""
-    return json.dumps(config_schema(), indent=2, ensure_ascii=False) + "\n"
+    from jacobcli.output.schemas import schema_json
+
+    return schema_json(config_schema()) + "\n"
 
 
 if __name__ == "__main__":  # pragma: no cover - the regeneration command

@@ -57,10 +57,26 @@ def command_schema(command: str) -> dict[str, Any]:
     return {**narrowed, **schema}
 
 
+def schema_json(value: Any, indent: int = 0, width: int = 100) -> str:
+    """``value`` as indented JSON, each value that fits in ``width`` columns on one line."""
+    flat = json.dumps(value, ensure_ascii=False)
+    if len(flat) + indent <= width or not isinstance(value, dict | list) or not value:
+        return flat
+    inner, pad = " " * (indent + 2), " " * indent
+    if isinstance(value, list):
+        parts = [inner + schema_json(v, indent + 2, width) for v in value]
+        return "[\n" + ",\n".join(parts) + "\n" + pad + "]"
+    parts = [
+        f"{inner}{json.dumps(k, ensure_ascii=False)}: {schema_json(v, indent + 2, width)}"
+        for k, v in value.items()
+    ]
+    return "{\n" + ",\n".join(parts) + "\n" + pad + "}"
+
+
 def schema_text(name: str) -> str:
     """What ``jacob schema NAME`` prints (``name`` one of :data:`SCHEMA_NAMES`)."""
     if name == "config":
         return shipped_text(CONFIG_FILE)
     if name == "output":
         return shipped_text(OUTPUT_FILE)
-    return json.dumps(command_schema(name), indent=2, ensure_ascii=False) + "\n"
+    return schema_json(command_schema(name)) + "\n"
