@@ -14,8 +14,8 @@ from typing import Any
 
 from jacobcli import bounds
 from jacobcli.checks import settings_toml
-from jacobcli.checks.model import Severity
 from jacobcli.checks.settings_values import MAX_SIZE, REPORT_FORMATS
+from jacobcli.severity import Severity
 
 SCHEMA_ID = "https://jacob.invalid/schema/jacob-config-1.json"
 _SEVERITIES = [s.value for s in Severity]
@@ -87,9 +87,12 @@ def _rule_table_schemas() -> dict[str, Any]:
             else:  # pragma: no cover - a new option type must be declared here
                 raise TypeError(f"{rule.id}.{name}: no schema for {type(default).__name__}")
             options[name] = {**options[name], "default": default}
-        table = {"type": "object", "properties": _with_aliases(options, "_", "-")}
-        table["additionalProperties"] = False
-        tables[f"rule_{rule.id}"] = {"description": f"{rule.id} {rule.name}", **table}
+        tables[f"rule_{rule.id}"] = {
+            "description": f"{rule.id} {rule.name}",
+            "type": "object",
+            "properties": _with_aliases(options, "_", "-"),
+            "additionalProperties": False,
+        }
         letter = f"[{rule.id[0].upper()}{rule.id[0].lower()}]"  # an id in any case
         for pattern in (f"^{letter}{rule.id[1:]}$", f"^{rule.name}$"):
             patterns[pattern] = {"$ref": f"#/$defs/rule_{rule.id}"}

@@ -34,7 +34,7 @@ shipped file) or ``config`` (``jacob.toml`` / ``[tool.jacob]``)."""
 
 def shipped_text(file: str) -> str:
     """The text of one shipped schema file."""
-    return files("jacobcli").joinpath("schema", file).read_text(encoding="utf-8")
+    return files("jacobcli").joinpath(f"schema/{file}").read_text(encoding="utf-8")
 
 
 def result_def(command: str) -> str:
