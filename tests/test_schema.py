@@ -167,6 +167,16 @@ def test_closed_results_refuse_an_unknown_key(documents, command) -> None:
         _validator(command_schema(command)).validate(broken)
 
 
+def test_one_rule_is_closed_too(documents) -> None:
+    validator = _validator(command_schema("rule"))
+    document = documents["rule", 1]
+    assert document["result"]["id"] == "J201" and "doc" in document["result"]
+    validator.validate(document)
+    for broken in ({"surprise": 1}, {"doc": 3}, {"severity": "fatal"}):
+        with pytest.raises(jsonschema.ValidationError):
+            validator.validate({**document, "result": {**document["result"], **broken}})
+
+
 def test_a_nested_wrong_type_is_refused(documents, output_schema) -> None:
     document = json.loads(json.dumps(documents["inspect", 1]))
     document["result"]["evaluations"][0]["jacobian"]["data"][0][0] = "1.0"
