@@ -2,8 +2,9 @@
 writes JSON, several option combinations each, on the bundled samples.
 
 ``{q2}`` is a two-column ``--q-file``, ``{jac}`` a Jacobian file exported by ``compare``,
-``{jac_wrong}`` the same with its columns swapped, ``{moved}`` arm7 with its joints moved,
-``{renamed}`` arm7 with a joint renamed (see tests/test_schema.py).
+``{jac_wrong}`` the same with its columns swapped, ``{moved}`` arm7 with a joint moved,
+``{renamed}`` arm7 with a joint renamed, ``{rigid}`` a robot without degrees of freedom
+(all written by tests/test_schema.py).
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ CASES: dict[str, list[list[str]]] = {
         [ARM7, "-f", "tcp", "--samples", "3", "--all"],
         [MIMIC, "-f", "tcp", "--near-singular", "0.5"],
         [FLOATING, "-f", "left_foot", "-r", "local"],
+        ["{rigid}", "--samples", "1"],
     ],
     "ik-step": [
         [PLANAR, "-f", "tip", "--twist", "0.1,0,0,0,0,0"],
@@ -52,12 +54,14 @@ CASES: dict[str, list[list[str]]] = {
         ],
         [MIMIC, "-f", "tcp", "--twist", "0,0,0.01,0,0,0"],
         [PLANAR, "-f", "tip", "--task", "vx,vy", "--twist", "0.1,0,0,0,0,0", "--q-file", "{q2}"],
+        ["{rigid}", "--target-xyz", "1,0,0"],
     ],
     "torque": [
         [VERTICAL, "-f", "tip", "--gravity"],
         [VERTICAL, "-f", "tip", "--wrench", "0,0,-10,0,0,0", "--capacity"],
         [VERTICAL, "-f", "tip", "--payload", "2", "--q-file", "{q2}"],
         [VERTICAL, "-f", "tip", "--payload", "100", "--capacity"],
+        ["{rigid}", "--gravity"],
         [ARM7, "-f", "tcp", "--gravity", "--samples", "2"],
         [MIMIC, "-f", "tcp", "--wrench", "0,0,-1,0,0,0"],
     ],
@@ -68,6 +72,7 @@ CASES: dict[str, list[list[str]]] = {
         [MIMIC, "-f", "tcp", "--samples", "2"],
         [FLOATING, "-f", "left_foot", "--samples", "1"],
         [WHEEL, "-f", "tool", "--samples", "1", "--eps-sweep"],
+        ["{rigid}", "--samples", "1"],
     ],
     "compare": [
         [PLANAR, "-f", "tip", "--jacobian", "{jac}"],

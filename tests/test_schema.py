@@ -50,7 +50,11 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     assert moved != arm7
     (root / "moved.urdf").write_text(moved)
     (root / "renamed.urdf").write_text(arm7.replace('"joint3"', '"elbow"'))
-    names = ("q2.json", "jac.json", "jac_wrong.json", "moved.urdf", "renamed.urdf")
+    (root / "rigid.urdf").write_text(  # no degree of freedom: directions are null
+        '<robot name="rigid"><link name="a"/><link name="b"/>'
+        '<joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>'
+    )
+    names = ("q2.json", "jac.json", "jac_wrong.json", "moved.urdf", "renamed.urdf", "rigid.urdf")
     return {"{" + name.split(".")[0] + "}": str(root / name) for name in names}
 
 
@@ -103,6 +107,9 @@ def test_the_cases_reach_the_optional_parts(documents) -> None:
     assert any("reach" in r for r in inspect)
     assert any("motion" in e for r in inspect for e in r.get("evaluations", []))
     assert any(j["mimic_decision"] for r in inspect for j in r["joints"])
+    svd = [e for (c, _), r in results.items() if c == "svd" for e in r["evaluations"]]
+    assert any(e["weakest_direction"] is None for e in svd)
+    assert any(e["weakest_direction"] for e in svd)
     fd = [r for (c, _), r in results.items() if c == "fd-check"]
     assert any(r["cross_parser"] for r in fd) and any(r["eps_sweep"] for r in fd)
     compare = [r for (c, _), r in results.items() if c == "compare"]
