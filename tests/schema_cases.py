@@ -2,9 +2,9 @@
 writes JSON, several option combinations each, on the bundled samples.
 
 ``{q2}`` is a two-column ``--q-file``, ``{jac}`` a Jacobian file exported by ``compare``,
-``{jac_wrong}`` the same with its columns swapped, ``{moved}`` arm7 with a joint moved,
-``{renamed}`` arm7 with a joint renamed, ``{rigid}`` a robot without degrees of freedom
-(all written by tests/test_schema.py).
+``{jac_wrong}`` the same with its columns swapped, ``{jac_short}`` one a row short,
+``{moved}`` arm7 with a joint moved, ``{renamed}`` arm7 with a joint renamed, ``{rigid}`` a
+robot without degrees of freedom (all written by tests/test_schema.py).
 """
 
 from __future__ import annotations
@@ -77,6 +77,7 @@ CASES: dict[str, list[list[str]]] = {
     "compare": [
         [PLANAR, "-f", "tip", "--jacobian", "{jac}"],
         [PLANAR, "-f", "tip", "--jacobian", "{jac_wrong}"],
+        [PLANAR, "-f", "tip", "--jacobian", "{jac_short}"],
         [PLANAR, "-f", "tip", "--jacobian", "{jac}", "--rows", "wv", "--atol", "1e-3"],
     ],
     "diff": [

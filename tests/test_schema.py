@@ -45,6 +45,8 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
     for sample in document["samples"]:
         sample["jacobian"] = [row[::-1] for row in sample["jacobian"]]  # columns swapped
     (root / "jac_wrong.json").write_text(json.dumps(document))
+    document["samples"][0]["jacobian"] = document["samples"][0]["jacobian"][:5]
+    (root / "jac_short.json").write_text(json.dumps(document))  # a shape problem
     arm7 = (SAMPLES / "arm7.urdf").read_text()
     moved = arm7.replace('<origin xyz="0 0 0.15" rpy="0 0 0"/>', '<origin xyz="0 0 0.25"/>', 1)
     assert moved != arm7
@@ -54,7 +56,8 @@ def inputs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, str]:
         '<robot name="rigid"><link name="a"/><link name="b"/>'
         '<joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint></robot>'
     )
-    names = ("q2.json", "jac.json", "jac_wrong.json", "moved.urdf", "renamed.urdf", "rigid.urdf")
+    names = ("q2.json", "jac.json", "jac_wrong.json", "jac_short.json", "moved.urdf")
+    names += ("renamed.urdf", "rigid.urdf")
     return {"{" + name.split(".")[0] + "}": str(root / name) for name in names}
 
 
@@ -114,6 +117,7 @@ def test_the_cases_reach_the_optional_parts(documents) -> None:
     assert any(r["cross_parser"] for r in fd) and any(r["eps_sweep"] for r in fd)
     compare = [r for (c, _), r in results.items() if c == "compare"]
     assert any(r["diagnosis"] for r in compare) and any(r["passed"] for r in compare)
+    assert any(r["shape_problem"] for r in compare)
     diff = [r for (c, _), r in results.items() if c == "diff"]
     assert any(r["gate_violations"] for r in diff)
     assert any(r["structure"]["changes"] for r in diff)
