@@ -9,7 +9,7 @@ from pathlib import Path
 
 import jsonschema
 import pytest
-from conftest import REPO, SAMPLES, run_jacob, validate_output
+from conftest import REPO, SAMPLES, run_import_probe, run_jacob, validate_output
 from schema_cases import CASES
 
 from jacobcli.checks import settings_toml
@@ -333,6 +333,8 @@ def test_every_accepted_key_is_in_the_schema_and_every_schema_key_is_accepted(tm
     validator.validate(EXAMPLES)
     _accepted(_write(tmp_path, EXAMPLES))
     snake = {key.replace("-", "_"): value for key, value in EXAMPLES.items()}
+    snake["robots"] = [{key.replace("-", "_"): v for key, v in EXAMPLES["robots"][0].items()}]
+    assert set(snake) | set(EXAMPLES) == set(schema["properties"])
     validator.validate(snake)
     _accepted(_write(tmp_path, snake))
     for key, value in EXAMPLES.items():
@@ -367,3 +369,11 @@ def test_every_rule_option_is_in_the_schema_with_its_default(tmp_path) -> None:
             assert list(validator.iter_errors(wrong)), (rule.id, name)
             with pytest.raises(SettingsError):
                 _accepted(_write(tmp_path, wrong))
+
+
+@pytest.mark.parametrize("name", ["check", "config"])
+def test_schema_imports_nothing_heavy(name: str) -> None:
+    code, modules = run_import_probe("schema", name)
+    assert code == 0 and "typer" in modules
+    heavy = {"pinocchio", "yourdfpy", "numpy", "rich", "lxml", "jsonschema"}
+    assert not modules & heavy, sorted(modules & heavy)
