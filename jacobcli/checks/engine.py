@@ -28,6 +28,12 @@ from jacobcli.checks.model import CheckContext, Finding, Location, Rule, Severit
 from jacobcli.checks.report import FileResult, RuleRun, RunStatus, checks_each_frame
 from jacobcli.checks.selection import RuleSelection, matches
 from jacobcli.checks.stages import NOT_LOADED, prepare, standard_input, static_links
+from jacobcli.checks.suppressions import (
+    SUPPRESSION_RULE_ID,
+    located_in_source,
+    suppress,
+    unused_finding,
+)
 from jacobcli.errors import NotARobotError
 from jacobcli.loading.description import Description
 from jacobcli.loading.loader import LoadOptions
@@ -182,7 +188,12 @@ def check_file(
             stage_rules = [r for r in stage_rules if r not in idle]
         note = prepared.frames_note if stage is Stage.MODEL else None
         _run_rules(stage_rules, context, internal, display, findings, runs, tell, note)
-    reported = [selection.apply_severity(_at_source(f, context.description)) for f in findings]
+    located = [selection.apply_severity(_at_source(f, context.description)) for f in findings]
+    applied = suppress(context, located, runs)
+    reported = list(applied.kept)
+    if applied.unused and SUPPRESSION_RULE_ID in running:
+        unused_rule = next(r for r in rules if r.id == SUPPRESSION_RULE_ID)
+        reported.extend(selection.apply_severity(unused_finding(unused_rule, s)) for s in applied.unused)
     if classification is None:
         cause = context.load_error.one_line() if context.load_error else None
         reported.extend(
@@ -199,13 +210,14 @@ def check_file(
         notes=(prepared.frames_note,) if prepared.frames_note else (),
         fail_on=request.fail_on,
         config=request.config,
+        suppressed=applied.suppressed,
     )
 
 
 def _at_source(finding: Finding, description: Description | None) -> Finding:
     """``finding`` located where its element was written (xacro: the source file and line)."""
     where = finding.location
-    if description is None or where.file != description.display_name:
+    if description is None or where.file != description.display_name or located_in_source(finding):
         return finding
     file, line = description.locate(where.line)
     return finding._replace(location=where._replace(file=file, line=line))

@@ -18,6 +18,7 @@ from jacobcli.errors import NonFiniteKinematicsError
 RULE_MODULES: tuple[str, ...] = (
     "rules_input",
     "rules_gate",
+    "rules_suppressions",
     "rules_structure",
     "rules_structure_values",
     "rules_structure_loading",

@@ -64,6 +64,10 @@ class FileResult(NamedTuple):
     """This file's ``fail-on`` (its nearest configuration); None: the run's."""
     config: str | None = None
     """The configuration file this file was checked with (None: none)."""
+    suppressed: tuple[Finding, ...] = ()
+    """Findings an inline ``jacob: ignore`` comment suppressed (they never fail the run)."""
+    baselined: tuple[Finding, ...] = ()
+    """Findings the ``--baseline`` file accepts (they never fail the run)."""
 
     def worst(self) -> Severity | None:
         """The most severe finding's severity, or None when there is none."""
@@ -97,6 +101,12 @@ class Summary(NamedTuple):
     files_with_rules_not_run: int = 0
     robots: int = 0
     """Checked files that are robots (the others are named files that are not)."""
+    suppressed: int = 0
+    """Findings inline ``jacob: ignore`` comments suppressed."""
+    baselined: int = 0
+    """Findings the ``--baseline`` file accepted."""
+    baseline_unmatched: int = 0
+    """Entries of the ``--baseline`` file that matched no finding (fixed since)."""
 
     @property
     def findings(self) -> int:
@@ -123,6 +133,8 @@ class CheckReport(NamedTuple):
     fail_on: Severity = Severity.ERROR
     exit_zero: bool = False
     settings: Mapping[str, Any] = MappingProxyType({})
+    baseline_unmatched: tuple[Any, ...] = ()
+    """The :class:`~jacobcli.checks.baseline.BaselineEntry` items no finding matched."""
 
     def findings(self) -> list[Finding]:
         """Every finding, file by file."""
@@ -172,6 +184,9 @@ class CheckReport(NamedTuple):
             rules_not_run=sum(len(group.rule_ids) for group in not_run),
             files_with_rules_not_run=len({group.path for group in not_run}),
             robots=sum(1 for result in checked if result.kind is FileKind.ROBOT),
+            suppressed=sum(len(result.suppressed) for result in checked),
+            baselined=sum(len(result.baselined) for result in checked),
+            baseline_unmatched=len(self.baseline_unmatched),
         )
 
     def fail_on_for(self, result: FileResult | None) -> Severity:

@@ -51,6 +51,8 @@ def _file_json(result: FileResult) -> dict[str, Any]:
         "frames": list(result.frames),
         "notes": list(result.notes),
         "findings": [finding_json(f) for f in result.findings],
+        "suppressed": [finding_json(f) for f in result.suppressed],
+        "baselined": [finding_json(f) for f in result.baselined],
         "rules": [
             {
                 "id": run.rule_id,
@@ -86,6 +88,9 @@ def check_result(report: CheckReport) -> dict[str, Any]:
             "rules_not_run": summary.rules_not_run,
             "files_with_rules_not_run": summary.files_with_rules_not_run,
             "complete": report.complete(),
+            "suppressed": summary.suppressed,
+            "baselined": summary.baselined,
+            "baseline_unmatched": summary.baseline_unmatched,
         },
         "files": [_file_json(result) for result in report.checked()],
         "not_run": [
@@ -97,6 +102,7 @@ def check_result(report: CheckReport) -> dict[str, Any]:
             for result in report.skipped()
         ],
         "rules": [rule_json(rule) for rule in report.rules],
+        "baseline_unmatched": [dict(entry.as_json()) for entry in report.baseline_unmatched],
     }
 
 
