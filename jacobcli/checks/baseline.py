@@ -91,15 +91,9 @@ def baseline_document(report: CheckReport, path: Path) -> dict[str, Any]:
     }
 
 
-def write_baseline(report: CheckReport, path: Path) -> int:
-    """Write the baseline of ``report`` to ``path``; return the number of entries."""
-    document = baseline_document(report, path)
-    text = json.dumps(document, indent=2, ensure_ascii=False) + "\n"
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as error:
-        raise UsageError(f"--write-baseline {path}: {error.strerror or error}") from None
-    return len(document["findings"])
+def baseline_text(report: CheckReport, path: Path) -> str:
+    """The baseline file for ``path`` accepting every current finding of ``report``."""
+    return json.dumps(baseline_document(report, path), indent=2, ensure_ascii=False) + "\n"
 
 
 def load_baseline(path: Path) -> tuple[BaselineEntry, ...]:

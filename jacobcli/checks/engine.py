@@ -193,7 +193,9 @@ def check_file(
     reported = list(applied.kept)
     if applied.unused and SUPPRESSION_RULE_ID in running:
         unused_rule = next(r for r in rules if r.id == SUPPRESSION_RULE_ID)
-        reported.extend(selection.apply_severity(unused_finding(unused_rule, s)) for s in applied.unused)
+        reported.extend(
+            selection.apply_severity(unused_finding(unused_rule, s)) for s in applied.unused
+        )
     if classification is None:
         cause = context.load_error.one_line() if context.load_error else None
         reported.extend(

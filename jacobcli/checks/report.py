@@ -114,6 +114,15 @@ class Summary(NamedTuple):
         return self.errors + self.warnings + self.infos
 
 
+class RuleCount(NamedTuple):
+    """``--statistics``: how many findings one rule produced (jacob fixes nothing itself)."""
+
+    rule_id: str
+    rule_name: str
+    count: int
+    fixable: bool = False
+
+
 class JUnitCase(NamedTuple):
     """One JUnit test case: one rule on one subject (the file, or a frame/joint/link in it)."""
 
@@ -188,6 +197,15 @@ class CheckReport(NamedTuple):
             baselined=sum(len(result.baselined) for result in checked),
             baseline_unmatched=len(self.baseline_unmatched),
         )
+
+    def statistics(self) -> list[RuleCount]:
+        """Findings per rule, the most frequent first (then by id)."""
+        counts: dict[tuple[str, str], int] = {}
+        for finding in self.findings():
+            key = (finding.rule_id, finding.rule_name)
+            counts[key] = counts.get(key, 0) + 1
+        ordered = sorted(counts.items(), key=lambda item: (-item[1], item[0][0]))
+        return [RuleCount(rule_id, name, count) for (rule_id, name), count in ordered]
 
     def fail_on_for(self, result: FileResult | None) -> Severity:
         """The ``fail-on`` threshold of ``result`` (its own configuration's, else the run's)."""

@@ -78,10 +78,21 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
     return Settings(**values)
 
 
+ADDITIVE = ("extend_select", "extend_ignore")
+"""Settings whose values from every layer add up instead of the first one winning."""
+
+
 def resolve(*layers: Settings) -> Settings:
-    """Merge settings, earlier layers winning (command line, environment, file)."""
+    """Merge settings, earlier layers winning (command line, environment, file); the
+    :data:`ADDITIVE` lists of every layer are joined."""
     merged: dict[str, Any] = {}
+    for name in ADDITIVE:
+        joined = tuple(key for layer in layers for key in getattr(layer, name) or ())
+        if joined:
+            merged[name] = joined
     for name in Settings._fields:
+        if name in ADDITIVE:
+            continue
         for layer in layers:
             value = getattr(layer, name)
             if value is not None and value != ():
@@ -127,6 +138,8 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
     return layer._replace(
         select=fix(layer.select, "select"),
         ignore=fix(layer.ignore, "ignore"),
+        extend_select=fix(layer.extend_select, "extend-select"),
+        extend_ignore=fix(layer.extend_ignore, "extend-ignore"),
         severity=severity,
         per_file_ignores=per_file,
         rules=rule_tables,

@@ -36,6 +36,10 @@ class Settings(NamedTuple):
 
     select: tuple[str, ...] | None = None
     ignore: tuple[str, ...] | None = None
+    extend_select: tuple[str, ...] | None = None
+    """Added to ``select`` (when a selection is given); every layer's lists add up."""
+    extend_ignore: tuple[str, ...] | None = None
+    """Added to ``ignore``; every layer's lists add up."""
     severity: Mapping[str, Severity] | None = None
     per_file_ignores: tuple[tuple[str, tuple[str, ...]], ...] | None = None
     fail_on: Severity | None = None
@@ -74,6 +78,8 @@ class Settings(NamedTuple):
             "config": self.source,
             "select": list(self.select or ()),
             "ignore": list(self.ignore or ()),
+            "extend_select": list(self.extend_select or ()),
+            "extend_ignore": list(self.extend_ignore or ()),
             "severity": {k: v.value for k, v in (self.severity or {}).items()},
             "per_file_ignores": {p: list(k) for p, k in self.per_file_ignores or ()},
             "fail_on": (self.fail_on or Severity.ERROR).value,

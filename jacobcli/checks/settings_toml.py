@@ -36,6 +36,8 @@ _TOP_KEYS = {
     "robots",
     "select",
     "ignore",
+    "extend-select",
+    "extend-ignore",
     "severity",
     "per-file-ignores",
     "fail-on",
@@ -133,6 +135,8 @@ def _from_table(raw: Any, path: Path, prefix: str) -> Settings:
     converters: dict[str, tuple[str, Any]] = {
         "select": ("select", string_list),
         "ignore": ("ignore", string_list),
+        "extend-select": ("extend_select", string_list),
+        "extend-ignore": ("extend_ignore", string_list),
         "severity": ("severity", _severity_table),
         "per-file-ignores": ("per_file_ignores", _per_file_ignores),
         "fail-on": ("fail_on", parse_severity),

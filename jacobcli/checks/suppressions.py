@@ -47,7 +47,9 @@ class Suppression(NamedTuple):
     def covers(self, finding: Finding) -> bool:
         """True when this suppression names ``finding``'s rule at ``finding``'s place."""
         where = finding.location
-        if where.file != self.file or not matches(finding.rule_id, finding.rule_name, self.selector):
+        if where.file != self.file or not matches(
+            finding.rule_id, finding.rule_name, self.selector
+        ):
             return False
         if self.whole_file:
             return True
@@ -180,7 +182,9 @@ def apply_suppressions(
     suppressed: list[Finding] = []
     for finding in findings:
         covering = (
-            [] if finding.rule_id in UNSUPPRESSIBLE else [s for s in suppressions if s.covers(finding)]
+            []
+            if finding.rule_id in UNSUPPRESSIBLE
+            else [s for s in suppressions if s.covers(finding)]
         )
         used.update(covering)
         (suppressed if covering else kept).append(finding)

@@ -35,7 +35,7 @@ from jacobcli.checks.untrusted import (
     refuse_robots_outside,
     trees_holding,
 )
-from jacobcli.cli import collector, extra_outputs
+from jacobcli.cli import adopt_run, collector, extra_outputs
 from jacobcli.errors import UsageError
 from jacobcli.loading.limits import DEFAULT_LIMITS
 from jacobcli.loading.loader import LoadOptions, parse_xacro_args
@@ -60,6 +60,8 @@ class CheckArgs(NamedTuple):
     overrides: tuple[str, ...] = ()
     select: tuple[str, ...] = ()
     ignore: tuple[str, ...] = ()
+    extend_select: tuple[str, ...] = ()
+    extend_ignore: tuple[str, ...] = ()
     severity: tuple[str, ...] = ()
     fail_on: str | None = None
     exit_zero: bool = False
@@ -79,6 +81,9 @@ class CheckArgs(NamedTuple):
     exclude: tuple[str, ...] = ()
     force_exclude: bool = False
     skip_non_robots: bool = False
+    baseline: Path | None = None
+    write_baseline: Path | None = None
+    statistics: bool = False
 
 
 def command_line_settings(args: CheckArgs) -> Settings:
@@ -111,6 +116,8 @@ def command_line_settings(args: CheckArgs) -> Settings:
     return Settings(
         select=split_list(args.select) or None,
         ignore=split_list(args.ignore) or None,
+        extend_select=split_list(args.extend_select) or None,
+        extend_ignore=split_list(args.extend_ignore) or None,
         severity=overrides or None,
         fail_on=fail_on,
         samples=args.samples,
@@ -207,9 +214,10 @@ def selection_of(settings: Settings) -> RuleSelection:
     children (which inherit them): once per configuration, not once per file.
     """
     compiled_globs(settings.per_file_ignores or ())
+    select = settings.select or ()
     return RuleSelection(
-        select=settings.select or (),
-        ignore=settings.ignore or (),
+        select=(*select, *(settings.extend_select or ())) if select else (),
+        ignore=(*(settings.ignore or ()), *(settings.extend_ignore or ())),
         severity=settings.severity or {},
         per_file_ignores=settings.per_file_ignores or (),
         root=str(Path(settings.source).parent) if settings.source else None,
@@ -300,6 +308,7 @@ def run(args: CheckArgs) -> int:
     if name not in FORMATS:
         raise UsageError(f"--format must be one of {', '.join(FORMATS)}, got '{name}'")
     extras = extra_outputs.parse(args.extra_outputs)
+    entries = adopt_run.check_options(args.baseline, args.write_baseline, args.statistics, name)
     found = targets(args, settings, configs)
     if not found.files and found.notes:
         raise UsageError("nothing to check: " + "; ".join(found.notes))
@@ -313,11 +322,14 @@ def run(args: CheckArgs) -> int:
     )
     if show_progress:
         sys.stderr.write("\r\x1b[K")
+    report = adopt_run.adopted(
+        report, args.baseline, entries, args.write_baseline, found.files, args.quiet
+    )
     if configs.boundary is not None and not args.quiet:
         for note in configs.boundary.notes():
             sys.stderr.write(f"jacob: warning: {one_line(note)}\n")
     style = ReportStyle(color=args.color, verbose=args.verbose, quiet=args.quiet)
-    _write(report, name, style, args.output, found.files)
+    _write(report, name, style._replace(statistics=args.statistics), args.output, found.files)
     extra_outputs.write_all(report, extras, style, found.files)
     return int(report.exit_code())
 
@@ -398,7 +410,7 @@ def _write(
     output: Path | None,
     inputs: Sequence[str] = (),
 ) -> None:
-    write = reporter(name)
+    write = reporter(name, statistics=style.statistics)
     if output is None:
         write(report, sys.stdout, style)
         sys.stdout.flush()

@@ -74,6 +74,38 @@ def check_command(
         list[str],
         rules_option("--ignore", metavar="RULES", help="Rules not to run: ids, prefixes or names."),
     ] = [],  # noqa: B006
+    extend_select: Annotated[
+        list[str],
+        rules_option(
+            "--extend-select",
+            metavar="RULES",
+            help="Rules added to the configured selection (when one is configured).",
+        ),
+    ] = [],  # noqa: B006
+    extend_ignore: Annotated[
+        list[str],
+        rules_option(
+            "--extend-ignore", metavar="RULES", help="Rules added to the configured ignores."
+        ),
+    ] = [],  # noqa: B006
+    baseline: Annotated[
+        Path | None,
+        rules_option(
+            "--baseline",
+            metavar="FILE",
+            help="Accept the findings FILE lists (written by --write-baseline); new ones fail.",
+            show_default=False,
+        ),
+    ] = None,
+    write_baseline: Annotated[
+        Path | None,
+        rules_option(
+            "--write-baseline",
+            metavar="FILE",
+            help="Write the current findings to FILE as a baseline (then they are accepted).",
+            show_default=False,
+        ),
+    ] = None,
     severity: Annotated[
         list[str],
         rules_option(
@@ -105,6 +137,10 @@ def check_command(
     color: options.ColorOption = "auto",
     verbose: Annotated[bool, output_option("--verbose", "-v", help="List every rule run.")] = False,
     quiet: Annotated[bool, output_option("--quiet", "-q", help="Findings only.")] = False,
+    statistics: Annotated[
+        bool,
+        output_option("--statistics", help="Counts per rule instead of the findings."),
+    ] = False,
     jobs: Annotated[
         int | None,
         bounded(
@@ -162,6 +198,11 @@ def check_command(
             overrides=tuple(override),
             select=tuple(select),
             ignore=tuple(ignore),
+            extend_select=tuple(extend_select),
+            extend_ignore=tuple(extend_ignore),
+            baseline=baseline,
+            write_baseline=write_baseline,
+            statistics=statistics,
             severity=tuple(severity),
             fail_on=fail_on,
             exit_zero=exit_zero,

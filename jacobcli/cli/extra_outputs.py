@@ -72,5 +72,5 @@ def write_report_file(
     from jacobcli.output.files import write_file
 
     text = io.StringIO()
-    reporter(name)(report, text, style)
+    reporter(name, statistics=style.statistics)(report, text, style)
     return write_file(path, text.getvalue(), inputs, what="the report").note()

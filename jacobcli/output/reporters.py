@@ -29,15 +29,22 @@ class ReportStyle(NamedTuple):
     color: str = "auto"
     verbose: bool = False
     quiet: bool = False
+    statistics: bool = False
+    """``--statistics``: counts per rule instead of the findings (table, concise, json)."""
 
 
 Writer = Callable[["CheckReport", TextIO, ReportStyle], None]
 
 
-def reporter(name: str) -> Writer:
-    """The ``write`` function of format ``name`` (one of :data:`FORMATS`)."""
+def reporter(name: str, *, statistics: bool = False) -> Writer:
+    """The ``write`` function of format ``name`` (one of :data:`FORMATS`); with
+    ``statistics``, the one writing counts per rule in that format."""
     if name not in FORMATS:
         raise ValueError(f"unknown format '{name}' (expected one of {', '.join(FORMATS)})")
+    if statistics:
+        from jacobcli.output import report_statistics
+
+        return report_statistics.writer(name)
     module = importlib.import_module(f"jacobcli.output.report_{name}")
     writer: Writer = module.write
     return writer
@@ -78,6 +85,14 @@ def summary_line(report: CheckReport) -> str:
         counted.append(f"{others} not {'a robot' if others == 1 else 'robots'}")
     if summary.skipped:
         counted.append(skipped_text(report))
+    if summary.suppressed:
+        counted.append(f"{summary.suppressed} suppressed")
+    if summary.baselined:
+        counted.append(f"{summary.baselined} baselined")
+    if summary.baseline_unmatched:
+        unmatched = summary.baseline_unmatched
+        entries = "baseline entry" if unmatched == 1 else "baseline entries"
+        counted.append(f"{unmatched} {entries} matched nothing (fixed since)")
     files = "; ".join(counted)
     not_run = ""
     if summary.rules_not_run:
@@ -88,8 +103,10 @@ def summary_line(report: CheckReport) -> str:
     if not summary.findings:
         if summary.files == 0:
             return f"No file checked ({files})."
-        if report.complete():
+        if report.complete() and not summary.baselined:
             return f"All checks passed ({files})."
+        if report.complete():
+            return f"No new findings ({files})."
         return f"No findings ({files}).{not_run}"
     parts = [_plural(summary.errors, "error"), _plural(summary.warnings, "warning")]
     if summary.infos:
