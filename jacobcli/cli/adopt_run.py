@@ -42,6 +42,14 @@ def check_options(
     return load_baseline(baseline) if baseline is not None else ()
 
 
+def check_baseline_target(write: Path | None, inputs: Sequence[str]) -> None:
+    """Refuse, before checking, a ``--write-baseline`` path that is an input or a device."""
+    if write is not None:
+        from jacobcli.output.files import check_target
+
+        check_target(write, inputs)
+
+
 def adopted(
     report: CheckReport,
     baseline: Path | None,

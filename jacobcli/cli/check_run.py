@@ -313,6 +313,7 @@ def run(args: CheckArgs) -> int:
     if not found.files and found.notes:
         raise UsageError("nothing to check: " + "; ".join(found.notes))
     _check_outputs(args.output, extras, found.files)
+    adopt_run.check_baseline_target(args.write_baseline, found.files)
     if not args.quiet:
         for note in found.notes:
             sys.stderr.write(f"jacob: warning: {one_line(note)}\n")
