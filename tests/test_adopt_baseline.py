@@ -241,14 +241,14 @@ def test_an_unknown_rule_in_an_extend_key_names_the_file(tmp_path: Path) -> None
 # --------------------------------------------------------------------------------- --statistics
 
 
-def test_statistics_counts_per_rule_in_every_format(repo: Path) -> None:
+def test_statistics_counts_per_rule_in_every_format(repo: Path, output_schema: dict) -> None:
     shutil.copy(NO_INERTIAL, repo / "urdf" / "hand_copy.urdf")
     code, result = run_json(repo / "urdf", *GATE)
     assert code == 1
     expected = result["summary"]["by_rule"]
     assert expected == {"J133": 2, "J302": 1}
 
-    code, stats = run_json(repo / "urdf", *GATE, "--statistics")
+    code, stats = run_json(repo / "urdf", *GATE, "--statistics", schema=output_schema)
     assert code == 1  # the exit code is the run's
     assert stats["statistics"] == [
         {"id": "J133", "name": "missing-inertial", "count": 2, "fixable": False},

@@ -12,6 +12,10 @@ Every selected rule is in the result's ``runs``, ran or skipped with the reason.
 not a robot is reported by J004 when it was named on the command line, and comes back unchecked
 (counted as skipped) when a sweep found it. When selected rules could not run and no error
 finding says why (it was ignored or downgraded), J010 ``rules-not-run`` says so.
+
+Inline ``jacob: ignore`` comments (:mod:`jacobcli.checks.suppressions`) are applied to the
+findings located at their source, before J010 is decided (a suppressed error that stopped the
+model leaves J010 to say so); J011 reports the suppressions that covered nothing.
 """
 
 from __future__ import annotations

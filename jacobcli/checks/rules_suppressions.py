@@ -29,7 +29,7 @@ def unused_suppression(context: CheckContext, options: Mapping[str, Any]) -> Ite
     ``<!-- jacob: ignore[J302] -->`` on an element's line, or on the line before it, suppresses
     the findings of the named rules located on that line; ``<!-- jacob: ignore-file[J133] -->``
     anywhere in a file suppresses them in the whole file. Rules are named as ``--ignore`` names
-    them: ids, prefixes or names, several comma-separated (``ignore[J302, link-mass-zero]``).
+    them: ids, prefixes or names, several comma-separated (``ignore[J302, missing-inertial]``).
     In a xacro input the comment is read in the source file and at the line where the finding
     is located (the include that wrote the element). Suppressed findings are counted
     (``suppressed`` in the JSON summary) and never fail the run.
