@@ -272,3 +272,18 @@ def test_statistics_counts_per_rule_in_every_format(repo: Path, output_schema: d
 def test_statistics_refuses_a_per_finding_format() -> None:
     run = run_jacob(["check", SINGULAR, "--statistics", "-F", "sarif"])
     assert run.code == 2 and "--statistics" in run.stderr and "sarif" in run.stderr
+
+
+def test_a_baseline_matches_from_another_working_directory(
+    repo: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Paths are relative to the baseline's directory, not to where jacob runs."""
+    baseline = repo / "ci" / "base.json"
+    baseline.parent.mkdir()
+    monkeypatch.chdir(repo)
+    run_json(Path("urdf"), *GATE, "--write-baseline", Path("ci/base.json"))
+    files = sorted(entry["file"] for entry in json.loads(baseline.read_text())["findings"])
+    assert files == ["../urdf/arm.urdf", "../urdf/hand.urdf"]
+    monkeypatch.chdir(repo / "urdf")
+    code, result = run_json(Path("."), *GATE, "--baseline", baseline)
+    assert code == 0 and finding_ids(result, "baselined") == ["J133", "J302"]
