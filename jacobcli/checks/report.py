@@ -119,7 +119,7 @@ class RuleCount(NamedTuple):
 
     rule_id: str
     rule_name: str
-    count: int
+    findings: int
     fixable: bool = False
 
 

@@ -26,7 +26,7 @@ def writer(name: str) -> Writer:
 def statistics_json(report: CheckReport) -> list[dict[str, Any]]:
     """``[{id, name, count, fixable}]``, the most frequent rule first."""
     return [
-        {"id": c.rule_id, "name": c.rule_name, "count": c.count, "fixable": c.fixable}
+        {"id": c.rule_id, "name": c.rule_name, "count": c.findings, "fixable": c.fixable}
         for c in report.statistics()
     ]
 
@@ -34,10 +34,10 @@ def statistics_json(report: CheckReport) -> list[dict[str, Any]]:
 def write_text(report: CheckReport, stream: TextIO, style: ReportStyle) -> None:
     """One line per rule: ``count  id  name  fixable``, then the summary line."""
     counts = report.statistics()
-    width = max((len(str(c.count)) for c in counts), default=1)
+    width = max((len(str(c.findings)) for c in counts), default=1)
     for c in counts:
         fixable = "fixable" if c.fixable else "not fixable"
-        stream.write(f"{c.count:>{width}}  {c.rule_id}  {one_line(c.rule_name)}  {fixable}\n")
+        stream.write(f"{c.findings:>{width}}  {c.rule_id}  {one_line(c.rule_name)}  {fixable}\n")
     if not style.quiet:
         stream.write(summary_line(report) + "\n")
 
@@ -56,7 +56,7 @@ def write_table(report: CheckReport, stream: TextIO, style: ReportStyle) -> None
             table.add_column(column, justify=justify)  # type: ignore[arg-type]
         table.add_column("fixable")
         for c in counts:
-            table.add_row(str(c.count), c.rule_id, safe(c.rule_name), "yes" if c.fixable else "no")
+            table.add_row(str(c.findings), c.rule_id, safe(c.rule_name), "yes" if c.fixable else "no")
         console.print(table)
     if not style.quiet:
         console.print(safe(summary_line(report)), highlight=False)
