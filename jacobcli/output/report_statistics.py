@@ -56,7 +56,9 @@ def write_table(report: CheckReport, stream: TextIO, style: ReportStyle) -> None
             table.add_column(column, justify=justify)  # type: ignore[arg-type]
         table.add_column("fixable")
         for c in counts:
-            table.add_row(str(c.findings), c.rule_id, safe(c.rule_name), "yes" if c.fixable else "no")
+            table.add_row(
+                str(c.findings), c.rule_id, safe(c.rule_name), "yes" if c.fixable else "no"
+            )
         console.print(table)
     if not style.quiet:
         console.print(safe(summary_line(report)), highlight=False)
