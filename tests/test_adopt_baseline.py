@@ -287,3 +287,17 @@ def test_a_baseline_matches_from_another_working_directory(
     monkeypatch.chdir(repo / "urdf")
     code, result = run_json(Path("."), *GATE, "--baseline", baseline)
     assert code == 0 and finding_ids(result, "baselined") == ["J133", "J302"]
+
+
+def test_entries_a_run_could_not_match_are_not_unmatched(repo: Path) -> None:
+    """A run on one file (pre-commit) or with --select leaves the other entries alone."""
+    baseline = repo / "base.json"
+    run_json(repo / "urdf", *GATE, "--write-baseline", baseline)
+    code, result = run_json(repo / "urdf" / "hand.urdf", *GATE, "--baseline", baseline)
+    assert code == 0 and result["summary"]["baseline_unmatched"] == 0
+    assert finding_ids(result, "baselined") == ["J133"]
+    code, result = run_json(repo / "urdf", "--select", "J1", "--baseline", baseline)
+    assert code == 0 and result["summary"]["baseline_unmatched"] == 0
+    shutil.copy(SINGULAR_FIXED, repo / "urdf" / "arm.urdf")  # fixed, and checked: unmatched
+    code, result = run_json(repo / "urdf" / "arm.urdf", *GATE, "--baseline", baseline)
+    assert [entry["file"] for entry in result["baseline_unmatched"]] == ["urdf/arm.urdf"]

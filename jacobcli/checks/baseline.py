@@ -135,9 +135,16 @@ def apply_baseline(
     report: CheckReport, entries: Sequence[BaselineEntry], path: Path
 ) -> CheckReport:
     """``report`` with the findings ``entries`` accept moved to each file's ``baselined``,
-    and the entries that matched nothing in ``baseline_unmatched``."""
+    and the entries that matched nothing in ``baseline_unmatched``.
+
+    Only entries this run could have matched count as unmatched: their file was checked (or
+    a finding is located in it, an include) and their rule ran. A run on the changed files
+    alone (pre-commit), or with ``--select``, leaves the other entries alone.
+    """
     root = path.absolute().parent
     left = Counter(entry.key() for entry in entries)
+    seen = _files_seen(report, root)
+    ran = {run.rule_id for r in report.checked() for run in r.runs if run.status.value == "ran"}
     files = []
     for result in report.files:
         kept: list[Finding] = []
@@ -150,7 +157,18 @@ def apply_baseline(
             else:
                 kept.append(finding)
         files.append(result._replace(findings=tuple(kept), baselined=tuple(accepted)))
-    return report._replace(files=tuple(files), baseline_unmatched=_unmatched(entries, left))
+    checked = [e for e in entries if e.file in seen and e.rule in ran]
+    return report._replace(files=tuple(files), baseline_unmatched=_unmatched(checked, left))
+
+
+def _files_seen(report: CheckReport, root: Path) -> set[str]:
+    """The checked files and the files their findings are located in, as entries name them."""
+    seen = set()
+    for result in report.checked():
+        seen.add(relative_file(result.path, root))
+        for finding in (*result.findings, *result.suppressed):
+            seen.add(relative_file(finding.location.file, root))
+    return seen
 
 
 def _unmatched(entries: Iterable[BaselineEntry], left: Counter[Any]) -> tuple[BaselineEntry, ...]:
