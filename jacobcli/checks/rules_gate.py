@@ -28,7 +28,8 @@ def rules_not_run(context: CheckContext, options: Mapping[str, Any]) -> Iterator
     (``--select J002`` on malformed XML) is J010 too: nothing in it was checked.
     It is not reported when an error finding already stops the file (one cause, one error), nor
     for a file that is not a robot (J004 reports that). It applies whatever ``--select`` says;
-    only ``--ignore J010`` turns it off.
+    only ``--ignore J010`` turns it off: no inline ``jacob: ignore`` comment suppresses it (J011
+    reports such a comment) and no ``--baseline`` accepts it.
 
     Why: a gate must never be green for a file it could not check. An ignored error still
     stops the model from being built; without this finding the run would pass with

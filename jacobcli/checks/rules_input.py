@@ -255,7 +255,9 @@ def internal_error(context: CheckContext, options: Mapping[str, Any]) -> Iterato
     """jacob itself failed: a rule crashed, or a native library crashed and was caught.
 
     What: a bug in jacob (or in Pinocchio, yourdfpy or xacro), not in your robot. The message
-    names what failed; ``jacob --debug check ...`` prints the traceback.
+    names what failed; ``jacob --debug check ...`` prints the traceback. No inline
+    ``jacob: ignore`` comment suppresses it and no ``--baseline`` accepts it (J011 reports such
+    a comment).
 
     Why: the file's checks are incomplete, so the check must not pass silently. Please report it
     with the file.
