@@ -78,22 +78,23 @@ def entry_of(finding: Finding, root: Path) -> BaselineEntry:
     )
 
 
-def baseline_document(report: CheckReport, path: Path) -> dict[str, Any]:
-    """The baseline file accepting every current finding of ``report`` (J009/J010 aside)."""
+def baseline_entries(report: CheckReport, path: Path) -> tuple[BaselineEntry, ...]:
+    """The entries accepting every current finding of ``report`` (J009/J010 aside), sorted,
+    for a baseline written to ``path``."""
     root = path.absolute().parent
-    entries = sorted(
-        entry_of(f, root) for f in report.findings() if f.rule_id not in NEVER_BASELINED
+    return tuple(
+        sorted(entry_of(f, root) for f in report.findings() if f.rule_id not in NEVER_BASELINED)
     )
-    return {
+
+
+def baseline_text(entries: Sequence[BaselineEntry]) -> str:
+    """The baseline file holding ``entries``."""
+    document = {
         "baseline_version": BASELINE_VERSION,
         "tool": "jacob",
         "findings": [entry.as_json() for entry in entries],
     }
-
-
-def baseline_text(report: CheckReport, path: Path) -> str:
-    """The baseline file for ``path`` accepting every current finding of ``report``."""
-    return json.dumps(baseline_document(report, path), indent=2, ensure_ascii=False) + "\n"
+    return json.dumps(document, indent=2, ensure_ascii=False) + "\n"
 
 
 def load_baseline(path: Path) -> tuple[BaselineEntry, ...]:

@@ -13,6 +13,7 @@ from pathlib import Path
 from jacobcli.checks.baseline import (
     BaselineEntry,
     apply_baseline,
+    baseline_entries,
     baseline_text,
     load_baseline,
 )
@@ -63,8 +64,8 @@ def adopted(
     if write is not None:
         from jacobcli.output.files import write_file
 
-        write_file(write, baseline_text(report, write), inputs, what="the baseline")
-        written = load_baseline(write)
+        written = baseline_entries(report, write)
+        write_file(write, baseline_text(written), inputs, what="the baseline")
         if not quiet:
             sys.stderr.write(
                 f"jacob: wrote {len(written)} finding{'' if len(written) == 1 else 's'} "
