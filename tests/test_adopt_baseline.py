@@ -301,3 +301,14 @@ def test_entries_a_run_could_not_match_are_not_unmatched(repo: Path) -> None:
     shutil.copy(SINGULAR_FIXED, repo / "urdf" / "arm.urdf")  # fixed, and checked: unmatched
     code, result = run_json(repo / "urdf" / "arm.urdf", *GATE, "--baseline", baseline)
     assert [entry["file"] for entry in result["baseline_unmatched"]] == ["urdf/arm.urdf"]
+
+
+def test_extend_lists_from_the_environment(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    arm = _configured(tmp_path, 'ignore = ["J302"]\n')
+    monkeypatch.setenv("JACOB_EXTEND_IGNORE", "J133")
+    _, result = run_json(arm, "--extend-ignore", "J101")
+    assert not {"J302", "J133", "J101"} & ran(result)
+    monkeypatch.setenv("JACOB_EXTEND_SELECT", "J9")
+    run = run_jacob(["check", arm])
+    assert run.code == 2
+    assert run.stderr.startswith("jacob: error: JACOB_EXTEND_SELECT: no rule id starts"), run.stderr

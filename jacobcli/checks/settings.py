@@ -45,7 +45,8 @@ __all__ = [
 
 
 def environment_settings(environ: Mapping[str, str]) -> Settings:
-    """Settings from ``JACOB_SELECT``, ``JACOB_IGNORE``, ``JACOB_FAIL_ON``, ``JACOB_SAMPLES``,
+    """Settings from ``JACOB_SELECT``, ``JACOB_IGNORE``, ``JACOB_EXTEND_SELECT``,
+    ``JACOB_EXTEND_IGNORE``, ``JACOB_FAIL_ON``, ``JACOB_SAMPLES``,
     ``JACOB_SEED``, ``JACOB_JOBS``, ``JACOB_FILE_TIMEOUT``, ``JACOB_FILE_MEMORY``,
     ``JACOB_FORMAT``."""
 
@@ -55,7 +56,13 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
 
     where = "JACOB_"
     values: dict[str, Any] = {}
-    for name, key in (("SELECT", "select"), ("IGNORE", "ignore")):
+    lists = (
+        ("SELECT", "select"),
+        ("IGNORE", "ignore"),
+        ("EXTEND_SELECT", "extend_select"),
+        ("EXTEND_IGNORE", "extend_ignore"),
+    )
+    for name, key in lists:
         text = get(name)
         if text is not None:
             values[key] = split_list(text)
@@ -193,6 +200,11 @@ def _layer_error(layer: Settings, key: str, message: str, origin: str) -> Settin
         return SettingsError(f"{prefix}{key}: {message}", file=layer.source)
     if origin == "the command line":
         return SettingsError(f"--{key}: {message}")
-    if origin == "the environment" and key in ("select", "ignore"):
-        return SettingsError(f"JACOB_{key.upper()}: {message}")
+    if origin == "the environment" and key in (
+        "select",
+        "ignore",
+        "extend-select",
+        "extend-ignore",
+    ):
+        return SettingsError(f"JACOB_{key.replace('-', '_').upper()}: {message}")
     return SettingsError(f"{key} ({origin}): {message}")
