@@ -208,6 +208,39 @@ def test_in_xacro_the_comment_is_read_where_the_finding_is_located(
     assert (where["J011"]["file"], where["J011"]["line"]) == ("arm.urdf.xacro", 4)
 
 
+def test_a_shared_include_is_judged_only_where_it_wrote_this_robot(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A suppression before a macro this robot does not call is not unused here; one before
+    the macro it calls, covering nothing, is."""
+    text = SINGULAR.read_text(encoding="utf-8")
+    body = text[text.index("<robot") :].replace(
+        '<robot name="planar_3r">',
+        '<robot name="planar_3r" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '  <xacro:include filename="parts.xacro"/>',
+    )
+    body = body.replace(TIP + "  <!-- defect -->", "<xacro:tip_link/>")
+    (tmp_path / "arm.urdf.xacro").write_text('<?xml version="1.0"?>\n' + body, encoding="utf-8")
+    (tmp_path / "parts.xacro").write_text(
+        '<?xml version="1.0"?>\n<robot xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '  <xacro:macro name="tip_link">\n    <!-- jacob: ignore[J133] -->\n'
+        f"    {TIP}\n  </xacro:macro>\n"
+        '  <xacro:macro name="other_tool">\n    <!-- jacob: ignore[J302] -->\n'
+        '    <link name="tool"/>\n  </xacro:macro>\n'
+        "  <!-- jacob: ignore-file[J101] -->\n</robot>\n",
+        encoding="utf-8",
+    )
+    monkeypatch.chdir(tmp_path)
+    code, result = check(Path("arm.urdf.xacro"), "--select", "J1,J302,J011")
+    assert code == 0 and sorted(f["id"] for f in result["files"][0]["findings"]) == ["J011", "J302"]
+    j011 = [
+        (f["location"]["file"], f["location"]["line"], f["data"]["selector"])
+        for f in result["files"][0]["findings"]
+        if f["id"] == "J011"
+    ]
+    assert j011 == [("parts.xacro", 4, "J133")]
+
+
 def test_the_summary_line_counts_suppressed_findings(tmp_path: Path) -> None:
     path = robot(tmp_path, before="<!-- jacob: ignore[J302] -->")
     run = run_jacob(["check", str(path), *FAILING_J302, "--format", "concise"])

@@ -225,7 +225,12 @@ def located_in_source(finding: Finding) -> bool:
 
 def suppress(context: CheckContext, findings: Sequence[Finding], runs: Sequence[Any]) -> Applied:
     """Apply the file's suppressions to ``findings``; ``runs`` are the file's
-    :class:`~jacobcli.checks.report.RuleRun` records (which rules ran)."""
+    :class:`~jacobcli.checks.report.RuleRun` records (which rules ran).
+
+    In an include, which other robots share, a suppression is judged unused only when the
+    lines it covers wrote an element of this robot (a macro this robot does not call is not
+    its business), and an ``ignore-file`` there never is; the input file's always are.
+    """
     found = suppressions_of(context)
     if not found.valid:
         return Applied(tuple(findings), (), ())
@@ -234,4 +239,18 @@ def suppress(context: CheckContext, findings: Sequence[Finding], runs: Sequence[
         for run in runs
         if run.status.value == "ran" and run.rule_id not in UNSUPPRESSIBLE
     }
-    return apply_suppressions(findings, found.valid, ran)
+    applied = apply_suppressions(findings, found.valid, ran)
+    description = context.description
+    if description is None or description.source_map is None:
+        return applied
+    origins = set(description.source_map.lines.values())
+
+    def judged(suppression: Suppression) -> bool:
+        if suppression.file == description.display_name:
+            return True
+        if suppression.whole_file:
+            return False
+        covered = range(suppression.line, suppression.end_line + 2)
+        return any((suppression.file, line) in origins for line in covered)
+
+    return applied._replace(unused=tuple(s for s in applied.unused if judged(s)))
