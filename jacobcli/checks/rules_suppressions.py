@@ -41,7 +41,9 @@ def unused_suppression(context: CheckContext, options: Mapping[str, Any]) -> Ite
     ``internal-error``, J010 ``rules-not-run`` or J011 itself, which can never be suppressed:
     a comment cannot hide that jacob crashed or did not check something. A suppression of a
     rule that did not run on the file (not selected, or its stage was not reached) is not
-    reported. ``--ignore J011`` turns the rule off.
+    reported, nor, in an include that other robots share, one whose lines wrote no element of
+    this robot (an uncalled macro) or an include's ``ignore-file``. ``--ignore J011`` turns
+    the rule off.
 
     Why: a stale suppression hides the next real defect on that line, and a misspelt one
     suppresses nothing while looking as if it did.
