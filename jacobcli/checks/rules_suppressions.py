@@ -32,7 +32,9 @@ def unused_suppression(context: CheckContext, options: Mapping[str, Any]) -> Ite
     them: ids, prefixes or names, several comma-separated (``ignore[J302, missing-inertial]``).
     In a xacro input the comment is read in the source file and at the line where the finding
     is located (the include that wrote the element). A finding with no line (about the whole
-    file) is suppressed by ``ignore-file`` only. Suppressed findings are counted
+    file) is suppressed by ``ignore-file`` only; the findings of a file that did not load
+    (J001-J008) cannot be suppressed inline, since such a file is never read again (use
+    ``--baseline`` or ``per-file-ignores``). Suppressed findings are counted
     (``suppressed`` in the JSON summary) and never fail the run.
 
     This rule reports a suppression that suppressed nothing: a rule it names ran on the file

@@ -112,13 +112,13 @@ def source_texts(context: CheckContext) -> dict[str, str]:
     """The text of every file a finding of ``context`` can be located in, by its shown name.
 
     A plain URDF is its own text; a xacro input is its source files (the top file and the
-    includes its source map names), read from disk. Files that cannot be read are left out.
+    includes its source map names, which xacro read), read from disk. A file that did not load
+    has none: it is never read again (``--untrusted`` may have refused it unread), so its
+    findings cannot be suppressed inline. Files that cannot be read are left out.
     """
     description = context.description
     if description is None:
-        location = context.file
-        text = _read(Path(location)) if location != "-" else None
-        return {location: text} if text is not None else {}
+        return {}
     if description.source_map is None:
         return {description.display_name: description.urdf_text}
     texts: dict[str, str] = {}
