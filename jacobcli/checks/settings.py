@@ -45,7 +45,8 @@ __all__ = [
 
 
 def environment_settings(environ: Mapping[str, str]) -> Settings:
-    """Settings from ``JACOB_SELECT``, ``JACOB_IGNORE``, ``JACOB_FAIL_ON``, ``JACOB_SAMPLES``,
+    """Settings from ``JACOB_SELECT``, ``JACOB_IGNORE``, ``JACOB_EXTEND_SELECT``,
+    ``JACOB_EXTEND_IGNORE``, ``JACOB_FAIL_ON``, ``JACOB_SAMPLES``,
     ``JACOB_SEED``, ``JACOB_JOBS``, ``JACOB_FILE_TIMEOUT``, ``JACOB_FILE_MEMORY``,
     ``JACOB_FORMAT``."""
 
@@ -55,7 +56,13 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
 
     where = "JACOB_"
     values: dict[str, Any] = {}
-    for name, key in (("SELECT", "select"), ("IGNORE", "ignore")):
+    lists = (
+        ("SELECT", "select"),
+        ("IGNORE", "ignore"),
+        ("EXTEND_SELECT", "extend_select"),
+        ("EXTEND_IGNORE", "extend_ignore"),
+    )
+    for name, key in lists:
         text = get(name)
         if text is not None:
             values[key] = split_list(text)
@@ -78,10 +85,21 @@ def environment_settings(environ: Mapping[str, str]) -> Settings:
     return Settings(**values)
 
 
+ADDITIVE = ("extend_select", "extend_ignore")
+"""Settings whose values from every layer add up instead of the first one winning."""
+
+
 def resolve(*layers: Settings) -> Settings:
-    """Merge settings, earlier layers winning (command line, environment, file)."""
+    """Merge settings, earlier layers winning (command line, environment, file); the
+    :data:`ADDITIVE` lists of every layer are joined."""
     merged: dict[str, Any] = {}
+    for name in ADDITIVE:
+        joined = tuple(key for layer in layers for key in getattr(layer, name) or ())
+        if joined:
+            merged[name] = joined
     for name in Settings._fields:
+        if name in ADDITIVE:
+            continue
         for layer in layers:
             value = getattr(layer, name)
             if value is not None and value != ():
@@ -127,6 +145,8 @@ def validate_rule_keys(layer: Settings, rules: Sequence[Any], origin: str) -> Se
     return layer._replace(
         select=fix(layer.select, "select"),
         ignore=fix(layer.ignore, "ignore"),
+        extend_select=fix(layer.extend_select, "extend-select"),
+        extend_ignore=fix(layer.extend_ignore, "extend-ignore"),
         severity=severity,
         per_file_ignores=per_file,
         rules=rule_tables,
@@ -180,6 +200,11 @@ def _layer_error(layer: Settings, key: str, message: str, origin: str) -> Settin
         return SettingsError(f"{prefix}{key}: {message}", file=layer.source)
     if origin == "the command line":
         return SettingsError(f"--{key}: {message}")
-    if origin == "the environment" and key in ("select", "ignore"):
-        return SettingsError(f"JACOB_{key.upper()}: {message}")
+    if origin == "the environment" and key in (
+        "select",
+        "ignore",
+        "extend-select",
+        "extend-ignore",
+    ):
+        return SettingsError(f"JACOB_{key.replace('-', '_').upper()}: {message}")
     return SettingsError(f"{key} ({origin}): {message}")
