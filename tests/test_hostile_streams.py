@@ -290,6 +290,12 @@ def _wait_for(condition: object, what: str) -> None:
         time.sleep(0.05)
 
 
+def _interruptible() -> None:
+    """SIGINT as a terminal gives it: a runner started in the background ignores it, and a
+    program started with SIGINT ignored keeps it ignored (as jacob does, like every program)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize(("number", "code"), [(signal.SIGTERM, 143), (signal.SIGINT, 130)])
 def test_a_signal_ends_check_jobs_and_every_worker(number: int, code: int, tmp_path: Path) -> None:
     _slow_chains(tmp_path, 8)
@@ -299,6 +305,7 @@ def test_a_signal_ends_check_jobs_and_every_worker(number: int, code: int, tmp_p
         stderr=subprocess.PIPE,
         start_new_session=True,
         restore_signals=True,
+        preexec_fn=_interruptible,
     )
     try:
         _wait_for(
@@ -375,9 +382,14 @@ def test_a_signal_during_a_fork_is_raised_after_it_not_swallowed() -> None:
     from jacobcli.children import signals_held
 
     reached_the_end_of_the_block = False
-    with pytest.raises(KeyboardInterrupt), signals_held():
-        os.kill(os.getpid(), signal.SIGINT)
-        time.sleep(0.05)  # the handler would have run by now, were SIGINT not held
-        reached_the_end_of_the_block = True
+    # a runner started in the background inherits SIGINT ignored: use Python's own handler here
+    saved = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt), signals_held():
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)  # the handler would have run by now, were SIGINT not held
+            reached_the_end_of_the_block = True
+    finally:
+        signal.signal(signal.SIGINT, saved)
     assert reached_the_end_of_the_block
     assert signal.SIGINT not in signal.pthread_sigmask(signal.SIG_BLOCK, [])
