@@ -105,6 +105,8 @@ def _top_properties() -> dict[str, Any]:
         "robots": {"type": "array", "items": {"$ref": "#/$defs/robot"}},
         "select": _RULES_LIST,
         "ignore": _RULES_LIST,
+        "extend-select": _RULES_LIST,
+        "extend-ignore": _RULES_LIST,
         "severity": {
             "type": "object",
             "description": 'Severity per rule: { J112 = "error" }.',
