@@ -516,3 +516,13 @@ def test_a_file_that_did_not_load_is_never_green_when_only_other_input_rules_run
     assert code == 1 and (finding["id"], finding["severity"]) == ("J010", "error")
     assert "did not load" in finding["message"] and "malformed" in finding["message"]
     assert "All checks passed" not in jacob(["check", str(path), "--select", "J002"]).stdout
+
+
+def test_a_selection_that_leaves_no_rule_is_a_usage_error_not_green(jacob, tmp_path: Path) -> None:
+    path = write(tmp_path, "arm.urdf", arm())
+    for selection in (["--ignore", "ALL"], ["--select", "J1", "--ignore", "J1"]):
+        run = jacob(["check", str(path), "--no-config", *selection])
+        assert run.code == 2 and "no rule ran" in run.stderr, run
+        assert "All checks passed" not in run.stdout
+    # one selected rule that ran and found nothing is a pass
+    assert jacob(["check", str(path), "--no-config", "--select", "J112"]).code == 0

@@ -227,7 +227,15 @@ class CheckReport(NamedTuple):
     def complete(self) -> bool:
         """True when every selected rule ran on every checked file and each one is a robot."""
         summary = self.summary()
+        if self.ran_nothing():
+            return False
         return summary.files > 0 and not summary.rules_not_run and summary.robots == summary.files
+
+    def ran_nothing(self) -> bool:
+        """True when files were checked but the selection left no rule for any of them
+        (``--ignore ALL``): no rule was even considered and nothing was found."""
+        checked = self.checked()
+        return bool(checked) and not any(result.findings or result.runs for result in checked)
 
     def rule(self, rule_id: str) -> Rule | None:
         """The metadata of a rule that took part in the run."""

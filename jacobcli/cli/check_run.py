@@ -323,6 +323,11 @@ def run(args: CheckArgs) -> int:
     )
     if show_progress:
         sys.stderr.write("\r\x1b[K")
+    if report.ran_nothing():
+        raise UsageError(
+            "no rule ran: the selection (--select, --ignore and the configuration) leaves no "
+            "rule to check, so nothing was checked"
+        )
     report = adopt_run.adopted(
         report, args.baseline, entries, args.write_baseline, found.files, args.quiet
     )
