@@ -522,7 +522,7 @@ def test_a_selection_that_leaves_no_rule_is_a_usage_error_not_green(jacob, tmp_p
     path = write(tmp_path, "arm.urdf", arm())
     for selection in (["--ignore", "ALL"], ["--select", "J1", "--ignore", "J1"]):
         run = jacob(["check", str(path), "--no-config", *selection])
-        assert run.code == 2 and "no rule ran" in run.stderr, run
+        assert run.code == 2 and "no rule to run" in run.stderr, run
         assert "All checks passed" not in run.stdout
     # one selected rule that ran and found nothing is a pass
     assert jacob(["check", str(path), "--no-config", "--select", "J112"]).code == 0

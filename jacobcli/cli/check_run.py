@@ -323,11 +323,6 @@ def run(args: CheckArgs) -> int:
     )
     if show_progress:
         sys.stderr.write("\r\x1b[K")
-    if report.ran_nothing():
-        raise UsageError(
-            "no rule ran: the selection (--select, --ignore and the configuration) leaves no "
-            "rule to check, so nothing was checked"
-        )
     report = adopt_run.adopted(
         report, args.baseline, entries, args.write_baseline, found.files, args.quiet
     )
@@ -378,6 +373,12 @@ def check_report(
         for location in found.files
     ]
     plan = CheckPlan(rules=tuple(rules), selection=selection_of(settings))
+    selections = [r.selection or plan.selection for r in requests]
+    if requests and not any(selection.selected(rules) for selection in selections):
+        raise UsageError(
+            "no rule to run: the selection (--select, --ignore and the configuration) leaves "
+            "none, so nothing would be checked"
+        )
     budget = Budget(
         seconds=settings.file_timeout or DEFAULT_FILE_TIMEOUT,
         memory=settings.file_memory or DEFAULT_FILE_MEMORY,
@@ -392,7 +393,7 @@ def check_report(
     )
     return CheckReport(
         files=tuple(results),
-        rules=taking_part(rules, [r.selection or plan.selection for r in requests]),
+        rules=taking_part(rules, selections),
         fail_on=settings.fail_on or parse_severity("error"),
         exit_zero=args.exit_zero,
         settings={**settings.used(), "file_timeout": budget.seconds, "file_memory": budget.memory},
